@@ -1,0 +1,87 @@
+#include "cli.h"
+
+#include <getopt.h>
+
+#include <cstdlib>
+#include <ostream>
+
+namespace graspsynth::cli {
+namespace {
+
+const char kUsage[] =
+    "usage: graspsynth COMMAND [OPTIONS] [ARGS]\n"
+    "\n"
+    "Finds collision-free force-closure grasps for dexterous hands in cluttered scenes\n"
+    "(Berenson & Srinivasa, Humanoids 2008).\n"
+    "\n"
+    "commands:\n"
+    "  check FILE...     validate scene, hand sidecar, preshape set, params and URDF files\n"
+    "  scene             write a generated clutter scene (YAML) to stdout\n"
+    "\n"
+    "Run 'graspsynth COMMAND --help' for a command's options. Exit status: 0 ok, 1 the job\n"
+    "failed, 2 bad usage or bad input.\n";
+
+}  // namespace
+
+std::filesystem::path DataDir() {
+  if (const char* env = std::getenv("GRASPSYNTH_DATA"); env && *env) return env;
+  return GRASPSYNTH_SOURCE_DIR;
+}
+
+ParsedOptions ParseOptions(const std::vector<std::string>& args, const std::vector<OptionSpec>& specs) {
+  ParsedOptions parsed;
+  std::vector<std::string> storage(args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& s : storage) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  std::vector<option> options;
+  for (size_t i = 0; i < specs.size(); ++i) {
+    options.push_back({specs[i].name.c_str(), specs[i].has_value ? required_argument : no_argument, nullptr,
+                       static_cast<int>(1000 + i)});
+  }
+  options.push_back({nullptr, 0, nullptr, 0});
+  auto short_name = [&](const std::string& name) {
+    for (size_t i = 0; i < specs.size(); ++i)
+      if (specs[i].name == name) return static_cast<int>(1000 + i);
+    return -1;
+  };
+  optind = 0;  // GNU: full re-initialisation, so that parsing can run more than once
+  opterr = 0;
+  const int argc = static_cast<int>(storage.size());
+  for (;;) {
+    int c = getopt_long(argc, argv.data(), "+:hv", options.data(), nullptr);
+    if (c == -1) break;
+    if (c == 'h') c = short_name("help");
+    else if (c == 'v') c = short_name("verbose");
+    if (c >= 1000) {
+      const OptionSpec& spec = specs[c - 1000];
+      parsed.values[spec.name] = spec.has_value ? optarg : "";
+    } else if (c == ':') {
+      parsed.error = "option '" + std::string(argv[optind - 1]) + "' needs a value";
+      break;
+    } else {
+      parsed.error = "unknown option '" + std::string(optind > 0 && optind <= argc ? argv[optind - 1] : "?") + "'";
+      break;
+    }
+  }
+  for (int i = optind; i < argc; ++i) parsed.positional.push_back(storage[i]);
+  return parsed;
+}
+
+int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (args.empty()) {
+    err << kUsage;
+    return 2;
+  }
+  const std::string& command = args[0];
+  if (command == "--help" || command == "-h" || command == "help") {
+    out << kUsage;
+    return 0;
+  }
+  if (command == "check") return Check(args, out, err);
+  if (command == "scene") return SceneCommand(args, out, err);
+  err << "graspsynth: unknown command '" << command << "' (expected one of: check, scene)\n\n" << kUsage;
+  return 2;
+}
+
+}  // namespace graspsynth::cli

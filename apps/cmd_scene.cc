@@ -1,0 +1,80 @@
+// graspsynth scene: writes a generated scene to stdout.
+#include <ostream>
+#include <stdexcept>
+
+#include "cli.h"
+#include "scene/random_scene.h"
+
+namespace graspsynth::cli {
+namespace {
+
+const char kHelp[] =
+    "usage: graspsynth scene --object X --seed N [--kind random] [--hand FILE] [--preshape NAME]\n"
+    "                        [--objects DIR] [--relative-to DIR]\n"
+    "\n"
+    "Writes a generated scene as YAML to stdout: the object (A-D or a library name) at the\n"
+    "origin and the nine obstacles of the paper at random poses in a 0.5 m cube, rejection-\n"
+    "sampled until nothing intersects. The same arguments give the same bytes.\n"
+    "\n"
+    "  --object X        A (T shape), B (small mug), C (large mug), D (dog statue), or a name\n"
+    "  --seed N          the scene's random seed (non-negative integer)\n"
+    "  --kind random     the generator (only 'random' so far)\n"
+    "  --hand FILE       the hand sidecar the scene names (default: hands/barrett/barrett.yaml)\n"
+    "  --preshape NAME   the preshape (default: the hand's preshape for the object's class)\n"
+    "  --objects DIR     the object library (default: scenes/objects of the source tree)\n"
+    "  --relative-to DIR the folder the scene will be saved in; paths are written relative to\n"
+    "                    it (default: scenes/ of the source tree)\n";
+
+}  // namespace
+
+int SceneCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const ParsedOptions options = ParseOptions(
+      args, {{"help", false}, {"object", true}, {"seed", true}, {"kind", true}, {"hand", true},
+             {"preshape", true}, {"objects", true}, {"relative-to", true}});
+  auto usage_error = [&](const std::string& message) {
+    err << "graspsynth scene: " << message << "\n\n" << kHelp;
+    return 2;
+  };
+  if (!options.error.empty()) return usage_error(options.error);
+  if (options.Has("help")) {
+    out << kHelp;
+    return 0;
+  }
+  if (!options.positional.empty()) return usage_error("unexpected argument '" + options.positional[0] + "'");
+  if (!options.Has("object")) return usage_error("--object is required");
+  if (!options.Has("seed")) return usage_error("--seed is required");
+  const std::string kind = options.Has("kind") ? options.values.at("kind") : "random";
+  if (kind != "random") return usage_error("unknown --kind '" + kind + "' (expected: random)");
+
+  RandomSceneOptions scene;
+  scene.object = options.values.at("object");
+  const std::string seed = options.values.at("seed");
+  size_t used = 0;
+  try {
+    if (seed.empty() || seed[0] == '-') throw std::invalid_argument(seed);
+    scene.seed = std::stoull(seed, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != seed.size()) return usage_error("--seed '" + seed + "' is not a non-negative integer");
+  const std::filesystem::path data = DataDir();
+  scene.objects_dir = options.Has("objects") ? std::filesystem::path(options.values.at("objects")) : data / "scenes" / "objects";
+  scene.scene_dir = options.Has("relative-to") ? std::filesystem::path(options.values.at("relative-to")) : data / "scenes";
+  scene.hand = options.Has("hand") ? std::filesystem::path(options.values.at("hand")) : data / "hands" / "barrett" / "barrett.yaml";
+  scene.objects_dir = std::filesystem::absolute(scene.objects_dir).lexically_normal();
+  scene.scene_dir = std::filesystem::absolute(scene.scene_dir).lexically_normal();
+  scene.hand = std::filesystem::absolute(scene.hand).lexically_normal();
+  if (options.Has("preshape")) scene.preshape = options.values.at("preshape");
+  if (LibraryObjectName(scene.object).empty()) {
+    return usage_error("unknown --object '" + scene.object + "' (expected A, B, C, D or a library object name)");
+  }
+  try {
+    out << RandomSceneYaml(scene);
+  } catch (const std::runtime_error& e) {
+    err << "graspsynth scene: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace graspsynth::cli

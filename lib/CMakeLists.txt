@@ -1,0 +1,26 @@
+# One target per stage; the allowed edges are listed in lib/README.md.
+graspsynth_stage(core
+  SOURCES core/diagnostics.cc core/yaml_reader.cc core/pose.cc core/files.cc
+  DEPS Eigen3::Eigen yaml-cpp)
+graspsynth_stage(geometry
+  SOURCES geometry/mesh.cc geometry/primitive.cc geometry/mesh_io.cc geometry/sampling.cc
+          geometry/convex_hull.cc geometry/surface_nets.cc
+  DEPS graspsynth::core assimp::assimp Qhull::qhull_r)
+graspsynth_stage(forceclosure
+  SOURCES forceclosure/force_closure.cc
+  DEPS graspsynth::core graspsynth_glpk)
+graspsynth_stage(params
+  SOURCES params/params.cc
+  DEPS graspsynth::core)
+graspsynth_stage(hand
+  SOURCES hand/urdf_model.cc hand/hand.cc hand/contact_samples.cc
+  DEPS graspsynth::geometry graspsynth::forceclosure graspsynth::params urdfdom::urdfdom_model)
+graspsynth_stage(world
+  SOURCES world/world.cc
+  DEPS graspsynth::geometry PkgConfig::BULLET Threads::Threads)
+graspsynth_stage(objects
+  SOURCES objects/object_library.cc
+  DEPS graspsynth::geometry)
+graspsynth_stage(scene
+  SOURCES scene/scene.cc scene/random_scene.cc
+  DEPS graspsynth::geometry graspsynth::world graspsynth::hand graspsynth::params)

@@ -1,0 +1,51 @@
+// Force closure of a set of frictional point contacts (SPEC §4): friction pyramids, the wrench
+// matrix, the rank-6 test and the linear program of Zheng & Qian (is the origin strictly inside
+// the convex hull of the primitive wrenches?).
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+namespace graspsynth {
+
+/// A frictional point contact on the object: where, and the direction of the normal force the
+/// hand applies (pointing into the object, i.e. minus the object's outward normal).
+struct ContactPoint {
+  Eigen::Vector3d p{0, 0, 0};
+  Eigen::Vector3d force_direction{0, 0, 1};
+};
+
+/// Parameters of the force-closure test.
+struct ForceClosureOptions {
+  double friction{0.75};         ///< μ
+  int pyramid_edges{8};          ///< ρ, edges of the inscribed friction pyramid
+  double interior_margin{1e-6};  ///< normalised LP value m·t must exceed this
+  double rank_tolerance{1e-9};   ///< singular values below this × the largest count as zero
+};
+
+/// What the test found.
+struct ForceClosureResult {
+  bool in_force_closure{false};
+  int rank{0};            ///< rank of the 6 × (k·ρ) wrench matrix
+  double lp_value{0};     ///< m·t of the LP (1 would be the uniform combination), 0 if not solved
+  std::string reason;     ///< "ok", "too_few_contacts", "rank_deficient", "origin_not_interior", "lp_failed"
+};
+
+/// The 6 × (k·ρ) matrix of primitive wrenches (f, (c − centre) × f / radius), f the unit-length
+/// edges of each contact's friction pyramid.
+Eigen::MatrixXd WrenchMatrix(const std::vector<ContactPoint>& contacts, const Eigen::Vector3d& centre, double radius,
+                             const ForceClosureOptions& options);
+
+/// Rank of W (SVD, relative tolerance).
+int WrenchRank(const Eigen::MatrixXd& W, double relative_tolerance);
+
+/// The LP "max t: W λ = 0, Σλ = 1, λ_i ≥ t, λ ≥ 0" solved with GLPK's simplex; returns m·t
+/// (negative when infeasible, which cannot happen for m ≥ 1).
+double InteriorLpGlpk(const Eigen::MatrixXd& W);
+
+/// Rank test, then the LP: in force closure ⇔ rank 6 and m·t > interior_margin.
+ForceClosureResult TestForceClosure(const std::vector<ContactPoint>& contacts, const Eigen::Vector3d& centre,
+                                    double radius, const ForceClosureOptions& options);
+
+}  // namespace graspsynth

@@ -1,0 +1,121 @@
+#include "geometry/mesh_io.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <sstream>
+
+namespace graspsynth {
+
+std::optional<std::vector<Mesh>> LoadMeshParts(const std::filesystem::path& path, double scale,
+                                               const MeshSource& source, Diagnostics& diagnostics) {
+  auto error = [&](const std::string& message) {
+    diagnostics.Error(source.where, source.key_path, "mesh '" + path.string() + "': " + message);
+  };
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    error("file does not exist");
+    return std::nullopt;
+  }
+  Assimp::Importer importer;
+  // Points and lines are dropped; only triangles matter here.
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene =
+      importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_JoinIdenticalVertices);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    error(std::string("cannot be read as a mesh (") + importer.GetErrorString() +
+          "; expected a mesh file assimp reads: OBJ, STL, PLY, glTF/GLB, DAE, ...)");
+    return std::nullopt;
+  }
+
+  // Walk the node tree so that node transforms apply and every mesh stays its own part.
+  std::vector<Mesh> parts;
+  bool non_finite = false;
+  std::function<void(const aiNode*, const aiMatrix4x4&)> walk = [&](const aiNode* node, const aiMatrix4x4& parent) {
+    const aiMatrix4x4 transform = parent * node->mTransformation;
+    for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+      const aiMesh* ai = scene->mMeshes[node->mMeshes[m]];
+      Mesh part;
+      part.vertices.reserve(ai->mNumVertices);
+      for (unsigned v = 0; v < ai->mNumVertices; ++v) {
+        const aiVector3D p = transform * ai->mVertices[v];
+        const Eigen::Vector3d q(p.x * scale, p.y * scale, p.z * scale);
+        if (!q.allFinite()) non_finite = true;
+        part.vertices.push_back(q);
+      }
+      for (unsigned f = 0; f < ai->mNumFaces; ++f) {
+        const aiFace& face = ai->mFaces[f];
+        if (face.mNumIndices != 3) continue;
+        part.triangles.emplace_back(face.mIndices[0], face.mIndices[1], face.mIndices[2]);
+      }
+      if (!part.triangles.empty()) parts.push_back(std::move(part));
+    }
+    for (unsigned c = 0; c < node->mNumChildren; ++c) walk(node->mChildren[c], transform);
+  };
+  walk(scene->mRootNode, aiMatrix4x4());
+
+  if (non_finite) {
+    error("has vertex coordinates that are NaN or infinite (expected finite numbers)");
+    return std::nullopt;
+  }
+  if (parts.empty()) {
+    error("has no triangles (expected a mesh with at least one triangle)");
+    return std::nullopt;
+  }
+  return parts;
+}
+
+std::optional<Mesh> LoadMesh(const std::filesystem::path& path, double scale, const MeshSource& source,
+                             Diagnostics& diagnostics) {
+  auto parts = LoadMeshParts(path, scale, source, diagnostics);
+  if (!parts) return std::nullopt;
+  Mesh mesh;
+  for (const Mesh& part : *parts) mesh.Append(part);
+  const MeshReport report = CleanMesh(&mesh);
+  const std::string name = "mesh '" + path.string() + "': ";
+  if (report.degenerate_dropped > 0) {
+    diagnostics.Warning(source.where, source.key_path,
+                        name + "dropped " + std::to_string(report.degenerate_dropped) + " degenerate triangle(s)");
+  }
+  if (mesh.empty()) {
+    diagnostics.Error(source.where, source.key_path,
+                      name + "has no triangles with non-zero area (expected a mesh with at least one)");
+    return std::nullopt;
+  }
+  if (!report.watertight()) {
+    diagnostics.Warning(source.where, source.key_path,
+                        name + "is not watertight (" + std::to_string(report.boundary_edges) + " boundary, " +
+                            std::to_string(report.nonmanifold_edges) + " non-manifold, " +
+                            std::to_string(report.misoriented_edges) +
+                            " misoriented edges); inside tests and normals may be unreliable");
+  }
+  return mesh;
+}
+
+std::string ObjText(const std::vector<std::pair<std::string, Mesh>>& parts, const std::string& header) {
+  std::ostringstream out;
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
+  int offset = 1;
+  char buffer[96];
+  for (const auto& [name, mesh] : parts) {
+    out << "o " << name << "\n";
+    for (const Eigen::Vector3d& v : mesh.vertices) {
+      // Round half away from zero to micrometres; "-0.000000" is folded to "0.000000".
+      auto fix = [](double x) { return std::abs(x) < 5e-7 ? 0.0 : x; };
+      std::snprintf(buffer, sizeof(buffer), "v %.6f %.6f %.6f\n", fix(v.x()), fix(v.y()), fix(v.z()));
+      out << buffer;
+    }
+    for (const Eigen::Vector3i& f : mesh.triangles) {
+      out << "f " << f[0] + offset << ' ' << f[1] + offset << ' ' << f[2] + offset << "\n";
+    }
+    offset += static_cast<int>(mesh.vertices.size());
+  }
+  return out.str();
+}
+
+}  // namespace graspsynth

@@ -1,0 +1,93 @@
+#include "geometry/sampling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "geometry/convex_hull.h"
+
+namespace graspsynth {
+namespace {
+
+// A hash grid of accepted samples with cell size = spacing.
+class SampleGrid {
+ public:
+  explicit SampleGrid(double cell) : cell_(cell) {}
+
+  void Insert(const DirectedPoint& point) { cells_[Key(Cell(point.p))].push_back(point); }
+
+  // Whether an accepted sample lies within `radius` (<= cell) with a normal within 60°.
+  bool Conflicts(const DirectedPoint& point, double radius) const {
+    const Eigen::Vector3i c = Cell(point.p);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = cells_.find(Key(c + Eigen::Vector3i(dx, dy, dz)));
+          if (it == cells_.end()) continue;
+          for (const DirectedPoint& q : it->second) {
+            if ((q.p - point.p).squaredNorm() < radius * radius && q.n.dot(point.n) > 0.5) return true;
+          }
+        }
+    return false;
+  }
+
+ private:
+  Eigen::Vector3i Cell(const Eigen::Vector3d& p) const {
+    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_)),
+                           static_cast<int>(std::floor(p.z() / cell_)));
+  }
+  static uint64_t Key(const Eigen::Vector3i& c) {
+    return (static_cast<uint64_t>(c.x() & 0x1fffff) << 42) | (static_cast<uint64_t>(c.y() & 0x1fffff) << 21) |
+           static_cast<uint64_t>(c.z() & 0x1fffff);
+  }
+  double cell_;
+  std::unordered_map<uint64_t, std::vector<DirectedPoint>> cells_;
+};
+
+}  // namespace
+
+DirectedPoints SampleSurface(const Mesh& mesh, double spacing, Rng& rng, const SurfaceProjector& project,
+                             const DirectedPoints& existing) {
+  // Cumulative areas for area-weighted triangle choice.
+  std::vector<double> cumulative(mesh.triangles.size());
+  double total = 0;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    total += mesh.TriangleArea(t);
+    cumulative[t] = total;
+  }
+  if (total <= 0) return {};
+  const size_t candidates = static_cast<size_t>(std::ceil(12.0 * total / (spacing * spacing))) + 16;
+
+  SampleGrid grid(spacing);
+  for (const DirectedPoint& e : existing) grid.Insert(e);
+  DirectedPoints accepted;
+  for (size_t i = 0; i < candidates; ++i) {
+    const double target = rng.Uniform() * total;
+    const size_t t = std::min(mesh.triangles.size() - 1,
+                              static_cast<size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), target) -
+                                                  cumulative.begin()));
+    // Uniform point in the triangle (square-root parametrisation).
+    const double r1 = std::sqrt(rng.Uniform()), r2 = rng.Uniform();
+    const Eigen::Vector3i& f = mesh.triangles[t];
+    DirectedPoint point;
+    point.p = (1 - r1) * mesh.vertices[f[0]] + r1 * (1 - r2) * mesh.vertices[f[1]] + r1 * r2 * mesh.vertices[f[2]];
+    point.n = mesh.TriangleNormal(t);
+    if (project) project(&point);
+    if (grid.Conflicts(point, spacing)) continue;
+    grid.Insert(point);
+    accepted.push_back(point);
+  }
+  return accepted;
+}
+
+ObjectSamples SampleObject(const Mesh& surface, double spacing, Rng& rng, const SurfaceProjector& project) {
+  ObjectSamples samples;
+  samples.surface = SampleSurface(surface, spacing, rng, project);
+  const Mesh hull = ConvexHull(surface.vertices);
+  samples.hull = SampleSurface(hull, spacing, rng, {}, samples.surface);
+  samples.combined = samples.surface;
+  samples.combined.insert(samples.combined.end(), samples.hull.begin(), samples.hull.end());
+  return samples;
+}
+
+}  // namespace graspsynth

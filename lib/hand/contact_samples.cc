@@ -1,0 +1,133 @@
+// Hand contact samples and preshape admissibility.
+#include <algorithm>
+#include <cmath>
+
+#include "forceclosure/force_closure.h"
+#include "geometry/convex_hull.h"
+#include "hand/hand.h"
+
+namespace graspsynth {
+namespace {
+
+// One collision part of the hand, posed in H, with an "is p buried inside me" test.
+struct Part {
+  int link;
+  bool is_primitive;
+  Primitive primitive;
+  Mesh hull;  // convex mesh parts
+  HalfSpaces planes;
+  Eigen::Isometry3d X_HP;
+
+  bool Buries(const Eigen::Vector3d& p_H, double depth) const {
+    const Eigen::Vector3d p = X_HP.inverse() * p_H;
+    if (!is_primitive) return planes.Contains(p, -depth);
+    if (!primitive.Contains(p)) return false;
+    Eigen::Vector3d surface, normal;
+    primitive.ProjectToSurface(p, &surface, &normal);
+    return (surface - p).norm() > depth;
+  }
+};
+
+}  // namespace
+
+DirectedPoints HandSamples::DistalPoints() const {
+  DirectedPoints out;
+  for (size_t i = 0; i < points.size(); ++i)
+    if (distal[i]) out.push_back(points[i]);
+  return out;
+}
+
+HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const SamplingParams& params) {
+  const KinematicModel& m = hand.model();
+  const std::vector<Eigen::Isometry3d> X_HL = hand.LinkPosesInHand(q);
+  const std::vector<int> distal_links = hand.DistalLinks();
+  auto is_distal = [&](int link) { return std::find(distal_links.begin(), distal_links.end(), link) != distal_links.end(); };
+
+  // Every collision part in H.
+  std::vector<Part> parts;
+  for (size_t l = 0; l < m.links().size(); ++l) {
+    const CollisionGeometry& g = m.links()[l].collision;
+    for (const PosedPrimitive& p : g.primitives) {
+      parts.push_back({static_cast<int>(l), true, p.shape, {}, {}, X_HL[l] * p.X_BP});
+    }
+    for (const auto& [X_LM, mesh] : g.convex_meshes) {
+      Mesh hull = ConvexHull(mesh.vertices);
+      HalfSpaces planes = HullPlanes(hull);
+      parts.push_back({static_cast<int>(l), false, {}, std::move(hull), std::move(planes), X_HL[l] * X_LM});
+    }
+  }
+
+  // The grasp centre: midpoint of H's origin and the fingertip links' geometric centre.
+  Eigen::Vector3d tips = Eigen::Vector3d::Zero();
+  int tip_count = 0;
+  for (const Part& part : parts) {
+    if (!is_distal(part.link)) continue;
+    tips += part.X_HP.translation();
+    ++tip_count;
+  }
+  const Eigen::Vector3d centre = tip_count > 0 ? Eigen::Vector3d(0.5 * tips / tip_count) : Eigen::Vector3d(0, 0, 0.05);
+  const double cos_facing = std::cos(params.hand_facing_angle);
+
+  HandSamples samples;
+  const Rng base(params.sampling_seed);
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const Part& part = parts[k];
+    Rng rng = base.Child(k);
+    DirectedPoints local;
+    if (part.is_primitive) {
+      const Primitive shape = part.primitive;
+      local = SampleSurface(Tessellate(shape, 0.25 * params.hand_spacing), params.hand_spacing, rng,
+                            [&shape](DirectedPoint* dp) { shape.ProjectToSurface(dp->p, &dp->p, &dp->n); });
+    } else {
+      local = SampleSurface(part.hull, params.hand_spacing, rng);
+    }
+    for (const DirectedPoint& dp : local) {
+      DirectedPoint h{part.X_HP * dp.p, part.X_HP.linear() * dp.n};
+      // Facing the grasp centre?
+      const Eigen::Vector3d to_centre = centre - h.p;
+      if (to_centre.norm() < 1e-9 || h.n.dot(to_centre.normalized()) < cos_facing) continue;
+      // Buried inside another part of the hand (where parts overlap)?
+      bool buried = false;
+      for (size_t o = 0; o < parts.size() && !buried; ++o) buried = o != k && parts[o].Buries(h.p, 5e-4);
+      if (buried) continue;
+      samples.points.push_back(h);
+      samples.link.push_back(part.link);
+      samples.distal.push_back(is_distal(part.link));
+    }
+  }
+  return samples;
+}
+
+Admissibility CheckAdmissible(const Hand& hand, const Preshape& preshape, const Params& params) {
+  Admissibility result;
+  const HandSamples samples = SampleHandSurface(hand, hand.Configuration(preshape), params.sampling);
+  const DirectedPoints tips = samples.DistalPoints();
+  result.fingertip_points = static_cast<int>(tips.size());
+  if (tips.size() < 2) {
+    result.explanation = "only " + std::to_string(tips.size()) + " fingertip sample(s) face the grasp";
+    return result;
+  }
+  std::vector<ContactPoint> contacts;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const DirectedPoint& dp : tips) {
+    contacts.push_back({dp.p, dp.n});
+    centre += dp.p;
+  }
+  centre /= static_cast<double>(tips.size());
+  double radius = 0;
+  for (const DirectedPoint& dp : tips) radius = std::max(radius, (dp.p - centre).norm());
+  ForceClosureOptions options;
+  options.friction = params.force_closure.friction;
+  options.pyramid_edges = params.force_closure.pyramid_edges;
+  options.interior_margin = params.force_closure.interior_margin;
+  options.rank_tolerance = params.force_closure.rank_tolerance;
+  const ForceClosureResult fc = TestForceClosure(contacts, centre, std::max(radius, 1e-3), options);
+  result.admissible = fc.in_force_closure;
+  result.explanation = std::to_string(tips.size()) + " fingertip points: " +
+                       (fc.in_force_closure ? std::string("in force closure")
+                                            : "not in force closure (" + fc.reason + ", wrench rank " +
+                                                  std::to_string(fc.rank) + ")");
+  return result;
+}
+
+}  // namespace graspsynth

@@ -1,0 +1,481 @@
+#include "hand/hand.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "core/pose.h"
+#include "core/yaml_reader.h"
+
+namespace graspsynth {
+namespace {
+
+std::string Join(const std::vector<std::string>& items) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
+  return out;
+}
+
+std::vector<std::string> LinkNames(const KinematicModel& model) {
+  std::vector<std::string> names;
+  for (const LinkInfo& l : model.links()) names.push_back(l.name);
+  return names;
+}
+
+// Checks that a joint name exists and has a value; records an error at `where` otherwise.
+bool CheckDofJoint(const KinematicModel& model, const std::string& name, const YamlValue& where) {
+  const int j = model.JointIndex(name);
+  if (j < 0) {
+    where.Error("joint '" + name + "' does not exist in the URDF (it has: " + Join(model.DofNames()) + ")");
+    return false;
+  }
+  if (model.joints()[j].dof < 0) {
+    where.Error("joint '" + name + "' is a fixed joint (expected one of: " + Join(model.DofNames()) + ")");
+    return false;
+  }
+  return true;
+}
+
+bool CheckLink(const KinematicModel& model, const std::string& name, const YamlValue& where) {
+  if (model.LinkIndex(name) >= 0) return true;
+  where.Error("link '" + name + "' does not exist in the URDF (it has: " + Join(LinkNames(model)) + ")");
+  return false;
+}
+
+std::string Number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.4f", x);
+  return buffer;
+}
+
+}  // namespace
+
+std::optional<Hand> Hand::LoadUrdfOnly(const std::filesystem::path& urdf, Diagnostics& diagnostics) {
+  auto model = KinematicModel::Load(urdf, diagnostics);
+  if (!model) return std::nullopt;
+  Hand hand;
+  hand.model_ = std::move(*model);
+  hand.sidecar_.name = hand.model_.robot_name();
+  hand.sidecar_.urdf = urdf;
+  for (const JointInfo& j : hand.model_.joints()) {
+    if (j.mimic) hand.couplings_.push_back({j.name, j.mimic->leader, j.mimic->multiplier, j.mimic->offset, false});
+  }
+  return hand;
+}
+
+std::optional<Hand> Hand::Load(const std::filesystem::path& path, Diagnostics& diagnostics) {
+  const int errors_before = diagnostics.error_count();
+  auto file = YamlFile::Load(path, diagnostics);
+  if (!file) return std::nullopt;
+  auto root = file->Root();
+  if (!root) return std::nullopt;
+
+  Hand hand;
+  hand.has_sidecar_ = true;
+  hand.sidecar_path_ = path;
+  HandSidecar& sc = hand.sidecar_;
+  root->Required("name", &sc.name);
+
+  // The URDF first: every other key refers to its links and joints.
+  std::optional<KinematicModel> model;
+  if (auto v = root->Get("urdf", true); v && v->AsExistingPath(&sc.urdf)) {
+    model = KinematicModel::Load(sc.urdf, diagnostics);
+    if (!model) v->Error("the URDF '" + sc.urdf.string() + "' could not be loaded (see the messages above)");
+  }
+  const bool have_model = model.has_value();
+  if (have_model) hand.model_ = std::move(*model);
+  const KinematicModel& m = hand.model_;
+
+  std::optional<YamlValue> approach_link_value;
+  if (auto approach = root->GetMap("approach_frame", true)) {
+    approach_link_value = approach->Get("link", true);
+    if (approach_link_value && approach_link_value->As(&sc.approach_link) && have_model) {
+      CheckLink(m, sc.approach_link, *approach_link_value);
+    }
+    if (auto pose = approach->Get("pose", true)) pose->AsPose(&sc.X_LH);
+    approach->Finish();
+  }
+
+  std::optional<YamlValue> fixed_links_value, cylinder_value;
+  if (auto fixed = root->GetMap("fixed_part", true)) {
+    fixed_links_value = fixed->Get("links", true);
+    if (fixed_links_value && fixed_links_value->As(&sc.fixed_links) && have_model) {
+      for (size_t i = 0; i < sc.fixed_links.size(); ++i) {
+        CheckLink(m, sc.fixed_links[i], fixed_links_value->Child((*fixed_links_value).node()[i],
+                                                                 fixed_links_value->key_path() + "[" + std::to_string(i) + "]"));
+      }
+    }
+    cylinder_value = fixed->Get("cylinder", true);
+    if (cylinder_value) {
+      if (auto cylinder = cylinder_value->AsMap()) {
+        cylinder->Required("radius", &sc.cylinder.radius, Range::Positive());
+        cylinder->Required("length", &sc.cylinder.length, Range::Positive());
+        cylinder->Finish();
+      }
+    }
+    fixed->Finish();
+  }
+
+  if (auto fingers = root->GetSeq("fingers", true)) {
+    for (size_t i = 0; i < fingers->size(); ++i) {
+      auto finger = (*fingers)[i].AsMap();
+      if (!finger) continue;
+      FingerSpec spec;
+      finger->Required("name", &spec.name);
+      if (auto joints = finger->Get("joints", true); joints && joints->As(&spec.joints) && have_model) {
+        for (const std::string& j : spec.joints) CheckDofJoint(m, j, *joints);
+      }
+      if (auto links = finger->Get("distal_links", true); links && links->As(&spec.distal_links) && have_model) {
+        for (const std::string& l : spec.distal_links) CheckLink(m, l, *links);
+      }
+      finger->Finish();
+      sc.fingers.push_back(std::move(spec));
+    }
+  }
+
+  if (auto closing = root->GetMap("closing", true)) {
+    for (const std::string& joint : closing->Keys()) {
+      auto v = closing->Get(joint);
+      int sign = 0;
+      if (!v->As(&sign, -1, 1) || sign == 0) {
+        if (sign == 0 && v->node().IsScalar() && v->node().Scalar() == "0") {
+          v->Error("expected the closing direction 1 or -1, got 0");
+        }
+        continue;
+      }
+      if (have_model) CheckDofJoint(m, joint, *v);
+      sc.closing.emplace_back(joint, sign);
+    }
+  }
+
+  if (auto couplings = root->GetSeq("couplings")) {
+    for (size_t i = 0; i < couplings->size(); ++i) {
+      auto c = (*couplings)[i].AsMap();
+      if (!c) continue;
+      Coupling coupling;
+      auto jv = c->Get("joint", true);
+      auto lv = c->Get("leader", true);
+      bool ok = jv && jv->As(&coupling.joint);
+      ok = lv && lv->As(&coupling.leader) && ok;
+      c->Required("ratio", &coupling.ratio);
+      c->Optional("offset", &coupling.offset);
+      c->Optional("breakaway", &coupling.breakaway);
+      c->Finish();
+      if (ok && have_model) {
+        ok = CheckDofJoint(m, coupling.joint, *jv) && CheckDofJoint(m, coupling.leader, *lv);
+        if (ok && coupling.joint == coupling.leader) {
+          jv->Error("joint '" + coupling.joint + "' cannot follow itself");
+          ok = false;
+        }
+        if (ok && hand.CouplingOf(coupling.joint)) {
+          jv->Error("joint '" + coupling.joint + "' already follows another joint (one coupling per follower)");
+          ok = false;
+        }
+      }
+      if (ok) hand.couplings_.push_back(coupling);
+    }
+    // Leaders must not (transitively) follow their followers.
+    for (const Coupling& c : hand.couplings_) {
+      std::string at = c.leader;
+      for (size_t steps = 0; steps <= hand.couplings_.size(); ++steps) {
+        const Coupling* up = hand.CouplingOf(at);
+        if (!up) break;
+        if (up->leader == c.joint || steps == hand.couplings_.size()) {
+          couplings->value().Error("couplings form a cycle through joint '" + c.joint + "'");
+          break;
+        }
+        at = up->leader;
+      }
+    }
+  } else if (have_model) {
+    // No couplings key: the URDF's <mimic> tags are the defaults.
+    for (const JointInfo& j : m.joints()) {
+      if (j.mimic) hand.couplings_.push_back({j.name, j.mimic->leader, j.mimic->multiplier, j.mimic->offset, false});
+    }
+  }
+
+  root->Required("l_max", &sc.l_max, Range::Positive());
+  auto preshapes_value = root->Get("preshapes", true);
+  const bool have_preshapes_file = preshapes_value && preshapes_value->AsExistingPath(&sc.preshapes);
+  root->Finish();
+
+  const bool structure_ok = diagnostics.error_count() == errors_before;
+  if (!structure_ok) return std::nullopt;
+
+  // The fixed part: no closing joint may move it, and the cylinder must bound it.
+  const int approach = m.LinkIndex(sc.approach_link);
+  for (const auto& [joint, sign] : sc.closing) {
+    const std::vector<int> below = m.LinksBelow(m.JointIndex(joint));
+    if (std::find(below.begin(), below.end(), approach) != below.end()) {
+      approach_link_value->Error("the approach link '" + sc.approach_link + "' is moved by the closing joint '" + joint +
+                                 "' (expected a link of the fixed part)");
+      continue;
+    }
+    for (const std::string& link : sc.fixed_links) {
+      if (std::find(below.begin(), below.end(), m.LinkIndex(link)) != below.end()) {
+        fixed_links_value->Error("fixed link '" + link + "' is moved by the closing joint '" + joint +
+                                 "' (the fixed part is what no closing joint moves)");
+      }
+    }
+  }
+  double protrusion = 0;
+  const BoundingCylinder needed = hand.ComputeBoundingCylinder(sc.fixed_links, hand.Configuration(std::map<std::string, double>{}), &protrusion);
+  const double slack = 1e-4;
+  if (sc.cylinder.radius + slack < needed.radius) {
+    cylinder_value->Error("radius " + Number(sc.cylinder.radius) + " does not bound the fixed part (its geometry reaches " +
+                          Number(needed.radius) + " m from the approach axis; expected radius >= " + Number(needed.radius) + ")");
+  }
+  if (sc.cylinder.length + slack < needed.length) {
+    cylinder_value->Error("length " + Number(sc.cylinder.length) + " does not bound the fixed part (its geometry reaches " +
+                          Number(needed.length) + " m behind the approach frame; expected length >= " +
+                          Number(needed.length) + ")");
+  }
+  if (protrusion > 0.001) {
+    cylinder_value->Warning("the fixed part reaches " + Number(protrusion) +
+                            " m in front of the approach frame's origin (expected the origin on the palm's contact face)");
+  }
+
+  if (have_preshapes_file) hand.preshapes_ = LoadPreshapes(sc.preshapes, hand, diagnostics);
+  if (diagnostics.error_count() != errors_before) return std::nullopt;
+  return hand;
+}
+
+const Preshape* Hand::FindPreshape(const std::string& name) const {
+  for (const Preshape& p : preshapes_)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+const Coupling* Hand::CouplingOf(const std::string& joint) const {
+  for (const Coupling& c : couplings_)
+    if (c.joint == joint) return &c;
+  return nullptr;
+}
+
+std::vector<std::string> Hand::ActuatedJoints() const {
+  std::vector<std::string> names;
+  for (const std::string& name : model_.DofNames())
+    if (!CouplingOf(name)) names.push_back(name);
+  return names;
+}
+
+Eigen::VectorXd Hand::Configuration(const std::map<std::string, double>& actuated) const {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model_.num_dofs());
+  for (const auto& [name, value] : actuated) {
+    const int j = model_.JointIndex(name);
+    if (j >= 0 && model_.joints()[j].dof >= 0) q[model_.joints()[j].dof] = value;
+  }
+  // Followers after their leaders; chains resolve in as many passes as they are long.
+  for (size_t pass = 0; pass < couplings_.size(); ++pass) {
+    for (const Coupling& c : couplings_) {
+      const int follower = model_.joints()[model_.JointIndex(c.joint)].dof;
+      const int leader = model_.joints()[model_.JointIndex(c.leader)].dof;
+      q[follower] = c.ratio * q[leader] + c.offset;
+    }
+  }
+  return q;
+}
+
+Eigen::Isometry3d Hand::ApproachFrame(const Eigen::VectorXd& q) const {
+  if (!has_sidecar_) return Eigen::Isometry3d::Identity();
+  const int link = model_.LinkIndex(sidecar_.approach_link);
+  return model_.LinkPoses(q)[link] * sidecar_.X_LH;
+}
+
+std::vector<Eigen::Isometry3d> Hand::LinkPosesInHand(const Eigen::VectorXd& q) const {
+  std::vector<Eigen::Isometry3d> X_RL = model_.LinkPoses(q);
+  const Eigen::Isometry3d X_HR = ApproachFrame(q).inverse();
+  for (Eigen::Isometry3d& X : X_RL) X = X_HR * X;
+  return X_RL;
+}
+
+BoundingCylinder Hand::ComputeBoundingCylinder(const std::vector<std::string>& links, const Eigen::VectorXd& q,
+                                               double* protrusion) const {
+  const std::vector<Eigen::Isometry3d> X_HL = LinkPosesInHand(q);
+  BoundingCylinder cylinder;
+  double front = 0;
+  auto extend = [&](const Eigen::Vector3d& p_H) {
+    cylinder.radius = std::max(cylinder.radius, std::hypot(p_H.x(), p_H.y()));
+    cylinder.length = std::max(cylinder.length, -p_H.z());
+    front = std::max(front, p_H.z());
+  };
+  for (const std::string& name : links) {
+    const int l = model_.LinkIndex(name);
+    if (l < 0) continue;
+    const CollisionGeometry& g = model_.links()[l].collision;
+    for (const PosedPrimitive& p : g.primitives) {
+      for (const Eigen::Vector3d& v : Tessellate(p.shape, 0.001).vertices) extend(X_HL[l] * p.X_BP * v);
+    }
+    for (const auto& [X_LM, mesh] : g.convex_meshes) {
+      for (const Eigen::Vector3d& v : mesh.vertices) extend(X_HL[l] * X_LM * v);
+    }
+  }
+  if (protrusion) *protrusion = front;
+  return cylinder;
+}
+
+std::vector<int> Hand::DistalLinks() const {
+  std::vector<int> links;
+  for (const FingerSpec& f : sidecar_.fingers)
+    for (const std::string& name : f.distal_links) links.push_back(model_.LinkIndex(name));
+  return links;
+}
+
+std::vector<Preshape> LoadPreshapes(const std::filesystem::path& path, const Hand& hand, Diagnostics& diagnostics) {
+  std::vector<Preshape> preshapes;
+  auto file = YamlFile::Load(path, diagnostics);
+  if (!file) return preshapes;
+  auto root = file->Root();
+  if (!root) return preshapes;
+  std::filesystem::path hand_path;
+  if (auto v = root->Get("hand", true)) v->AsExistingPath(&hand_path);
+  const KinematicModel& m = hand.model();
+  const std::vector<std::string> actuated = hand.ActuatedJoints();
+  if (auto set = root->GetMap("preshapes", true)) {
+    for (const std::string& name : set->Keys()) {
+      auto entry = set->GetMap(name);
+      if (!entry) continue;
+      Preshape preshape;
+      preshape.name = name;
+      preshape.where = entry->location();
+      bool ok = true;
+      for (const std::string& joint : entry->Keys()) {
+        auto v = entry->Get(joint);
+        const int j = m.JointIndex(joint);
+        if (j < 0 || m.joints()[j].dof < 0) {
+          v->Error("preshape '" + name + "' sets joint '" + joint + "', which the URDF does not have (it has: " +
+                   Join(actuated) + ")");
+          ok = false;
+          continue;
+        }
+        if (const Coupling* c = hand.CouplingOf(joint)) {
+          v->Error("preshape '" + name + "' sets joint '" + joint + "', which follows '" + c->leader +
+                   "' through a coupling (set '" + c->leader + "' instead)");
+          ok = false;
+          continue;
+        }
+        const JointInfo& info = m.joints()[j];
+        double value = 0;
+        if (!v->As(&value, Range::Closed(info.lower, info.upper))) {
+          ok = false;
+          continue;
+        }
+        preshape.values[joint] = value;
+      }
+      std::vector<std::string> missing;
+      for (const std::string& a : actuated)
+        if (!entry->Has(a)) missing.push_back(a);
+      if (!missing.empty()) {
+        entry->value().Error("preshape '" + name + "' does not set " + Join(missing) +
+                             " (a preshape gives every actuated joint)");
+        ok = false;
+      }
+      if (ok) {
+        // The followers a preshape implies must be within their limits too.
+        const Eigen::VectorXd q = hand.Configuration(preshape);
+        for (const Coupling& c : hand.couplings()) {
+          const JointInfo& info = m.joints()[m.JointIndex(c.joint)];
+          const double value = q[info.dof];
+          if (value < info.lower - 1e-9 || value > info.upper + 1e-9) {
+            entry->value().Error("preshape '" + name + "' puts follower '" + c.joint + "' at " + Number(value) +
+                                 ", outside its limits [" + Number(info.lower) + ", " + Number(info.upper) + "]");
+            ok = false;
+          }
+        }
+      }
+      if (ok) preshapes.push_back(std::move(preshape));
+    }
+  }
+  root->Finish();
+  return preshapes;
+}
+
+std::string SuggestSidecar(const Hand& hand) {
+  const KinematicModel& m = hand.model();
+  std::ostringstream out;
+  const std::vector<Eigen::Isometry3d> X_RL = m.LinkPoses(Eigen::VectorXd::Zero(m.num_dofs()));
+
+  // Links rigidly attached to the root (fixed joints only).
+  std::vector<std::string> fixed{m.links()[m.root_link()].name};
+  std::vector<bool> rigid(m.links().size(), false);
+  rigid[m.root_link()] = true;
+  for (const JointInfo& j : m.joints()) {
+    if (rigid[j.parent_link] && j.dof < 0) {
+      rigid[j.child_link] = true;
+      fixed.push_back(m.links()[j.child_link].name);
+    }
+  }
+  // Finger chains: the valued joints on the path from the root to each leaf link.
+  std::vector<bool> has_child(m.links().size(), false);
+  for (const JointInfo& j : m.joints()) has_child[j.parent_link] = true;
+  struct Chain {
+    std::vector<std::string> joints;
+    std::string distal;
+    double length{0};
+  };
+  std::vector<Chain> chains;
+  for (size_t leaf = 0; leaf < m.links().size(); ++leaf) {
+    if (has_child[leaf]) continue;
+    Chain chain;
+    std::vector<int> path;
+    for (int link = static_cast<int>(leaf); m.links()[link].parent_joint >= 0;
+         link = m.joints()[m.links()[link].parent_joint].parent_link) {
+      path.push_back(link);
+    }
+    std::reverse(path.begin(), path.end());
+    for (int link : path) {
+      const JointInfo& j = m.joints()[m.links()[link].parent_joint];
+      if (j.dof >= 0) chain.joints.push_back(j.name);
+      if (!m.links()[link].collision.empty()) chain.distal = m.links()[link].name;
+    }
+    if (chain.joints.empty() || chain.distal.empty()) continue;
+    // Fully extended length guess: from the first joint to the farthest point of the distal link.
+    const int first = m.JointIndex(chain.joints.front());
+    const Eigen::Vector3d base = (X_RL[m.joints()[first].parent_link] * m.joints()[first].X_PJ).translation();
+    const int distal = m.LinkIndex(chain.distal);
+    for (const PosedPrimitive& p : m.links()[distal].collision.primitives)
+      for (const Eigen::Vector3d& v : Tessellate(p.shape, 0.005).vertices)
+        chain.length = std::max(chain.length, (X_RL[distal] * p.X_BP * v - base).norm());
+    for (const auto& [X, mesh] : m.links()[distal].collision.convex_meshes)
+      for (const Eigen::Vector3d& v : mesh.vertices) chain.length = std::max(chain.length, (X_RL[distal] * X * v - base).norm());
+    chains.push_back(chain);
+  }
+
+  out << "# '" << m.path().string() << "' has no graspsynth sidecar. It loads for kinematics and collision ("
+      << m.links().size() << " links, " << m.num_dofs() << " joints with values).\n"
+      << "# To plan grasps, a sidecar YAML must add the keys below; values marked CHECK are guesses.\n";
+  out << "name: " << (m.robot_name().empty() ? "hand" : m.robot_name()) << "\n";
+  out << "urdf: " << m.path().filename().string() << "\n";
+  out << "approach_frame:   # CHECK: origin at the centre of the palm's contact face, +z = approach direction\n"
+      << "  link: " << m.links()[m.root_link()].name << "\n"
+      << "  pose: {position: [0, 0, 0], orientation: [1, 0, 0, 0]}\n";
+  const BoundingCylinder guess = hand.ComputeBoundingCylinder(fixed, Eigen::VectorXd::Zero(m.num_dofs()));
+  out << "fixed_part:   # links no closing joint moves; the cylinder bounds them about the approach axis\n"
+      << "  links: [" << Join(fixed) << "]\n"
+      << "  cylinder: {radius: " << Number(guess.radius) << ", length: " << Number(guess.length)
+      << "}   # computed for the approach frame above\n";
+  out << "fingers:   # CHECK: joint chains from the root to each leaf link\n";
+  double l_max = 0;
+  for (size_t i = 0; i < chains.size(); ++i) {
+    out << "  - {name: finger_" << i + 1 << ", joints: [" << Join(chains[i].joints) << "], distal_links: ["
+        << chains[i].distal << "]}\n";
+    l_max = std::max(l_max, chains[i].length);
+  }
+  out << "closing:   # CHECK: joints the controller closes and the sign that closes (1 or -1)\n";
+  std::set<std::string> listed;
+  for (const Chain& c : chains)
+    for (const std::string& j : c.joints)
+      if (listed.insert(j).second && !hand.CouplingOf(j)) out << "  " << j << ": 1\n";
+  out << "couplings:" << (hand.couplings().empty() ? " []" : "") << "   # from the URDF's <mimic> tags\n";
+  for (const Coupling& c : hand.couplings()) {
+    out << "  - {joint: " << c.joint << ", leader: " << c.leader << ", ratio: " << FormatDouble(c.ratio)
+        << ", offset: " << FormatDouble(c.offset) << "}\n";
+  }
+  out << "l_max: " << Number(l_max) << "   # CHECK: the longest finger fully extended\n";
+  out << "preshapes: preshapes.yaml   # a preshape set: every actuated joint per preshape\n";
+  out << "# actuated joints: " << Join(hand.ActuatedJoints()) << "\n";
+  return out.str();
+}
+
+}  // namespace graspsynth

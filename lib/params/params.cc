@@ -1,0 +1,146 @@
+#include "params/params.h"
+
+#include <sstream>
+
+#include "core/pose.h"
+
+namespace graspsynth {
+
+void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit) {
+  const double kInf = std::numeric_limits<double>::infinity();
+  const Range pos = Range::Positive();
+  const Range nonneg = Range::NonNegative();
+  const Range unit = Range::Closed(0.0, 1.0);
+  const Range unit_open = Range::OpenClosed(0.0, 1.0);
+  const Range count{1, 1e6};
+
+  visit({"sampling", "object_spacing", &p.sampling.object_spacing, pos, {}, "m; spacing of object samples O_dp"});
+  visit({"sampling", "hand_spacing", &p.sampling.hand_spacing, pos, {}, "m; spacing of hand contact samples"});
+  visit({"sampling", "hand_facing_angle", &p.sampling.hand_facing_angle, Range::OpenClosed(0.0, M_PI), {},
+         "rad; max angle between a hand sample's normal and the direction to the grasp centre"});
+  visit({"sampling", "sampling_seed", &p.sampling.sampling_seed, {}, {}, "seed of the fixed surface sampling"});
+
+  visit({"clearance", "cone_half_angle", &p.clearance.cone_half_angle, Range{0.0, M_PI / 2, true, true}, {},
+         "rad; phi, ConCM cone half-angle"});
+  visit({"clearance", "safety_threshold", &p.clearance.safety_threshold, pos, {},
+         "m; beta, ConCM below this marks a sample unsafe"});
+  visit({"clearance", "cylinder_rings", &p.clearance.cylinder_rings, Range{0, 64}, {}, "rings of CylCM rays"});
+  visit({"clearance", "cylinder_rays_per_ring", &p.clearance.cylinder_rays_per_ring, Range{3, 1024}, {},
+         "rays on the outermost CylCM ring"});
+  visit({"clearance", "cone_rings", &p.clearance.cone_rings, Range{0, 64}, {}, "rings of ConCM rays"});
+  visit({"clearance", "cone_rays_per_ring", &p.clearance.cone_rays_per_ring, Range{3, 1024}, {},
+         "rays on the outermost ConCM ring"});
+  visit({"clearance", "ray_offset", &p.clearance.ray_offset, nonneg, {}, "m; epsilon, rays start at p + eps*n"});
+
+  visit({"cost", "match_radius", &p.cost.match_radius, pos, {}, "m; gamma, match radius for S"});
+  visit({"cost", "safety_weight", &p.cost.safety_weight, nonneg, {}, "zeta, weight of S"});
+  visit({"cost", "direction_weight", &p.cost.direction_weight, nonneg, {}, "alpha, weight of directions"});
+
+  visit({"ga", "population", &p.ga.population, Range{2, 1e6}, {}, "individuals per generation"});
+  visit({"ga", "parent_fraction", &p.ga.parent_fraction, unit_open, {}, "fraction kept as parents"});
+  visit({"ga", "mutation_probability", &p.ga.mutation_probability, unit, {}, "per-value mutation probability"});
+  visit({"ga", "quaternion_mutation", &p.ga.quaternion_mutation, nonneg, {}, "+- quaternion component perturbation"});
+  visit({"ga", "position_mutation", &p.ga.position_mutation, nonneg, {}, "m; +- position perturbation"});
+  visit({"ga", "convergence_tolerance", &p.ga.convergence_tolerance, nonneg, {}, "relative best-cost change"});
+  visit({"ga", "convergence_generations", &p.ga.convergence_generations, count, {}, "generations without change"});
+  visit({"ga", "max_generations", &p.ga.max_generations, count, {}, "generation cap"});
+  visit({"ga", "validate_fraction", &p.ga.validate_fraction, unit_open, {}, "top fraction validated"});
+
+  visit({"random", "seed_multiplier", &p.random.seed_multiplier, count, {}, "seeds = multiplier x population"});
+  visit({"random", "validate_fraction", &p.random.validate_fraction, unit_open, {}, "top fraction validated"});
+
+  visit({"force_closure", "friction", &p.force_closure.friction, Range{0.0, kInf, true, false}, {}, "mu"});
+  visit({"force_closure", "pyramid_edges", &p.force_closure.pyramid_edges, Range{3, 64}, {}, "rho"});
+  visit({"force_closure", "solver", &p.force_closure.solver, {}, {"ipopt", "glpk"}, "LP backend"});
+  visit({"force_closure", "interior_margin", &p.force_closure.interior_margin, pos, {},
+         "LP t above this means strictly inside"});
+  visit({"force_closure", "rank_tolerance", &p.force_closure.rank_tolerance, pos, {},
+         "relative singular value threshold for rank 6"});
+
+  visit({"validation", "penetration_tolerance", &p.validation.penetration_tolerance, nonneg, {},
+         "m; allowed penetration into obstacles"});
+  visit({"validation", "joint_step", &p.validation.joint_step, pos, {}, "rad; controller joint step"});
+  visit({"validation", "approach_step", &p.validation.approach_step, pos, {}, "m; refinement approach step"});
+}
+
+void ReadParams(YamlMap& map, Params* params) {
+  // Group the fields by section so that each section's map reports its own unknown keys.
+  std::vector<std::string> sections;
+  std::vector<std::vector<ParamField>> fields;
+  ForEachParam(*params, [&](const ParamField& f) {
+    if (sections.empty() || sections.back() != f.section) {
+      sections.push_back(f.section);
+      fields.emplace_back();
+    }
+    fields.back().push_back(f);
+  });
+  for (size_t s = 0; s < sections.size(); ++s) {
+    auto section = map.GetMap(sections[s]);
+    if (!section) continue;
+    for (const ParamField& f : fields[s]) {
+      auto v = section->Get(f.key);
+      if (!v) continue;
+      std::visit(
+          [&](auto* field) {
+            using T = std::remove_pointer_t<decltype(field)>;
+            if constexpr (std::is_same_v<T, double>) {
+              v->As(field, f.range);
+            } else if constexpr (std::is_same_v<T, int>) {
+              v->As(field, static_cast<int>(f.range.min), static_cast<int>(std::min(f.range.max, 2e9)));
+            } else if constexpr (std::is_same_v<T, uint64_t>) {
+              v->As(field);
+            } else {
+              v->AsEnum(field, f.choices);
+            }
+          },
+          f.value);
+    }
+    section->Finish();
+  }
+}
+
+void LoadParamsFile(const std::filesystem::path& path, Params* params, Diagnostics& diagnostics) {
+  auto file = YamlFile::Load(path, diagnostics);
+  if (!file) return;
+  auto root = file->Root();
+  if (!root) return;
+  ReadParams(*root, params);
+  root->Finish();
+}
+
+std::vector<std::pair<std::string, std::string>> FlattenParams(const Params& params) {
+  Params copy = params;
+  std::vector<std::pair<std::string, std::string>> out;
+  ForEachParam(copy, [&](const ParamField& f) {
+    std::string text = std::visit(
+        [](auto* field) -> std::string {
+          using T = std::remove_pointer_t<decltype(field)>;
+          if constexpr (std::is_same_v<T, double>) {
+            return FormatDouble(*field);
+          } else if constexpr (std::is_same_v<T, std::string>) {
+            return *field;
+          } else {
+            return std::to_string(*field);
+          }
+        },
+        f.value);
+    out.emplace_back(f.section + "." + f.key, text);
+  });
+  return out;
+}
+
+std::string ParamsToYaml(const Params& params) {
+  std::ostringstream out;
+  std::string section;
+  for (const auto& [key, value] : FlattenParams(params)) {
+    const std::string s = key.substr(0, key.find('.'));
+    if (s != section) {
+      out << s << ":\n";
+      section = s;
+    }
+    out << "  " << key.substr(key.find('.') + 1) << ": " << value << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace graspsynth

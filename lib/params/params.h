@@ -1,0 +1,122 @@
+// Every tunable parameter of graspsynth, one Params struct per stage, with the paper's values as
+// defaults (SPEC §3; `configs/paper.yaml` holds the same values explicitly).
+//
+// Precedence: the defaults below → a params file (`configs/*.yaml`) → a scene's `params:` block →
+// command-line overrides. `ForEachParam` is the one list of every field: the YAML reader, the
+// writer of resolved parameters and the documentation all walk it, so a field cannot be read
+// without being written or documented.
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/diagnostics.h"
+#include "core/yaml_reader.h"
+
+namespace graspsynth {
+
+/// Sampling of directed points on objects and hands (SPEC §2).
+struct SamplingParams {
+  double object_spacing{0.005};  ///< m; spacing of object surface and hull samples (O_dp)
+  double hand_spacing{0.010};    ///< m; spacing of hand contact samples (S is a count, so part of the cost)
+  double hand_facing_angle{1.0471975511965976};  ///< rad; a hand sample is on the grasping surface
+                                                 ///< when its normal is within this angle of the
+                                                 ///< direction to the grasp centre (60°)
+  uint64_t sampling_seed{20080101};  ///< seed of the (fixed) surface sampling, not of the runs
+};
+
+/// Clearance maps (SPEC §3.1–3.2).
+struct ClearanceParams {
+  double cone_half_angle{M_PI / 4};  ///< rad; φ, half-angle of the ConCM cone (45°)
+  double safety_threshold{0.05};     ///< m; β, a sample is unsafe when its ConCM is below this
+  int cylinder_rings{3};             ///< rings of rays on the CylCM disc (besides the axis ray)
+  int cylinder_rays_per_ring{12};    ///< rays on the outermost CylCM ring (inner rings scale down)
+  int cone_rings{3};                 ///< rings of rays in the ConCM cone (besides the axis ray)
+  int cone_rays_per_ring{12};        ///< rays on the outermost ConCM ring
+  double ray_offset{1e-4};           ///< m; ε, rays start at p + ε·n
+};
+
+/// The cost function C = (F + ζ·S) / X (SPEC §3.4).
+struct CostParams {
+  double match_radius{0.02};      ///< m; γ, object samples within this of a hand sample count for S
+  double safety_weight{0.02};     ///< ζ, weight of the safety count S against the fit F
+  double direction_weight{0.01};  ///< α, weight of directions in the (p, α·d) metric
+};
+
+/// The genetic algorithm (SPEC §3.5).
+struct GaParams {
+  int population{160};                 ///< individuals per generation (= number of seeds)
+  double parent_fraction{0.5};         ///< best fraction kept as parents each generation
+  double mutation_probability{0.25};   ///< probability that each of the 7 HPO values is perturbed
+  double quaternion_mutation{0.1};     ///< ± uniform perturbation of a quaternion component
+  double position_mutation{0.03};      ///< m; ± uniform perturbation of a position component
+  double convergence_tolerance{1e-4};  ///< relative change of the best cost counted as no change
+  int convergence_generations{4};      ///< stop after this many generations without change
+  int max_generations{200};            ///< generation cap (reported when hit)
+  double validate_fraction{0.1};       ///< top fraction of the final population validated (16 of 160)
+};
+
+/// The random-sampling baseline (SPEC §3.6).
+struct RandomSamplingParams {
+  int seed_multiplier{63};       ///< seeds = multiplier × GA population (10,080 for 160)
+  double validate_fraction{0.1};  ///< top fraction validated
+};
+
+/// Force closure (SPEC §4).
+struct ForceClosureParams {
+  double friction{0.75};          ///< μ, Coulomb friction coefficient
+  int pyramid_edges{8};           ///< ρ, edges of the inscribed friction pyramid
+  std::string solver{"ipopt"};    ///< LP backend: ipopt (the design's default) or glpk
+  double interior_margin{1e-6};   ///< the LP's t must exceed this for "strictly inside"
+  double rank_tolerance{1e-9};    ///< relative singular-value threshold of the rank-6 test
+};
+
+/// The grasping controller and validity test (SPEC §4).
+struct ValidationParams {
+  double penetration_tolerance{0.001};  ///< m; deepest allowed penetration of a link into an obstacle
+  double joint_step{0.01};              ///< rad; controller step of each closing joint
+  double approach_step{0.001};          ///< m; step when backing off / moving in during refinement
+};
+
+/// Everything in force for one run.
+struct Params {
+  SamplingParams sampling;
+  ClearanceParams clearance;
+  CostParams cost;
+  GaParams ga;
+  RandomSamplingParams random;
+  ForceClosureParams force_closure;
+  ValidationParams validation;
+};
+
+/// One field of Params as the YAML reader and writer see it.
+struct ParamField {
+  std::string section;  ///< "clearance"
+  std::string key;      ///< "cone_half_angle"
+  std::variant<double*, int*, uint64_t*, std::string*> value;
+  Range range;                       ///< allowed numbers (double and int fields)
+  std::vector<std::string> choices;  ///< allowed strings (string fields)
+  std::string doc;                   ///< one line with the unit and the paper's symbol
+};
+
+/// Calls `visit` for every field of `params`, in file order.
+void ForEachParam(Params& params, const std::function<void(const ParamField&)>& visit);
+
+/// Overrides fields of *params from a mapping of sections ({clearance: {cone_half_angle: 0.7}}).
+/// Unknown sections or keys, wrong types and out-of-range values are recorded in the map's
+/// diagnostics; valid fields are applied.
+void ReadParams(YamlMap& map, Params* params);
+
+/// Loads a params file over *params; problems go to `diagnostics`.
+void LoadParamsFile(const std::filesystem::path& path, Params* params, Diagnostics& diagnostics);
+
+/// The parameters as YAML text (the resolved configuration saved with every result).
+std::string ParamsToYaml(const Params& params);
+
+/// The parameters as flat (section.key, value) pairs, values as text that reads back exactly.
+std::vector<std::pair<std::string, std::string>> FlattenParams(const Params& params);
+
+}  // namespace graspsynth

@@ -1,0 +1,364 @@
+#include "world/world.h"
+
+#include <btBulletCollisionCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace graspsynth {
+namespace {
+
+btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d FromBt(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+
+btTransform ToBt(const Eigen::Isometry3d& X) {
+  const Eigen::Matrix3d R = X.rotation();
+  btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2));
+  return btTransform(basis, ToBt(X.translation()));
+}
+
+// Owns every Bullet object a shape needs (children, triangle storage).
+struct ShapeStore {
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btTriangleMesh>> meshes;
+
+  template <typename T, typename... Args>
+  T* Make(Args&&... args) {
+    auto shape = std::make_unique<T>(std::forward<Args>(args)...);
+    T* raw = shape.get();
+    shapes.push_back(std::move(shape));
+    return raw;
+  }
+};
+
+// An exact Bullet primitive (axial shapes along z, centred like graspsynth's).
+btCollisionShape* MakePrimitive(const Primitive& p, double margin, ShapeStore& store) {
+  btCollisionShape* shape = nullptr;
+  switch (p.type) {
+    case PrimitiveType::kBox: shape = store.Make<btBoxShape>(ToBt(0.5 * p.size)); break;
+    case PrimitiveType::kCylinder:
+      shape = store.Make<btCylinderShapeZ>(btVector3(p.radius, p.radius, 0.5 * p.length));
+      break;
+    case PrimitiveType::kSphere: return store.Make<btSphereShape>(p.radius);    // margin = radius
+    case PrimitiveType::kCapsule: return store.Make<btCapsuleShapeZ>(p.radius, p.length);
+    case PrimitiveType::kCone: shape = store.Make<btConeShapeZ>(p.radius, p.length); break;
+  }
+  // Box and cylinder keep their outer extents (the margin is inside them); the cone's margin
+  // inflates it, so it is kept small.
+  shape->setMargin(std::min(margin, 0.25 * std::max(p.radius, p.size.minCoeff())));
+  return shape;
+}
+
+btCollisionShape* MakeHull(const Mesh& mesh, double margin, ShapeStore& store) {
+  auto* hull = store.Make<btConvexHullShape>();
+  for (const Eigen::Vector3d& v : mesh.vertices) hull->addPoint(ToBt(v), false);
+  hull->setMargin(margin);
+  hull->recalcLocalAabb();
+  return hull;
+}
+
+btCollisionShape* MakeTriangleMesh(const Mesh& mesh, ShapeStore& store) {
+  // Four-component vertices keep double precision in a double build.
+  auto triangles = std::make_unique<btTriangleMesh>(true, true);
+  for (const Eigen::Vector3i& f : mesh.triangles) {
+    triangles->addTriangle(ToBt(mesh.vertices[f[0]]), ToBt(mesh.vertices[f[1]]), ToBt(mesh.vertices[f[2]]), false);
+  }
+  auto* shape = store.Make<btBvhTriangleMeshShape>(triangles.get(), true, true);
+  store.meshes.push_back(std::move(triangles));
+  return shape;
+}
+
+bool Selected(BodyFilter filter, bool is_object) {
+  return filter == BodyFilter::kAll || (filter == BodyFilter::kObject) == is_object;
+}
+
+// Slab test of the segment [from, from + d * max_distance] against an AABB.
+bool SegmentHitsBox(const Eigen::Vector3d& from, const Eigen::Vector3d& d, double max_distance,
+                    const Eigen::AlignedBox3d& box) {
+  double t0 = 0, t1 = max_distance;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-300) {
+      if (from[a] < box.min()[a] || from[a] > box.max()[a]) return false;
+      continue;
+    }
+    double ta = (box.min()[a] - from[a]) / d[a], tb = (box.max()[a] - from[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+// ---- CollisionShape ----
+
+struct CollisionShape::Impl {
+  ShapeStore store;
+  btCollisionShape* root{nullptr};
+};
+
+CollisionShape::CollisionShape(const CollisionGeometry& geometry, const WorldParams& params)
+    : impl_(std::make_unique<Impl>()) {
+  auto* compound = impl_->store.Make<btCompoundShape>();
+  for (const PosedPrimitive& p : geometry.primitives) {
+    compound->addChildShape(ToBt(p.X_BP), MakePrimitive(p.shape, params.collision_margin, impl_->store));
+  }
+  for (const auto& [X_BM, mesh] : geometry.convex_meshes) {
+    compound->addChildShape(ToBt(X_BM), MakeHull(mesh, params.collision_margin, impl_->store));
+  }
+  impl_->root = compound;
+}
+
+CollisionShape::~CollisionShape() = default;
+
+bool CollisionShape::empty() const {
+  return static_cast<const btCompoundShape*>(impl_->root)->getNumChildShapes() == 0;
+}
+
+// ---- World ----
+
+struct World::Impl {
+  std::vector<WorldBody> bodies;
+  WorldParams params;
+  ShapeStore store;
+  std::vector<btCollisionShape*> ray_shapes;      // per body: exact surface
+  std::vector<btCollisionShape*> contact_shapes;  // per body: pieces / primitive / mesh fallback
+  std::vector<std::unique_ptr<btCollisionObject>> ray_objects;
+  std::vector<btTransform> transforms;
+  std::vector<Eigen::AlignedBox3d> world_boxes;  // surface AABB in world, slightly padded
+  int object{-1};
+};
+
+World::World(std::vector<WorldBody> bodies, const WorldParams& params) : impl_(std::make_unique<Impl>()) {
+  Impl& w = *impl_;
+  w.bodies = std::move(bodies);
+  w.params = params;
+  for (size_t i = 0; i < w.bodies.size(); ++i) {
+    const WorldBody& body = w.bodies[i];
+    const BodyGeometry& g = *body.geometry;
+    if (body.is_object) {
+      if (w.object >= 0) throw std::invalid_argument("World: more than one object body");
+      w.object = static_cast<int>(i);
+    }
+    btCollisionShape* ray_shape = nullptr;
+    btCollisionShape* contact_shape = nullptr;
+    if (g.primitive) {
+      ray_shape = contact_shape = MakePrimitive(*g.primitive, params.collision_margin, w.store);
+    } else {
+      ray_shape = MakeTriangleMesh(g.surface, w.store);
+      if (g.convex_pieces.empty()) {
+        contact_shape = ray_shape;
+      } else {
+        auto* compound = w.store.Make<btCompoundShape>();
+        for (const Mesh& piece : g.convex_pieces) {
+          compound->addChildShape(btTransform::getIdentity(), MakeHull(piece, params.collision_margin, w.store));
+        }
+        contact_shape = compound;
+      }
+    }
+    w.ray_shapes.push_back(ray_shape);
+    w.contact_shapes.push_back(contact_shape);
+    w.transforms.push_back(ToBt(body.X_WB));
+    auto object = std::make_unique<btCollisionObject>();
+    object->setCollisionShape(ray_shape);
+    object->setWorldTransform(w.transforms.back());
+    object->setUserIndex(static_cast<int>(i));
+    w.ray_objects.push_back(std::move(object));
+
+    Mesh surface = g.primitive ? Tessellate(*g.primitive) : g.surface;
+    Eigen::AlignedBox3d box;
+    for (const Eigen::Vector3d& v : surface.vertices) box.extend(body.X_WB * v);
+    if (g.primitive) {
+      // The tessellation lies inside curved surfaces; pad by the chord error bound.
+      box.extend(box.min() - Eigen::Vector3d::Constant(0.002));
+      box.extend(box.max() + Eigen::Vector3d::Constant(0.002));
+    }
+    box.extend(box.min() - Eigen::Vector3d::Constant(1e-6));
+    box.extend(box.max() + Eigen::Vector3d::Constant(1e-6));
+    w.world_boxes.push_back(box);
+  }
+}
+
+World::~World() = default;
+
+int World::num_bodies() const { return static_cast<int>(impl_->bodies.size()); }
+const WorldBody& World::body(int i) const { return impl_->bodies.at(i); }
+int World::object_index() const { return impl_->object; }
+const WorldParams& World::params() const { return impl_->params; }
+
+RayHit World::CastRay(const Eigen::Vector3d& from, const Eigen::Vector3d& d, double max_distance,
+                      BodyFilter filter) const {
+  const Impl& w = *impl_;
+  RayHit best;
+  double best_distance = max_distance;
+  const btVector3 from_bt = ToBt(from);
+  for (size_t i = 0; i < w.bodies.size(); ++i) {
+    if (!Selected(filter, w.bodies[i].is_object)) continue;
+    if (!SegmentHitsBox(from, d, best_distance, w.world_boxes[i])) continue;
+    const btVector3 to_bt = ToBt(from + d * best_distance);
+    btCollisionWorld::ClosestRayResultCallback callback(from_bt, to_bt);
+    btTransform from_t(btMatrix3x3::getIdentity(), from_bt), to_t(btMatrix3x3::getIdentity(), to_bt);
+    btCollisionWorld::rayTestSingle(from_t, to_t, w.ray_objects[i].get(), w.ray_shapes[i], w.transforms[i], callback);
+    if (!callback.hasHit()) continue;
+    const double distance = callback.m_closestHitFraction * best_distance;
+    if (distance > best_distance) continue;
+    best_distance = distance;
+    best.hit = true;
+    best.distance = distance;
+    best.p_W = from + d * distance;
+    best.n_W = FromBt(callback.m_hitNormalWorld).normalized();
+    best.body = static_cast<int>(i);
+  }
+  return best;
+}
+
+bool World::IsInsideBody(int i, const Eigen::Vector3d& p_W) const {
+  const Impl& w = *impl_;
+  const WorldBody& body = w.bodies.at(i);
+  if (!w.world_boxes[i].contains(p_W)) return false;
+  const Eigen::Vector3d p_B = body.X_WB.inverse() * p_W;
+  if (body.geometry->primitive) return body.geometry->primitive->Contains(p_B);
+  // Parity of crossings along three fixed, generic directions; majority vote.
+  static const Eigen::Vector3d kDirections[3] = {Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(),
+                                                 Eigen::Vector3d(-0.7071, 0.0123, 0.7070).normalized(),
+                                                 Eigen::Vector3d(0.1237, -0.9866, -0.1063).normalized()};
+  const double reach = w.world_boxes[i].diagonal().norm() + 1.0;
+  int votes = 0;
+  for (const Eigen::Vector3d& d : kDirections) {
+    const btVector3 from_bt = ToBt(p_W), to_bt = ToBt(p_W + reach * d);
+    btCollisionWorld::AllHitsRayResultCallback callback(from_bt, to_bt);
+    btTransform from_t(btMatrix3x3::getIdentity(), from_bt), to_t(btMatrix3x3::getIdentity(), to_bt);
+    btCollisionWorld::rayTestSingle(from_t, to_t, w.ray_objects[i].get(), w.ray_shapes[i], w.transforms[i], callback);
+    votes += callback.m_hitFractions.size() % 2;
+  }
+  return votes >= 2;
+}
+
+bool World::IsInside(const Eigen::Vector3d& p_W, BodyFilter filter) const {
+  for (int i = 0; i < num_bodies(); ++i) {
+    if (Selected(filter, impl_->bodies[i].is_object) && IsInsideBody(i, p_W)) return true;
+  }
+  return false;
+}
+
+// ---- ContactQuery ----
+
+struct ContactQuery::Impl {
+  const World& world;
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btCollisionWorld collision_world{&dispatcher, &broadphase, &configuration};
+  std::vector<std::unique_ptr<btCollisionObject>> objects;
+  btCollisionObject probe;
+
+  explicit Impl(const World& w) : world(w) {
+    const World::Impl& wi = w.impl();
+    for (size_t i = 0; i < wi.bodies.size(); ++i) {
+      auto object = std::make_unique<btCollisionObject>();
+      object->setCollisionShape(wi.contact_shapes[i]);
+      object->setWorldTransform(wi.transforms[i]);
+      object->setUserIndex(static_cast<int>(i));
+      collision_world.addCollisionObject(object.get());
+      objects.push_back(std::move(object));
+    }
+    probe.setUserIndex(-1);
+    collision_world.updateAabbs();
+  }
+};
+
+namespace {
+
+// Collects manifold points between `self` and world bodies of a filter.
+struct Collector : btCollisionWorld::ContactResultCallback {
+  const btCollisionObject* self;
+  const World& world;
+  BodyFilter filter;
+  int only_body;  // -1: any body of the filter
+  std::vector<Contact> contacts;
+
+  Collector(const btCollisionObject* s, const World& w, BodyFilter f, int only, double max_distance)
+      : self(s), world(w), filter(f), only_body(only) {
+    m_closestDistanceThreshold = max_distance;
+  }
+
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+    const int index = object->getUserIndex();
+    if (object == self || index < 0) return false;
+    if (only_body >= 0) return index == only_body;
+    return Selected(filter, world.body(index).is_object);
+  }
+
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
+                           const btCollisionObjectWrapper* b, int, int) override {
+    const bool self_is_a = a->getCollisionObject() == self;
+    const btCollisionObject* other = self_is_a ? b->getCollisionObject() : a->getCollisionObject();
+    Contact c;
+    c.body = other->getUserIndex();
+    c.distance = cp.getDistance();
+    // m_normalWorldOnB points from B toward A.
+    const Eigen::Vector3d n_on_b = FromBt(cp.m_normalWorldOnB);
+    if (self_is_a) {
+      c.p_shape_W = FromBt(cp.getPositionWorldOnA());
+      c.p_body_W = FromBt(cp.getPositionWorldOnB());
+      c.n_W = n_on_b;
+    } else {
+      c.p_shape_W = FromBt(cp.getPositionWorldOnB());
+      c.p_body_W = FromBt(cp.getPositionWorldOnA());
+      c.n_W = -n_on_b;
+    }
+    contacts.push_back(c);
+    return 0;
+  }
+};
+
+}  // namespace
+
+ContactQuery::ContactQuery(const World& world) : impl_(std::make_unique<Impl>(world)) {}
+ContactQuery::~ContactQuery() = default;
+
+std::vector<Contact> ContactQuery::Contacts(const CollisionShape& shape, const Eigen::Isometry3d& X_WS,
+                                            BodyFilter filter, double max_distance) {
+  Impl& q = *impl_;
+  q.probe.setCollisionShape(shape.impl().root);
+  q.probe.setWorldTransform(ToBt(X_WS));
+  Collector collector(&q.probe, q.world, filter, -1, max_distance);
+  q.collision_world.contactTest(&q.probe, collector);
+  return collector.contacts;
+}
+
+double ContactQuery::MaxPenetration(const CollisionShape& shape, const Eigen::Isometry3d& X_WS, BodyFilter filter) {
+  double deepest = 0;
+  for (const Contact& c : Contacts(shape, X_WS, filter, 0.0)) deepest = std::max(deepest, -c.distance);
+  return deepest;
+}
+
+std::vector<Contact> ContactQuery::PairContacts(const CollisionShape& a, const Eigen::Isometry3d& X_WA,
+                                                const CollisionShape& b, const Eigen::Isometry3d& X_WB,
+                                                double max_distance) {
+  Impl& q = *impl_;
+  btCollisionObject object_a, object_b;
+  object_a.setCollisionShape(a.impl().root);
+  object_a.setWorldTransform(ToBt(X_WA));
+  object_a.setUserIndex(-2);
+  object_b.setCollisionShape(b.impl().root);
+  object_b.setWorldTransform(ToBt(X_WB));
+  object_b.setUserIndex(-3);
+  Collector collector(&object_a, q.world, BodyFilter::kAll, -1, max_distance);
+  q.collision_world.contactPairTest(&object_a, &object_b, collector);
+  return collector.contacts;
+}
+
+std::vector<Contact> ContactQuery::BodyContacts(int a, int b, double max_distance) {
+  Impl& q = *impl_;
+  Collector collector(q.objects.at(a).get(), q.world, BodyFilter::kAll, b, max_distance);
+  q.collision_world.contactPairTest(q.objects.at(a).get(), q.objects.at(b).get(), collector);
+  return collector.contacts;
+}
+
+}  // namespace graspsynth

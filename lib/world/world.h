@@ -1,0 +1,141 @@
+// The Bullet collision world: the object and the obstacles, ray queries and contact queries.
+//
+// The world is a const model built once per scene. Ray queries (`World::CastRay`,
+// `World::IsInside`) are safe from any number of threads: they call Bullet's static
+// `rayTestSingle` per body, never the shared `btCollisionWorld::rayTest` (Debian's Bullet is built
+// without BT_THREADSAFE and that call races, SPEC §9). Contact queries need Bullet's dispatcher
+// state, so each thread makes its own `ContactQuery` over the shared world (shapes are shared).
+//
+// Rays hit each body's outer surface (its exact primitive, or its triangle mesh through a BVH):
+// exact distances. Contacts use each body's collision pieces (convex hulls or the primitive),
+// about 50–100× faster than a triangle mesh; a body without pieces falls back to its mesh.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/mesh.h"
+#include "geometry/primitive.h"
+
+namespace graspsynth {
+
+/// The geometry of one rigid body, in its own frame B. Shared between worlds and threads.
+struct BodyGeometry {
+  std::string name;
+  Mesh surface;                        ///< outer surface: rays, samples, inside tests
+  std::optional<Primitive> primitive;  ///< set when the body is a built-in primitive
+  std::vector<Mesh> convex_pieces;     ///< collision pieces (each used as its convex hull)
+};
+
+/// A body placed in the world.
+struct WorldBody {
+  std::shared_ptr<const BodyGeometry> geometry;
+  Eigen::Isometry3d X_WB{Eigen::Isometry3d::Identity()};
+  bool is_object{false};  ///< the object to grasp (else an obstacle)
+};
+
+/// Which bodies a query looks at.
+enum class BodyFilter { kAll, kObstacles, kObject };
+
+/// The closest hit of a ray.
+struct RayHit {
+  bool hit{false};
+  double distance{0};                   ///< along the unit direction, m
+  Eigen::Vector3d p_W{0, 0, 0};         ///< hit point
+  Eigen::Vector3d n_W{0, 0, 0};         ///< surface normal at the hit, facing the ray's origin
+  int body{-1};                         ///< index into the world's bodies
+};
+
+/// Tunables of the collision world.
+struct WorldParams {
+  double collision_margin{1e-4};  ///< m; Bullet margin of convex pieces and primitives (default 0.04 is far too big)
+};
+
+/// A collision shape for a moving body (a hand link, a body being placed), built from
+/// primitives and convex meshes.
+/// Immutable once made; share it across threads.
+class CollisionShape {
+ public:
+  explicit CollisionShape(const CollisionGeometry& geometry, const WorldParams& params = {});
+  ~CollisionShape();
+  CollisionShape(const CollisionShape&) = delete;
+  CollisionShape& operator=(const CollisionShape&) = delete;
+  bool empty() const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+class World {
+ public:
+  explicit World(std::vector<WorldBody> bodies, const WorldParams& params = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  int num_bodies() const;
+  const WorldBody& body(int i) const;
+  /// Index of the object body, -1 if the world has none.
+  int object_index() const;
+  const WorldParams& params() const;
+
+  /// The first hit along the unit direction `d` from `from` within `max_distance`.
+  /// Thread-safe.
+  RayHit CastRay(const Eigen::Vector3d& from, const Eigen::Vector3d& d, double max_distance,
+                 BodyFilter filter = BodyFilter::kAll) const;
+
+  /// Whether p_W lies inside a body (of the filter): exact for primitives; for meshes by the
+  /// parity of surface crossings along three rays, majority vote. Thread-safe.
+  bool IsInside(const Eigen::Vector3d& p_W, BodyFilter filter = BodyFilter::kAll) const;
+  /// Whether p_W lies inside body i.
+  bool IsInsideBody(int i, const Eigen::Vector3d& p_W) const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One contact point between a query shape (or body) and a world body.
+struct Contact {
+  int body{-1};                        ///< world body index
+  Eigen::Vector3d p_body_W{0, 0, 0};   ///< closest point on the body
+  Eigen::Vector3d p_shape_W{0, 0, 0};  ///< closest point on the query shape
+  Eigen::Vector3d n_W{0, 0, 0};        ///< unit normal from the body toward the shape
+  double distance{0};                  ///< signed: negative when penetrating, m
+};
+
+/// Contact queries against a World. Not thread-safe: make one per thread (cheap; the shapes are
+/// shared with the world).
+class ContactQuery {
+ public:
+  explicit ContactQuery(const World& world);
+  ~ContactQuery();
+  ContactQuery(const ContactQuery&) = delete;
+  ContactQuery& operator=(const ContactQuery&) = delete;
+
+  /// Contacts of `shape` at pose X_WS with the bodies of the filter, for pairs closer than
+  /// `max_distance` (0: touching or penetrating only).
+  std::vector<Contact> Contacts(const CollisionShape& shape, const Eigen::Isometry3d& X_WS,
+                                BodyFilter filter = BodyFilter::kAll, double max_distance = 0.0);
+  /// The deepest penetration (>= 0) of the shape into any body of the filter; 0 when free.
+  double MaxPenetration(const CollisionShape& shape, const Eigen::Isometry3d& X_WS, BodyFilter filter);
+  /// Contacts between two shapes at the given poses (neither needs to be in the world).
+  std::vector<Contact> PairContacts(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const CollisionShape& b,
+                                    const Eigen::Isometry3d& X_WB, double max_distance = 0.0);
+  /// Contacts between two world bodies closer than max_distance.
+  std::vector<Contact> BodyContacts(int a, int b, double max_distance = 0.0);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace graspsynth
