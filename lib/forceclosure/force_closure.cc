@@ -37,7 +37,7 @@ int WrenchRank(const Eigen::MatrixXd& W, double relative_tolerance) {
   return rank;
 }
 
-double InteriorLpGlpk(const Eigen::MatrixXd& W) {
+InteriorLp InteriorLpGlpk(const Eigen::MatrixXd& W) {
   const int m = static_cast<int>(W.cols());
   glp_prob* lp = glp_create_prob();
   glp_set_obj_dir(lp, GLP_MAX);
@@ -73,11 +73,19 @@ double InteriorLpGlpk(const Eigen::MatrixXd& W) {
   glp_init_smcp(&parameters);
   parameters.msg_lev = GLP_MSG_OFF;
   glp_term_out(GLP_OFF);
-  const int status = glp_simplex(lp, &parameters);
-  double value = -1.0;
-  if (status == 0 && glp_get_status(lp) == GLP_OPT) value = glp_get_obj_val(lp) * m;
+  const int code = glp_simplex(lp, &parameters);
+  InteriorLp result;
+  if (code == 0 || code == GLP_ENOPFS) {
+    const int status = code == GLP_ENOPFS ? GLP_NOFEAS : glp_get_status(lp);
+    if (status == GLP_OPT) {
+      result.status = InteriorLp::Status::kOptimal;
+      result.value = glp_get_obj_val(lp) * m;
+    } else if (status == GLP_NOFEAS) {
+      result.status = InteriorLp::Status::kInfeasible;
+    }
+  }
   glp_delete_prob(lp);
-  return value;
+  return result;
 }
 
 ForceClosureResult TestForceClosure(const std::vector<ContactPoint>& contacts, const Eigen::Vector3d& centre,
@@ -94,12 +102,13 @@ ForceClosureResult TestForceClosure(const std::vector<ContactPoint>& contacts, c
     result.reason = "rank_deficient";
     return result;
   }
-  result.lp_value = InteriorLpGlpk(W);
-  if (result.lp_value < 0) {
+  const InteriorLp lp = InteriorLpGlpk(W);
+  if (lp.status == InteriorLp::Status::kFailed) {
     result.reason = "lp_failed";
     return result;
   }
-  result.in_force_closure = result.lp_value > options.interior_margin;
+  result.lp_value = lp.value;
+  result.in_force_closure = lp.status == InteriorLp::Status::kOptimal && lp.value > options.interior_margin;
   result.reason = result.in_force_closure ? "ok" : "origin_not_interior";
   return result;
 }

@@ -28,7 +28,7 @@ struct ForceClosureOptions {
 struct ForceClosureResult {
   bool in_force_closure{false};
   int rank{0};            ///< rank of the 6 × (k·ρ) wrench matrix
-  double lp_value{0};     ///< m·t of the LP (1 would be the uniform combination), 0 if not solved
+  double lp_value{0};     ///< m·t of the LP (1 would be the uniform combination), 0 if not optimal
   std::string reason;     ///< "ok", "too_few_contacts", "rank_deficient", "origin_not_interior", "lp_failed"
 };
 
@@ -40,9 +40,17 @@ Eigen::MatrixXd WrenchMatrix(const std::vector<ContactPoint>& contacts, const Ei
 /// Rank of W (SVD, relative tolerance).
 int WrenchRank(const Eigen::MatrixXd& W, double relative_tolerance);
 
-/// The LP "max t: W λ = 0, Σλ = 1, λ_i ≥ t, λ ≥ 0" solved with GLPK's simplex; returns m·t
-/// (negative when infeasible, which cannot happen for m ≥ 1).
-double InteriorLpGlpk(const Eigen::MatrixXd& W);
+/// Outcome of the interior LP.
+struct InteriorLp {
+  enum class Status { kOptimal, kInfeasible, kFailed };
+  Status status{Status::kFailed};
+  double value{0};  ///< m·t at the optimum (0 unless optimal)
+};
+
+/// The LP "max t: W λ = 0, Σλ = 1, λ_i ≥ t, λ ≥ 0" solved with GLPK's simplex. Infeasible means
+/// the origin is not even in the hull of the columns; optimal with m·t > 0 means it is strictly
+/// inside the cone they span (with rank 6: inside the hull's interior).
+InteriorLp InteriorLpGlpk(const Eigen::MatrixXd& W);
 
 /// Rank test, then the LP: in force closure ⇔ rank 6 and m·t > interior_margin.
 ForceClosureResult TestForceClosure(const std::vector<ContactPoint>& contacts, const Eigen::Vector3d& centre,

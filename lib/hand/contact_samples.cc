@@ -57,15 +57,43 @@ HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const 
     }
   }
 
-  // The grasp centre: midpoint of H's origin and the fingertip links' geometric centre.
-  Eigen::Vector3d tips = Eigen::Vector3d::Zero();
-  int tip_count = 0;
-  for (const Part& part : parts) {
-    if (!is_distal(part.link)) continue;
-    tips += part.X_HP.translation();
-    ++tip_count;
+  // The closing motion of every link: how a point on it moves when each closing joint turns in
+  // its closing sense (followers of a closing leader at their coupling ratio). Links no closing
+  // joint moves (the fixed part) "close" along the approach direction.
+  struct Twist {
+    Eigen::Vector3d omega{0, 0, 0}, origin{0, 0, 0}, linear{0, 0, 0};
+  };
+  std::vector<std::vector<Twist>> closing(m.links().size());
+  const HandSidecar& sc = hand.sidecar();
+  auto closing_sign = [&](const std::string& joint) {
+    for (const auto& [name, sign] : sc.closing)
+      if (name == joint) return sign;
+    return 0;
+  };
+  for (const auto& [name, sign] : sc.closing) {
+    const int j = m.JointIndex(name);
+    const JointInfo& joint = m.joints()[j];
+    double rate = sign;
+    if (const Coupling* c = hand.CouplingOf(name); c && closing_sign(c->leader) != 0) {
+      rate = sign * std::abs(c->ratio);
+    }
+    const Eigen::Isometry3d& X_HC = X_HL[joint.child_link];
+    const Eigen::Vector3d axis = X_HC.linear() * joint.axis;
+    Twist t;
+    if (joint.type == JointInfo::Type::kPrismatic) {
+      t.linear = rate * axis;
+    } else {
+      t.omega = rate * axis;
+      t.origin = X_HC.translation();
+    }
+    for (int link : m.LinksBelow(j)) closing[link].push_back(t);
   }
-  const Eigen::Vector3d centre = tip_count > 0 ? Eigen::Vector3d(0.5 * tips / tip_count) : Eigen::Vector3d(0, 0, 0.05);
+  auto closing_direction = [&](int link, const Eigen::Vector3d& p_H) -> Eigen::Vector3d {
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    for (const Twist& t : closing[link]) v += t.linear + t.omega.cross(p_H - t.origin);
+    if (closing[link].empty() || v.norm() < 1e-12) return Eigen::Vector3d::UnitZ();
+    return v.normalized();
+  };
   const double cos_facing = std::cos(params.hand_facing_angle);
 
   HandSamples samples;
@@ -83,9 +111,8 @@ HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const 
     }
     for (const DirectedPoint& dp : local) {
       DirectedPoint h{part.X_HP * dp.p, part.X_HP.linear() * dp.n};
-      // Facing the grasp centre?
-      const Eigen::Vector3d to_centre = centre - h.p;
-      if (to_centre.norm() < 1e-9 || h.n.dot(to_centre.normalized()) < cos_facing) continue;
+      // On the grasping side: facing the way this point moves as the hand closes?
+      if (h.n.dot(closing_direction(part.link, h.p)) < cos_facing) continue;
       // Buried inside another part of the hand (where parts overlap)?
       bool buried = false;
       for (size_t o = 0; o < parts.size() && !buried; ++o) buried = o != k && parts[o].Buries(h.p, 5e-4);

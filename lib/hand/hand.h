@@ -130,10 +130,11 @@ struct HandSamples {
   DirectedPoints DistalPoints() const;
 };
 
-/// Samples every link's collision geometry at `params.hand_spacing`, keeping the points that
-/// face the grasp centre (within `params.hand_facing_angle`) and are not buried inside another
-/// part of the hand. The grasp centre is the midpoint of H's origin and the fingertip links'
-/// geometric centre. Deterministic (seeded by `params.sampling_seed`).
+/// Samples every link's collision geometry at `params.hand_spacing`, keeping the points on the
+/// grasping side and not buried inside another part of the hand. A point is on the grasping
+/// side when its normal is within `params.hand_facing_angle` of the direction the point moves
+/// as the hand closes (every closing joint turning its closing way); for links no closing joint
+/// moves (the palm), of the approach direction. Deterministic (seeded by `params.sampling_seed`).
 HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const SamplingParams& params);
 
 /// Whether a preshape is admissible: its fingertip directed points, as contacts pushing along

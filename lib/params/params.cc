@@ -17,7 +17,7 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
   visit({"sampling", "object_spacing", &p.sampling.object_spacing, pos, {}, "m; spacing of object samples O_dp"});
   visit({"sampling", "hand_spacing", &p.sampling.hand_spacing, pos, {}, "m; spacing of hand contact samples"});
   visit({"sampling", "hand_facing_angle", &p.sampling.hand_facing_angle, Range::OpenClosed(0.0, M_PI), {},
-         "rad; max angle between a hand sample's normal and the direction to the grasp centre"});
+         "rad; max angle between a hand sample's normal and its closing motion"});
   visit({"sampling", "sampling_seed", &p.sampling.sampling_seed, {}, {}, "seed of the fixed surface sampling"});
 
   visit({"clearance", "cone_half_angle", &p.clearance.cone_half_angle, Range{0.0, M_PI / 2, true, true}, {},

@@ -22,9 +22,9 @@ namespace graspsynth {
 struct SamplingParams {
   double object_spacing{0.005};  ///< m; spacing of object surface and hull samples (O_dp)
   double hand_spacing{0.010};    ///< m; spacing of hand contact samples (S is a count, so part of the cost)
-  double hand_facing_angle{1.0471975511965976};  ///< rad; a hand sample is on the grasping surface
+  double hand_facing_angle{0.8726646259971648};  ///< rad; a hand sample is on the grasping surface
                                                  ///< when its normal is within this angle of the
-                                                 ///< direction to the grasp centre (60°)
+                                                 ///< way the point moves as the hand closes (50°)
   uint64_t sampling_seed{20080101};  ///< seed of the (fixed) surface sampling, not of the runs
 };
 

@@ -1,0 +1,43 @@
+# Every parameter of graspsynth with the values of Berenson & Srinivasa (Humanoids 2008) and
+# SPEC section 3. Units: metres, radians. These equal the built-in defaults (a test checks that);
+# pass another file with --params to change them, or override per scene with a `params:` block.
+sampling:
+  object_spacing: 0.005             # m; spacing of the object samples O_dp (surface and hull)
+  hand_spacing: 0.01                # m; spacing of the hand contact samples (S is a count of them)
+  hand_facing_angle: 0.8726646259971648   # rad (50 deg); hand samples face the way they move when closing
+  sampling_seed: 20080101           # seed of the fixed surface sampling (not of the runs)
+clearance:
+  cone_half_angle: 0.7853981633974483     # rad; phi = 45 deg, ConCM cone half-angle
+  safety_threshold: 0.05            # m; beta, a sample is unsafe when its ConCM is below this
+  cylinder_rings: 3                 # rings of CylCM rays around the axis ray
+  cylinder_rays_per_ring: 12        # rays on the outermost CylCM ring
+  cone_rings: 3                     # rings of ConCM rays around the axis ray
+  cone_rays_per_ring: 12            # rays on the outermost ConCM ring
+  ray_offset: 0.0001                # m; epsilon, rays start at p + eps * n
+cost:
+  match_radius: 0.02                # m; gamma, object samples within this count for S
+  safety_weight: 0.02               # zeta, weight of S in C = (F + zeta S) / X
+  direction_weight: 0.01            # alpha, weight of directions in the (p, alpha d) metric
+ga:
+  population: 160                   # individuals per generation (= seeds)
+  parent_fraction: 0.5              # best 50 % kept as parents
+  mutation_probability: 0.25        # per value of the 7 HPO values
+  quaternion_mutation: 0.1          # +- uniform on a quaternion component
+  position_mutation: 0.03           # m; +- uniform on a position component
+  convergence_tolerance: 0.0001     # relative change of the best cost that counts as none
+  convergence_generations: 4        # stop after this many generations without change
+  max_generations: 200              # generation cap (reported when hit)
+  validate_fraction: 0.1            # top 10 % validated (16 of 160)
+random:
+  seed_multiplier: 63               # random sampling draws 63 x 160 = 10,080 seeds
+  validate_fraction: 0.1            # top 10 % validated
+force_closure:
+  friction: 0.75                    # mu
+  pyramid_edges: 8                  # rho, edges of the inscribed friction pyramid
+  solver: ipopt                     # LP backend: ipopt (the design's) or glpk
+  interior_margin: 0.000001         # normalised LP value m t must exceed this
+  rank_tolerance: 0.000000001       # relative singular value threshold of the rank-6 test
+validation:
+  penetration_tolerance: 0.001      # m; deepest allowed penetration of a link into an obstacle
+  joint_step: 0.01                  # rad; grasping controller step
+  approach_step: 0.001              # m; refinement back-off / approach step
