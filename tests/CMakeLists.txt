@@ -7,3 +7,7 @@ function(graspsynth_test name)
   target_compile_definitions(${name} PRIVATE ${GRASPSYNTH_SOURCE_DIR_DEFINE})
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# Hands, world, objects, scenes, command line.
+graspsynth_test(hand_fk_test SOURCES hand/fk_test.cc DEPS graspsynth::hand)
+graspsynth_test(hand_sidecar_test SOURCES hand/sidecar_test.cc DEPS graspsynth::hand)

@@ -33,8 +33,8 @@ struct Range {
   bool max_open{false};
 
   static Range Any() { return {}; }
-  static Range Positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range NonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range Positive() { return {0.0, std::numeric_limits<double>::infinity(), true, true}; }
+  static Range NonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
   static Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
   static Range OpenClosed(double lo, double hi) { return {lo, hi, true, false}; }
   bool Contains(double x) const;

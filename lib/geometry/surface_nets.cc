@@ -6,8 +6,10 @@
 
 namespace graspsynth {
 
-Mesh MeshSdf(const Sdf& sdf, const Eigen::AlignedBox3d& box, double cell) {
-  const Eigen::Vector3d origin = box.min() - Eigen::Vector3d::Constant(2 * cell);
+namespace {
+
+Mesh MeshSdfOnGrid(const Sdf& sdf, const Eigen::AlignedBox3d& box, double cell, const Eigen::Vector3d& shift) {
+  const Eigen::Vector3d origin = box.min() - Eigen::Vector3d::Constant(2 * cell) - shift;
   const Eigen::Vector3d extent = box.sizes() + Eigen::Vector3d::Constant(4 * cell);
   const Eigen::Vector3i n = (extent / cell).array().ceil().cast<int>() + 1;  // nodes per axis
   auto node_index = [&](int i, int j, int k) { return (static_cast<size_t>(k) * n.y() + j) * n.x() + i; };
@@ -103,6 +105,24 @@ Mesh MeshSdf(const Sdf& sdf, const Eigen::AlignedBox3d& box, double cell) {
           emit({cv(i - 1, j - 1, k), cv(i, j - 1, k), cv(i, j, k), cv(i - 1, j, k)}, !here);
         }
       }
+  return mesh;
+}
+
+}  // namespace
+
+Mesh MeshSdf(const Sdf& sdf, const Eigen::AlignedBox3d& box, double cell) {
+  // A cell with an ambiguous face can make the net non-manifold there; such configurations
+  // depend on where the grid falls, so the grid is shifted (deterministically) until the net is
+  // a closed manifold.
+  Mesh mesh;
+  for (int attempt = 0; attempt < 32; ++attempt) {
+    const Eigen::Vector3d shift = cell * Eigen::Vector3d(std::fmod(0.37 * attempt, 1.0), std::fmod(0.61 * attempt, 1.0),
+                                                         std::fmod(0.23 * attempt, 1.0));
+    mesh = MeshSdfOnGrid(sdf, box, cell, shift);
+    Mesh check = mesh;
+    const MeshReport report = CleanMesh(&check);
+    if (report.watertight()) break;
+  }
   return mesh;
 }
 

@@ -15,7 +15,9 @@ using Sdf = std::function<double(const Eigen::Vector3d&)>;
 
 /// Naive surface nets on a grid of `cell` spacing over `box` (padded by two cells): one vertex
 /// per cell the surface crosses (the mean of its edge crossings, then projected onto the zero
-/// set), one quad per crossed grid edge. The result is closed and outward-oriented.
+/// set), one quad per crossed grid edge. The result is closed and outward-oriented; where an
+/// ambiguous cell would make it non-manifold, the grid is shifted and the net rebuilt (up to 32
+/// deterministic shifts; check the result with CleanMesh).
 Mesh MeshSdf(const Sdf& sdf, const Eigen::AlignedBox3d& box, double cell);
 
 }  // namespace graspsynth

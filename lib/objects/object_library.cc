@@ -195,6 +195,16 @@ Mesh ExtrudeXz(const std::vector<Vector2d>& polygon, double y0, double y1) {
   return mesh;
 }
 
+// The committed files hold micrometres; round the surface the same way here so that the mesh in
+// memory is the mesh in the file, and drop what rounding made degenerate.
+Mesh FinishSurface(Mesh mesh) {
+  for (Vector3d& v : mesh.vertices) {
+    for (int a = 0; a < 3; ++a) v[a] = std::round(v[a] * 1e6) / 1e6;
+  }
+  CleanMesh(&mesh, 1e-12);
+  return mesh;
+}
+
 // ---- The objects ----
 
 ObjectDesign TShape() {
@@ -234,7 +244,7 @@ ObjectDesign Vessel(const CupSpec& s) {
     return std::min(body, handle);
   };
   Eigen::AlignedBox3d box(Vector3d(-s.radius, -s.radius, -h), Vector3d(s.handle_reach, s.radius, h));
-  o.surface = MeshSdf(sdf, box, s.cell);
+  o.surface = FinishSurface(MeshSdf(sdf, box, s.cell));
 
   // Convex pieces: wall segments, the bottom disc, and handle segments outside the wall.
   const int segments = 24;
@@ -267,14 +277,14 @@ ObjectDesign DogStatue() {
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d tilt = Eigen::AngleAxisd(-0.35, Vector3d::UnitX()).toRotationMatrix();
   const std::vector<Ellipsoid> ellipsoids{
-      {{0, -0.055, -0.060}, {0.062, 0.068, 0.052}, I},        // haunches
+      {{0, -0.055, -0.060}, {0.068, 0.068, 0.052}, I},        // haunches
       {{0, 0.005, -0.005}, {0.048, 0.055, 0.072}, tilt},      // chest
       {{0, 0.045, 0.068}, {0.040, 0.048, 0.038}, I},          // head
       {{0, 0.098, 0.058}, {0.021, 0.030, 0.019}, I},          // snout
       {{0.028, 0.030, 0.100}, {0.011, 0.014, 0.024}, I},      // ears
       {{-0.028, 0.030, 0.100}, {0.011, 0.014, 0.024}, I},
-      {{0.042, 0.018, -0.100}, {0.020, 0.034, 0.012}, I},     // rear paws
-      {{-0.042, 0.018, -0.100}, {0.020, 0.034, 0.012}, I},
+      {{0.047, 0.018, -0.100}, {0.021, 0.034, 0.012}, I},     // rear paws
+      {{-0.047, 0.018, -0.100}, {0.021, 0.034, 0.012}, I},
   };
   const std::vector<Capsule> capsules{
       {{0.024, 0.050, -0.100}, {0.024, 0.030, -0.015}, 0.015},   // front legs
@@ -294,14 +304,14 @@ ObjectDesign DogStatue() {
   };
   const Sdf sdf = [=](const Vector3d& p) { return base(p) + ripple(p); };
   Eigen::AlignedBox3d box(Vector3d(-0.08, -0.15, -0.13), Vector3d(0.08, 0.14, 0.14));
-  o.surface = MeshSdf(sdf, box, 0.0025);
+  o.surface = FinishSurface(MeshSdf(sdf, box, 0.0025));
 
   // The rippled, blended surface leaves the parts' own hulls, so the pieces come from the mesh.
   o.convex_pieces = BlockPieces(sdf, o.surface, box, 0.0025, 12);
 
   // Primitive decomposition: spheres for the round parts, cylinders for legs and tail, a box snout.
   o.primitives = {
-      Posed(Primitive::Sphere(0.060), {0, -0.055, -0.060}),
+      Posed(Primitive::Sphere(0.064), {0, -0.055, -0.060}),
       Posed(Primitive::Cylinder(0.050, 0.13), {0, 0.005, -0.005}, tilt),
       Posed(Primitive::Sphere(0.042), {0, 0.045, 0.068}),
       Posed(Primitive::Box({0.042, 0.060, 0.038}), {0, 0.098, 0.058}),
@@ -332,7 +342,7 @@ ObjectDesign Ketchup() {
     const double cap = CylinderSdf(p, 0.0215, body_top - 0.01, h);
     return SmoothMin(body, cap, 0.006);
   };
-  o.surface = MeshSdf(sdf, Eigen::AlignedBox3d(Vector3d(-0.03, -0.03, -h), Vector3d(0.03, 0.03, h)), 0.002);
+  o.surface = FinishSurface(MeshSdf(sdf, Eigen::AlignedBox3d(Vector3d(-0.03, -0.03, -h), Vector3d(0.03, 0.03, h)), 0.002));
   o.convex_pieces = {CylinderPiece(0.0285, -h, body_top), CylinderPiece(0.0215, body_top - 0.01, h)};
   o.primitives = {Posed(Primitive::Cylinder(0.0285, body_top + h), {0, 0, 0.5 * (body_top - h)}),
                   Posed(Primitive::Cylinder(0.0215, h - body_top), {0, 0, 0.5 * (body_top + h)})};

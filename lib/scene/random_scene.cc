@@ -77,7 +77,8 @@ std::string RandomSceneYaml(const RandomSceneOptions& options) {
   // object and of every obstacle placed before it. Poses are rounded before the test, so the
   // file holds exactly what was tested.
   struct Placed {
-    std::string name;
+    std::string name;     // in the scene
+    std::string library;  // the library object
     std::shared_ptr<const CollisionShape> shape;
     Eigen::Isometry3d X_WB;
     std::vector<double> position, orientation;
@@ -89,7 +90,10 @@ std::string RandomSceneYaml(const RandomSceneOptions& options) {
     if (!shape) shape = LoadPieces(options.objects_dir, name);
     return shape;
   };
-  placed.push_back({object, shape_of(object), Eigen::Isometry3d::Identity(), {0, 0, 0}, {1, 0, 0, 0}});
+  placed.push_back({object, object, shape_of(object), Eigen::Isometry3d::Identity(), {0, 0, 0}, {1, 0, 0, 0}});
+  // Obstacles of a kind that occurs more than once are numbered (mug_small_1, mug_small_2).
+  std::map<std::string, int> kind_count;
+  for (const char* obstacle : kObstacles) ++kind_count[obstacle];
 
   World empty_world({});
   ContactQuery query(empty_world);
@@ -113,7 +117,8 @@ std::string RandomSceneYaml(const RandomSceneOptions& options) {
         }
       }
       if (!clear) continue;
-      placed.push_back({name + "_" + std::to_string(++counts[name]), shape, X, p, q});
+      const std::string label = kind_count[name] > 1 ? name + "_" + std::to_string(++counts[name]) : name;
+      placed.push_back({label, name, shape, X, p, q});
       done = true;
     }
     if (!done) {
@@ -139,7 +144,7 @@ std::string RandomSceneYaml(const RandomSceneOptions& options) {
   for (size_t i = 1; i < placed.size(); ++i) {
     const Placed& b = placed[i];
     out << "  - name: " << b.name << "\n";
-    body_files(out, b.name.substr(0, b.name.rfind('_')), "    ");
+    body_files(out, b.library, "    ");
     out << "    pose: {position: " << Vec(b.position) << ", orientation: " << Vec(b.orientation) << "}\n";
   }
   out << "hand: " << hand_rel.generic_string() << "\n";

@@ -1,7 +1,7 @@
 # Primitive decomposition of dog_statue for the shape-primitives baseline.
 # Written by graspsynth_make_objects; do not edit.
 primitives:
-  - {type: sphere, radius: 0.06, pose: {position: [0, -0.055, -0.06], orientation: [1, 0, 0, 0]}}
+  - {type: sphere, radius: 0.064, pose: {position: [0, -0.055, -0.06], orientation: [1, 0, 0, 0]}}
   - {type: cylinder, radius: 0.05, length: 0.13, pose: {position: [0, 0.005, -0.005], orientation: [0.9847265389049336, -0.174108137593596, 0, 0]}}
   - {type: sphere, radius: 0.042, pose: {position: [0, 0.045, 0.068], orientation: [1, 0, 0, 0]}}
   - {type: box, size: [0.042, 0.06, 0.038], pose: {position: [0, 0.098, 0.058], orientation: [1, 0, 0, 0]}}
