@@ -11,3 +11,5 @@ endfunction()
 # Hands, world, objects, scenes, command line.
 graspsynth_test(hand_fk_test SOURCES hand/fk_test.cc DEPS graspsynth::hand)
 graspsynth_test(hand_sidecar_test SOURCES hand/sidecar_test.cc DEPS graspsynth::hand)
+graspsynth_test(world_test SOURCES world/world_test.cc DEPS graspsynth::world)
+graspsynth_test(objects_test SOURCES objects/object_library_test.cc DEPS graspsynth::objects graspsynth::world)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 
 namespace graspsynth {
 
@@ -158,6 +160,101 @@ void Primitive::ProjectToSurface(const Eigen::Vector3d& p, Eigen::Vector3d* surf
       return;
     }
   }
+}
+
+namespace {
+
+// Smallest root t >= 0 of a t² + 2 b t + c = 0 passing `accept`, or +inf.
+template <typename Accept>
+double SmallestRoot(double a, double b, double c, Accept accept) {
+  double best = std::numeric_limits<double>::infinity();
+  if (std::abs(a) < 1e-300) {
+    if (std::abs(b) > 1e-300) {
+      const double t = -c / (2 * b);
+      if (t >= 0 && accept(t)) best = t;
+    }
+    return best;
+  }
+  const double disc = b * b - a * c;
+  if (disc < 0) return best;
+  const double s = std::sqrt(disc);
+  for (double t : {(-b - s) / a, (-b + s) / a}) {
+    if (t >= 0 && t < best && accept(t)) best = t;
+  }
+  return best;
+}
+
+// Smallest t >= 0 where the ray meets the plane z = z0 inside the disc of radius r.
+double DiscHit(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double z0, double r) {
+  if (std::abs(d.z()) < 1e-300) return std::numeric_limits<double>::infinity();
+  const double t = (z0 - o.z()) / d.z();
+  if (t < 0) return std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d q = o + t * d;
+  return q.x() * q.x() + q.y() * q.y() <= r * r ? t : std::numeric_limits<double>::infinity();
+}
+
+// Smallest t >= 0 where the ray meets the sphere (centre c, radius r) with z on the given side.
+double SphereHit(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& c, double r,
+                 const std::function<bool(double)>& keep_z) {
+  const Eigen::Vector3d m = o - c;
+  return SmallestRoot(d.squaredNorm(), m.dot(d), m.squaredNorm() - r * r, [&](double t) { return keep_z((o + t * d).z()); });
+}
+
+}  // namespace
+
+double Primitive::RayIntersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double h = 0.5 * length;
+  double t = inf;
+  switch (type) {
+    case PrimitiveType::kBox: {
+      // Slabs: entry = max of the near planes, exit = min of the far planes.
+      const Eigen::Vector3d half = 0.5 * size;
+      double t0 = -inf, t1 = inf;
+      for (int a = 0; a < 3; ++a) {
+        if (std::abs(d[a]) < 1e-300) {
+          if (std::abs(o[a]) > half[a]) return -1;
+          continue;
+        }
+        double ta = (-half[a] - o[a]) / d[a], tb = (half[a] - o[a]) / d[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+      }
+      if (t0 > t1 || t1 < 0) return -1;
+      t = t0 >= 0 ? t0 : t1;
+      break;
+    }
+    case PrimitiveType::kSphere:
+      t = SphereHit(o, d, Eigen::Vector3d::Zero(), radius, [](double) { return true; });
+      break;
+    case PrimitiveType::kCylinder:
+    case PrimitiveType::kCapsule: {
+      // The side (x² + y² = r², |z| <= h), then the caps (discs or hemispheres).
+      t = SmallestRoot(d.x() * d.x() + d.y() * d.y(), o.x() * d.x() + o.y() * d.y(),
+                       o.x() * o.x() + o.y() * o.y() - radius * radius,
+                       [&](double s) { return std::abs(o.z() + s * d.z()) <= h; });
+      if (type == PrimitiveType::kCylinder) {
+        t = std::min({t, DiscHit(o, d, -h, radius), DiscHit(o, d, h, radius)});
+      } else {
+        t = std::min(t, SphereHit(o, d, {0, 0, h}, radius, [h](double z) { return z >= h; }));
+        t = std::min(t, SphereHit(o, d, {0, 0, -h}, radius, [h](double z) { return z <= -h; }));
+      }
+      break;
+    }
+    case PrimitiveType::kCone: {
+      // Apex at z = h; radius at height z is k (h - z) with k = r / length, for |z| <= h.
+      const double k = radius / length;
+      const double k2 = k * k;
+      const double w = h - o.z();
+      t = SmallestRoot(d.x() * d.x() + d.y() * d.y() - k2 * d.z() * d.z(), o.x() * d.x() + o.y() * d.y() + k2 * w * d.z(),
+                       o.x() * o.x() + o.y() * o.y() - k2 * w * w,
+                       [&](double s) { return std::abs(o.z() + s * d.z()) <= h; });
+      t = std::min(t, DiscHit(o, d, -h, radius));
+      break;
+    }
+  }
+  return std::isfinite(t) ? t : -1;
 }
 
 double Primitive::BoundingRadius() const {

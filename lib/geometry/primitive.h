@@ -33,6 +33,9 @@ struct Primitive {
   bool Contains(const Eigen::Vector3d& p_P) const;
   /// The closest surface point to p_P and the outward unit normal there.
   void ProjectToSurface(const Eigen::Vector3d& p_P, Eigen::Vector3d* surface_P, Eigen::Vector3d* n_P) const;
+  /// Distance along the unit direction d_P from o_P to the first surface crossing at t >= 0
+  /// (the exit point for an origin inside), exact; negative when the ray misses.
+  double RayIntersect(const Eigen::Vector3d& o_P, const Eigen::Vector3d& d_P) const;
   /// The largest distance of any surface point from the origin.
   double BoundingRadius() const;
 };

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <sstream>
 
 #include "core/pose.h"
 #include "geometry/convex_hull.h"
+#include "geometry/mesh_io.h"
 #include "geometry/surface_nets.h"
 
 namespace graspsynth {
@@ -254,7 +256,7 @@ ObjectDesign Vessel(const CupSpec& s) {
   o.convex_pieces.push_back(CylinderPiece(s.radius, -h, -h + s.bottom));
   // Handle angles (in x–z about the torus centre) whose tube centre lies beyond the clip plane.
   const double reach = std::acos(std::clamp((clip_x - torus_centre.x()) / s.handle_major, -1.0, 1.0));
-  for (Mesh& piece : TorusPieces(torus_centre, s.handle_major, s.handle_minor, -reach, reach, 10)) {
+  for (Mesh& piece : TorusPieces(torus_centre, s.handle_major, s.handle_minor, -reach, reach, 16)) {
     o.convex_pieces.push_back(std::move(piece));
   }
 
@@ -342,8 +344,10 @@ ObjectDesign Ketchup() {
     const double cap = CylinderSdf(p, 0.0215, body_top - 0.01, h);
     return SmoothMin(body, cap, 0.006);
   };
-  o.surface = FinishSurface(MeshSdf(sdf, Eigen::AlignedBox3d(Vector3d(-0.03, -0.03, -h), Vector3d(0.03, 0.03, h)), 0.002));
-  o.convex_pieces = {CylinderPiece(0.0285, -h, body_top), CylinderPiece(0.0215, body_top - 0.01, h)};
+  const Eigen::AlignedBox3d box(Vector3d(-0.03, -0.03, -h), Vector3d(0.03, 0.03, h));
+  o.surface = FinishSurface(MeshSdf(sdf, box, 0.002));
+  // The blend at the shoulder leaves the two cylinders, so the pieces come from the mesh.
+  o.convex_pieces = BlockPieces(sdf, o.surface, box, 0.002, 20);
   o.primitives = {Posed(Primitive::Cylinder(0.0285, body_top + h), {0, 0, 0.5 * (body_top - h)}),
                   Posed(Primitive::Cylinder(0.0215, h - body_top), {0, 0, 0.5 * (body_top + h)})};
   return o;
@@ -365,6 +369,47 @@ std::vector<ObjectDesign> BuildObjectLibrary() {
                             0.059, 0.151, 0.005, 0.006, 0.045, 0.008, 0.175 - 0.059, 0.008, 0.002}));
   library.push_back(Ketchup());
   return library;
+}
+
+namespace {
+
+std::string Vec(const Vector3d& v) {
+  return "[" + FormatDouble(v.x()) + ", " + FormatDouble(v.y()) + ", " + FormatDouble(v.z()) + "]";
+}
+
+std::string PrimitivesYaml(const ObjectDesign& o) {
+  std::ostringstream out;
+  out << "# Primitive decomposition of " << o.name << " for the shape-primitives baseline.\n"
+      << "# Written by graspsynth_make_objects; do not edit.\n"
+      << "primitives:\n";
+  for (const PosedPrimitive& p : o.primitives) {
+    const Eigen::Quaterniond q = CanonicalQuat(p.X_BP);
+    out << "  - {type: " << p.shape.TypeName();
+    if (p.shape.type == PrimitiveType::kBox) {
+      out << ", size: " << Vec(p.shape.size);
+    } else {
+      out << ", radius: " << FormatDouble(p.shape.radius);
+      if (p.shape.type != PrimitiveType::kSphere) out << ", length: " << FormatDouble(p.shape.length);
+    }
+    out << ", pose: {position: " << Vec(p.X_BP.translation()) << ", orientation: [" << FormatDouble(q.w()) << ", "
+        << FormatDouble(q.x()) << ", " << FormatDouble(q.y()) << ", " << FormatDouble(q.z()) << "]}}\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> ObjectLibraryFiles(const std::vector<ObjectDesign>& library) {
+  std::vector<std::pair<std::string, std::string>> files;
+  const std::string stamp = "Written by graspsynth_make_objects; do not edit.";
+  for (const ObjectDesign& o : library) {
+    files.emplace_back(o.name + ".obj", ObjText({{o.name, o.surface}}, o.description + "\n" + stamp));
+    std::vector<std::pair<std::string, Mesh>> pieces;
+    for (size_t i = 0; i < o.convex_pieces.size(); ++i) pieces.emplace_back("piece_" + std::to_string(i), o.convex_pieces[i]);
+    files.emplace_back(o.name + "_pieces.obj", ObjText(pieces, "Convex collision pieces of " + o.name + "\n" + stamp));
+    files.emplace_back(o.name + "_primitives.yaml", PrimitivesYaml(o));
+  }
+  return files;
 }
 
 std::string ObjectNameForLabel(const std::string& label) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/mesh.h"
@@ -28,6 +29,11 @@ struct ObjectDesign {
 /// Every object of the library, in a fixed order: t_shape (A), mug_small (B), mug_large (C),
 /// dog_statue (D), box_big_1, box_big_2, pitcher, ketchup.
 std::vector<ObjectDesign> BuildObjectLibrary();
+
+/// The library as files: (file name, contents) for NAME.obj (outer surface), NAME_pieces.obj
+/// (convex collision pieces, one OBJ object each) and NAME_primitives.yaml (primitive
+/// decomposition) of every object. Deterministic: the same bytes on every run.
+std::vector<std::pair<std::string, std::string>> ObjectLibraryFiles(const std::vector<ObjectDesign>& library);
 
 /// The library object name for a paper letter ("A" → "t_shape"); empty when unknown.
 std::string ObjectNameForLabel(const std::string& label);

@@ -199,6 +199,18 @@ RayHit World::CastRay(const Eigen::Vector3d& from, const Eigen::Vector3d& d, dou
   for (size_t i = 0; i < w.bodies.size(); ++i) {
     if (!Selected(filter, w.bodies[i].is_object)) continue;
     if (!SegmentHitsBox(from, d, best_distance, w.world_boxes[i])) continue;
+    if (const auto& primitive = w.bodies[i].geometry->primitive) {
+      // Primitives are intersected exactly here (Bullet's convex cast stops about 1 µm early).
+      const Eigen::Isometry3d& X_WB = w.bodies[i].X_WB;
+      const Eigen::Vector3d o_B = X_WB.inverse() * from, d_B = X_WB.linear().transpose() * d;
+      const double t = primitive->RayIntersect(o_B, d_B);
+      if (t < 0 || t > best_distance) continue;
+      Eigen::Vector3d surface_B, n_B;
+      primitive->ProjectToSurface(o_B + t * d_B, &surface_B, &n_B);
+      best_distance = t;
+      best = {true, t, from + d * t, X_WB.linear() * (n_B.dot(d_B) > 0 ? -n_B : n_B), static_cast<int>(i)};
+      continue;
+    }
     const btVector3 to_bt = ToBt(from + d * best_distance);
     btCollisionWorld::ClosestRayResultCallback callback(from_bt, to_bt);
     btTransform from_t(btMatrix3x3::getIdentity(), from_bt), to_t(btMatrix3x3::getIdentity(), to_bt);
@@ -257,6 +269,11 @@ struct ContactQuery::Impl {
   btCollisionObject probe;
 
   explicit Impl(const World& w) : world(w) {
+    // Box–box pairs through GJK like every other convex pair: Bullet's dedicated box–box
+    // algorithm ignores the distance threshold of contact queries.
+    dispatcher.registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE,
+                                           configuration.getCollisionAlgorithmCreateFunc(CONVEX_SHAPE_PROXYTYPE,
+                                                                                         CONVEX_SHAPE_PROXYTYPE));
     const World::Impl& wi = w.impl();
     for (size_t i = 0; i < wi.bodies.size(); ++i) {
       auto object = std::make_unique<btCollisionObject>();
@@ -327,8 +344,21 @@ std::vector<Contact> ContactQuery::Contacts(const CollisionShape& shape, const E
   Impl& q = *impl_;
   q.probe.setCollisionShape(shape.impl().root);
   q.probe.setWorldTransform(ToBt(X_WS));
+  // Our own broadphase over the (few) bodies: Bullet's contactTest culls by the unexpanded AABB,
+  // which would drop pairs within max_distance that do not yet overlap.
+  btVector3 lo, hi;
+  shape.impl().root->getAabb(q.probe.getWorldTransform(), lo, hi);
+  const btVector3 pad(max_distance, max_distance, max_distance);
+  lo -= pad;
+  hi += pad;
   Collector collector(&q.probe, q.world, filter, -1, max_distance);
-  q.collision_world.contactTest(&q.probe, collector);
+  for (const auto& object : q.objects) {
+    if (!Selected(filter, q.world.body(object->getUserIndex()).is_object)) continue;
+    btVector3 body_lo, body_hi;
+    object->getCollisionShape()->getAabb(object->getWorldTransform(), body_lo, body_hi);
+    if (!TestAabbAgainstAabb2(lo, hi, body_lo, body_hi)) continue;
+    q.collision_world.contactPairTest(&q.probe, object.get(), collector);
+  }
   return collector.contacts;
 }
 

@@ -198,7 +198,7 @@ TEST(Admissibility, PaddleWithAllFingersSideBySideIsNot) {
   Diagnostics d;
   auto hand = Hand::Load(SourceDir() / "hands/barrett/barrett.yaml", d);
   ASSERT_TRUE(hand.has_value());
-  const std::vector<Preshape> bad = LoadPreshapes(SourceDir() / "hands/barrett/preshapes_bad.yaml", *hand, d);
+  const std::vector<Preshape> bad = LoadPreshapes(SourceDir() / "tests/data/barrett_preshapes_bad.yaml", *hand, d);
   ASSERT_EQ(bad.size(), 1u);
   const Admissibility a = CheckAdmissible(*hand, bad[0], DefaultParams());
   EXPECT_FALSE(a.admissible) << a.explanation;

@@ -2,7 +2,7 @@
 # Spread = pi: F1 and F2 swing round beside F3, so all three fingers stand side by side at
 # y = -0.05 and all close toward +y. Every fingertip's inward surface faces the same way
 # (+y), so no fingertip pushes back: the fingertip directed points are not in force closure.
-hand: barrett.yaml   # the sidecar this set belongs to
+hand: ../../hands/barrett/barrett.yaml   # the sidecar this set belongs to
 preshapes:
   paddle:
     f1_spread: 3.14159265358979

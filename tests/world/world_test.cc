@@ -1,0 +1,212 @@
+// The Bullet world: rays against primitives (analytic) and meshes (tessellation error), thread
+// safety of rays, inside tests, and contacts with penetration depth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "geometry/sampling.h"
+#include "world/world.h"
+
+namespace graspsynth {
+namespace {
+
+std::shared_ptr<BodyGeometry> PrimitiveBody(const Primitive& p, const std::string& name) {
+  auto g = std::make_shared<BodyGeometry>();
+  g->name = name;
+  g->primitive = p;
+  g->surface = Tessellate(p);
+  return g;
+}
+
+std::shared_ptr<BodyGeometry> MeshBody(const Primitive& p, double max_edge, const std::string& name) {
+  auto g = std::make_shared<BodyGeometry>();
+  g->name = name;
+  g->surface = Tessellate(p, max_edge);
+  g->convex_pieces = {g->surface};
+  return g;
+}
+
+Eigen::Isometry3d At(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+// Distance along the unit d from o to a sphere (centre c, radius r), or -1.
+double RaySphere(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& c, double r) {
+  const Eigen::Vector3d m = o - c;
+  const double b = m.dot(d), cc = m.squaredNorm() - r * r;
+  const double disc = b * b - cc;
+  if (disc < 0) return -1;
+  const double t = -b - std::sqrt(disc);
+  return t >= 0 ? t : -1;
+}
+
+TEST(WorldRays, BoxAtAKnownHeight) {
+  // A plane-like box whose bottom face is at z = 0.2: a ray up from the origin travels 0.2.
+  World world({{PrimitiveBody(Primitive::Box({1.0, 1.0, 0.02}), "slab"), At(0, 0, 0.21), false}});
+  const RayHit hit = world.CastRay({0.1, -0.05, 0}, Eigen::Vector3d::UnitZ(), 1.0);
+  ASSERT_TRUE(hit.hit);
+  EXPECT_NEAR(hit.distance, 0.2, 1e-6);
+  EXPECT_NEAR(hit.n_W.z(), -1.0, 1e-9);
+  EXPECT_EQ(hit.body, 0);
+  EXPECT_FALSE(world.CastRay({0.1, -0.05, 0}, Eigen::Vector3d::UnitZ(), 0.19).hit);  // beyond reach
+  EXPECT_FALSE(world.CastRay({0.1, -0.05, 0}, -Eigen::Vector3d::UnitZ(), 1.0).hit);  // away from it
+}
+
+TEST(WorldRays, PrimitivesMatchTheAnalyticDistance) {
+  const Eigen::Vector3d c(0.05, -0.02, 0.03);
+  World world({{PrimitiveBody(Primitive::Sphere(0.04), "sphere"), At(c.x(), c.y(), c.z()), false},
+               {PrimitiveBody(Primitive::Cylinder(0.03, 0.1), "cylinder"), At(-0.3, 0, 0), false}});
+  Rng rng(11);
+  int hits = 0;
+  for (int i = 0; i < 500; ++i) {
+    // Rays from a shell around the sphere toward random points near it.
+    const Eigen::Vector3d o = c + 0.2 * (rng.UniformRotation() * Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d target = c + 0.05 * Eigen::Vector3d(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+    const Eigen::Vector3d d = (target - o).normalized();
+    const double want = RaySphere(o, d, c, 0.04);
+    const RayHit hit = world.CastRay(o, d, 1.0, BodyFilter::kAll);
+    if (want < 0) continue;  // grazing misses are not compared
+    ++hits;
+    ASSERT_TRUE(hit.hit) << i;
+    EXPECT_NEAR(hit.distance, want, 1e-6) << i;
+  }
+  EXPECT_GT(hits, 200);
+  // The cylinder's side: a ray along -x from x = 0 hits its side at x = -0.27.
+  const RayHit side = world.CastRay({0, 0, 0.01}, -Eigen::Vector3d::UnitX(), 1.0);
+  ASSERT_TRUE(side.hit);
+  EXPECT_NEAR(side.distance, 0.27, 1e-6);
+}
+
+TEST(WorldRays, EveryPrimitiveTypeAgreesWithAFineMeshOfIt) {
+  // Exact primitive rays against brute force on a 1 mm tessellation (inscribed: the mesh is hit
+  // at most the chord sag later than the surface, never earlier).
+  const std::vector<Primitive> shapes{Primitive::Box({0.08, 0.05, 0.03}), Primitive::Sphere(0.03),
+                                      Primitive::Cylinder(0.025, 0.08), Primitive::Capsule(0.02, 0.05),
+                                      Primitive::Cone(0.03, 0.07)};
+  Rng rng(21);
+  for (const Primitive& shape : shapes) {
+    const Mesh mesh = Tessellate(shape, 0.001);
+    World world({{PrimitiveBody(shape, shape.TypeName()), Eigen::Isometry3d::Identity(), false}});
+    int compared = 0;
+    for (int i = 0; i < 300; ++i) {
+      const Eigen::Vector3d o = 0.15 * (rng.UniformRotation() * Eigen::Vector3d::UnitZ());
+      const Eigen::Vector3d target(rng.Uniform(-0.03, 0.03), rng.Uniform(-0.03, 0.03), rng.Uniform(-0.03, 0.03));
+      const Eigen::Vector3d d = (target - o).normalized();
+      const double reference = RayMeshBruteForce(mesh, o, d, 1.0);
+      const RayHit hit = world.CastRay(o, d, 1.0);
+      if (reference < 0) continue;  // the inscribed mesh was missed: nothing to compare
+      ASSERT_TRUE(hit.hit) << shape.TypeName() << " ray " << i;
+      EXPECT_LE(hit.distance, reference + 1e-9) << shape.TypeName();
+      // Away from grazing incidence the gap is at most the sag (< 10 µm here) over the cosine.
+      if (std::abs(hit.n_W.dot(d)) < 0.3) continue;
+      ++compared;
+      EXPECT_GE(hit.distance, reference - 5e-5) << shape.TypeName();
+    }
+    EXPECT_GT(compared, 100) << shape.TypeName();
+  }
+}
+
+TEST(WorldRays, MeshesWithinTheTessellationError) {
+  // The same sphere as a mesh: hits lie between the inscribed tessellation and the sphere.
+  const double r = 0.04, max_edge = 0.003;
+  World world({{MeshBody(Primitive::Sphere(r), max_edge, "sphere_mesh"), At(0, 0, 0), false}});
+  const double sag = r * (1 - std::cos(max_edge / r));  // chord sag bound of the latitude rings
+  Rng rng(5);
+  for (int i = 0; i < 300; ++i) {
+    const Eigen::Vector3d o = 0.2 * (rng.UniformRotation() * Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d d = -o.normalized();
+    const RayHit hit = world.CastRay(o, d, 1.0);
+    ASSERT_TRUE(hit.hit);
+    EXPECT_GE(hit.distance, 0.2 - r - 1e-9);
+    EXPECT_LE(hit.distance, 0.2 - r + sag + 1e-9);
+  }
+}
+
+TEST(WorldRays, TwoThreadsGiveExactlyTheSameHitsAsOne) {
+  std::vector<WorldBody> bodies;
+  Rng placement(3);
+  for (int i = 0; i < 8; ++i) {
+    Eigen::Isometry3d X = At(placement.Uniform(-0.2, 0.2), placement.Uniform(-0.2, 0.2), placement.Uniform(-0.2, 0.2));
+    X.linear() = placement.UniformRotation().toRotationMatrix();
+    bodies.push_back({i % 2 ? MeshBody(Primitive::Capsule(0.02, 0.06), 0.004, "capsule")
+                            : PrimitiveBody(Primitive::Box({0.05, 0.08, 0.03}), "box"),
+                      X, false});
+  }
+  World world(std::move(bodies));
+  const int n = 20000;
+  std::vector<Eigen::Vector3d> origins(n), directions(n);
+  Rng rng(9);
+  for (int i = 0; i < n; ++i) {
+    origins[i] = Eigen::Vector3d(rng.Uniform(-0.3, 0.3), rng.Uniform(-0.3, 0.3), rng.Uniform(-0.3, 0.3));
+    directions[i] = rng.UniformRotation() * Eigen::Vector3d::UnitZ();
+  }
+  auto cast = [&](int begin, int end, std::vector<RayHit>* out) {
+    for (int i = begin; i < end; ++i) (*out)[i] = world.CastRay(origins[i], directions[i], 1.0);
+  };
+  std::vector<RayHit> serial(n), parallel(n);
+  cast(0, n, &serial);
+  // Interleave the two threads over the whole range to maximise contention.
+  std::thread a([&] { for (int i = 0; i < n; i += 2) parallel[i] = world.CastRay(origins[i], directions[i], 1.0); });
+  std::thread b([&] { for (int i = 1; i < n; i += 2) parallel[i] = world.CastRay(origins[i], directions[i], 1.0); });
+  a.join();
+  b.join();
+  int hits = 0;
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(serial[i].hit, parallel[i].hit) << i;
+    if (!serial[i].hit) continue;
+    ++hits;
+    ASSERT_EQ(serial[i].distance, parallel[i].distance) << i;
+    ASSERT_EQ(serial[i].body, parallel[i].body) << i;
+  }
+  EXPECT_GT(hits, 500);
+}
+
+TEST(WorldInside, PrimitivesAndMeshes) {
+  World world({{PrimitiveBody(Primitive::Box({0.1, 0.1, 0.1}), "box"), At(0, 0, 0), false},
+               {MeshBody(Primitive::Sphere(0.05), 0.004, "ball"), At(0.3, 0, 0), true}});
+  EXPECT_TRUE(world.IsInside({0.01, 0.02, -0.03}));
+  EXPECT_FALSE(world.IsInside({0.06, 0, 0}));
+  EXPECT_TRUE(world.IsInside({0.3, 0.01, 0.02}, BodyFilter::kObject));
+  EXPECT_FALSE(world.IsInside({0.3, 0.01, 0.02}, BodyFilter::kObstacles));
+  EXPECT_FALSE(world.IsInside({0.36, 0, 0}));
+  EXPECT_EQ(world.object_index(), 1);
+}
+
+TEST(Contacts, PenetrationDepthOfABoxIntoABox) {
+  // A unit-ish slab with its top at z = 0; a 2 cm cube whose bottom is 3 mm below it.
+  World world({{PrimitiveBody(Primitive::Box({0.4, 0.4, 0.1}), "table"), At(0, 0, -0.05), false}});
+  CollisionGeometry cube;
+  cube.primitives.push_back({Primitive::Box({0.02, 0.02, 0.02}), Eigen::Isometry3d::Identity()});
+  const CollisionShape shape(cube);
+  ContactQuery query(world);
+  EXPECT_NEAR(query.MaxPenetration(shape, At(0, 0, 0.01 - 0.003), BodyFilter::kAll), 0.003, 2e-4);
+  EXPECT_EQ(query.MaxPenetration(shape, At(0, 0, 0.01 + 0.003), BodyFilter::kAll), 0.0);
+  // With a distance threshold the near contact is reported with its gap and normal.
+  const std::vector<Contact> near = query.Contacts(shape, At(0, 0, 0.013), BodyFilter::kAll, 0.01);
+  ASSERT_FALSE(near.empty());
+  EXPECT_NEAR(near.front().distance, 0.003, 2e-4);
+  EXPECT_NEAR(near.front().n_W.z(), 1.0, 1e-6);
+  // Filters: the table is an obstacle, not the object.
+  EXPECT_EQ(query.MaxPenetration(shape, At(0, 0, 0.005), BodyFilter::kObject), 0.0);
+}
+
+TEST(Contacts, MeshPiecesAndPairs) {
+  World world({{MeshBody(Primitive::Cylinder(0.03, 0.1), 0.003, "can"), At(0, 0, 0), true}});
+  CollisionGeometry finger;
+  finger.primitives.push_back({Primitive::Capsule(0.01, 0.05), Eigen::Isometry3d::Identity()});
+  const CollisionShape shape(finger);
+  ContactQuery query(world);
+  // The capsule's side 2 mm into the can's side (x = 0.03).
+  EXPECT_NEAR(query.MaxPenetration(shape, At(0.03 + 0.01 - 0.002, 0, 0), BodyFilter::kObject), 0.002, 3e-4);
+  EXPECT_TRUE(query.Contacts(shape, At(0.05, 0, 0), BodyFilter::kObject).empty());
+  // Pairs of shapes outside any world.
+  EXPECT_FALSE(query.PairContacts(shape, At(0, 0, 0), shape, At(0.015, 0, 0)).empty());
+  EXPECT_TRUE(query.PairContacts(shape, At(0, 0, 0), shape, At(0.025, 0, 0)).empty());
+  EXPECT_FALSE(query.PairContacts(shape, At(0, 0, 0), shape, At(0.025, 0, 0), 0.01).empty());
+}
+
+}  // namespace
+}  // namespace graspsynth
