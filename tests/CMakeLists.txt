@@ -8,8 +8,25 @@ function(graspsynth_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Core, params, geometry, force closure.
+# core
+graspsynth_test(core_yaml_reader_test SOURCES core/yaml_reader_test.cc DEPS graspsynth::core GTest::gmock)
+graspsynth_test(core_pose_test SOURCES core/pose_test.cc DEPS graspsynth::core)
+graspsynth_test(core_files_test SOURCES core/files_test.cc DEPS graspsynth::core)
+# params
+graspsynth_test(params_params_test SOURCES params/params_test.cc DEPS graspsynth::params GTest::gmock)
+# geometry
+graspsynth_test(geometry_mesh_test SOURCES geometry/mesh_test.cc DEPS graspsynth::geometry)
+graspsynth_test(geometry_mesh_io_test SOURCES geometry/mesh_io_test.cc DEPS graspsynth::geometry assimp::assimp GTest::gmock)
+graspsynth_test(geometry_sampling_test SOURCES geometry/sampling_test.cc DEPS graspsynth::geometry)
+graspsynth_test(geometry_surface_nets_test SOURCES geometry/surface_nets_test.cc DEPS graspsynth::geometry)
+graspsynth_test(geometry_convex_hull_test SOURCES geometry/convex_hull_test.cc DEPS graspsynth::geometry)
+# forceclosure
+graspsynth_test(forceclosure_force_closure_test SOURCES forceclosure/force_closure_test.cc DEPS graspsynth::forceclosure Qhull::qhull_r)
+
 # Hands, world, objects, scenes, command line.
 graspsynth_test(hand_fk_test SOURCES hand/fk_test.cc DEPS graspsynth::hand)
 graspsynth_test(hand_sidecar_test SOURCES hand/sidecar_test.cc DEPS graspsynth::hand)
 graspsynth_test(world_test SOURCES world/world_test.cc DEPS graspsynth::world)
 graspsynth_test(objects_test SOURCES objects/object_library_test.cc DEPS graspsynth::objects graspsynth::world)
+graspsynth_test(scene_test SOURCES scene/scene_test.cc scene/random_scene_test.cc DEPS graspsynth::scene)

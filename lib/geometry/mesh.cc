@@ -142,10 +142,8 @@ double RayMeshBruteForce(const Mesh& mesh, const Eigen::Vector3d& origin, const 
   return best <= max_distance ? best : -1.0;
 }
 
-namespace {
-
-// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection §5.1.5).
-Eigen::Vector3d ClosestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+// Ericson, Real-Time Collision Detection §5.1.5.
+Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                   const Eigen::Vector3d& c) {
   const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
@@ -166,12 +164,10 @@ Eigen::Vector3d ClosestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-}  // namespace
-
 double DistanceToMesh(const Mesh& mesh, const Eigen::Vector3d& p) {
   double best = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3i& f : mesh.triangles) {
-    const Eigen::Vector3d q = ClosestOnTriangle(p, mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]);
+    const Eigen::Vector3d q = ClosestPointOnTriangle(p, mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]);
     best = std::min(best, (q - p).norm());
   }
   return best;

@@ -50,6 +50,10 @@ double WindingNumber(const Mesh& mesh, const Eigen::Vector3d& p);
 double RayMeshBruteForce(const Mesh& mesh, const Eigen::Vector3d& origin, const Eigen::Vector3d& d,
                          double max_distance);
 
+/// The closest point to p on the triangle abc.
+Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                       const Eigen::Vector3d& c);
+
 /// Distance from p to the closest point on the mesh (every triangle).
 double DistanceToMesh(const Mesh& mesh, const Eigen::Vector3d& p);
 

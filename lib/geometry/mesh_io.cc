@@ -21,9 +21,9 @@ std::optional<std::vector<Mesh>> LoadMeshParts(const std::filesystem::path& path
     error("file does not exist");
     return std::nullopt;
   }
+  // Points and lines end up in meshes of their own (SortByPType) whose faces are skipped below:
+  // removing them in assimp would fail the whole import of a file that has no triangles.
   Assimp::Importer importer;
-  // Points and lines are dropped; only triangles matter here.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene =
       importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr) {

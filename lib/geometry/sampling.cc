@@ -44,10 +44,53 @@ class SampleGrid {
   std::unordered_map<uint64_t, std::vector<DirectedPoint>> cells_;
 };
 
+// The triangles of a mesh bucketed by a uniform grid, for "is the surface within r of p" (r at
+// most the cell size).
+class TriangleGrid {
+ public:
+  TriangleGrid(const Mesh& mesh, double cell) : mesh_(mesh), cell_(cell) {
+    for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+      Eigen::AlignedBox3d box;
+      for (int k = 0; k < 3; ++k) box.extend(mesh.vertices[mesh.triangles[t][k]]);
+      const Eigen::Vector3i lo = Cell(box.min()), hi = Cell(box.max());
+      for (int x = lo.x(); x <= hi.x(); ++x)
+        for (int y = lo.y(); y <= hi.y(); ++y)
+          for (int z = lo.z(); z <= hi.z(); ++z) cells_[Key({x, y, z})].push_back(static_cast<int>(t));
+    }
+  }
+
+  bool WithinDistance(const Eigen::Vector3d& p, double radius) const {
+    const Eigen::Vector3i c = Cell(p);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = cells_.find(Key(c + Eigen::Vector3i(dx, dy, dz)));
+          if (it == cells_.end()) continue;
+          for (int t : it->second) {
+            const Eigen::Vector3i& f = mesh_.triangles[t];
+            const Eigen::Vector3d q =
+                ClosestPointOnTriangle(p, mesh_.vertices[f[0]], mesh_.vertices[f[1]], mesh_.vertices[f[2]]);
+            if ((q - p).squaredNorm() <= radius * radius) return true;
+          }
+        }
+    return false;
+  }
+
+ private:
+  Eigen::Vector3i Cell(const Eigen::Vector3d& p) const { return (p / cell_).array().floor().cast<int>(); }
+  static uint64_t Key(const Eigen::Vector3i& c) {
+    return (static_cast<uint64_t>(c.x() & 0x1fffff) << 42) | (static_cast<uint64_t>(c.y() & 0x1fffff) << 21) |
+           static_cast<uint64_t>(c.z() & 0x1fffff);
+  }
+  const Mesh& mesh_;
+  double cell_;
+  std::unordered_map<uint64_t, std::vector<int>> cells_;
+};
+
 }  // namespace
 
 DirectedPoints SampleSurface(const Mesh& mesh, double spacing, Rng& rng, const SurfaceProjector& project,
-                             const DirectedPoints& existing) {
+                             const DirectedPoints& existing, const std::function<bool(const DirectedPoint&)>& reject) {
   // Cumulative areas for area-weighted triangle choice.
   std::vector<double> cumulative(mesh.triangles.size());
   double total = 0;
@@ -74,6 +117,7 @@ DirectedPoints SampleSurface(const Mesh& mesh, double spacing, Rng& rng, const S
     point.n = mesh.TriangleNormal(t);
     if (project) project(&point);
     if (grid.Conflicts(point, spacing)) continue;
+    if (reject && reject(point)) continue;
     grid.Insert(point);
     accepted.push_back(point);
   }
@@ -83,8 +127,13 @@ DirectedPoints SampleSurface(const Mesh& mesh, double spacing, Rng& rng, const S
 ObjectSamples SampleObject(const Mesh& surface, double spacing, Rng& rng, const SurfaceProjector& project) {
   ObjectSamples samples;
   samples.surface = SampleSurface(surface, spacing, rng, project);
+  // Hull samples only where the hull leaves the surface (over concavities and openings): a hull
+  // point within kOnSurface of the surface is the surface, which its own samples cover.
+  const double kOnSurface = 0.001;
   const Mesh hull = ConvexHull(surface.vertices);
-  samples.hull = SampleSurface(hull, spacing, rng, {}, samples.surface);
+  const TriangleGrid near_surface(surface, std::max(spacing, kOnSurface));
+  samples.hull = SampleSurface(hull, spacing, rng, {}, samples.surface,
+                               [&](const DirectedPoint& p) { return near_surface.WithinDistance(p.p, kOnSurface); });
   samples.combined = samples.surface;
   samples.combined.insert(samples.combined.end(), samples.hull.begin(), samples.hull.end());
   return samples;

@@ -25,13 +25,14 @@ using SurfaceProjector = std::function<void(DirectedPoint*)>;
 /// area-weighted) are accepted in order unless an accepted sample lies within s with a normal
 /// less than 60° away (so the two sides of a thin wall do not suppress each other). Normals are
 /// the triangles' (outward for an outward-oriented mesh), or the projector's.
-/// `existing` samples count as accepted already but are not returned (used to add hull samples
-/// only where the hull leaves the surface).
+/// `existing` samples count as accepted already but are not returned; candidates for which
+/// `reject` is true are skipped.
 DirectedPoints SampleSurface(const Mesh& mesh, double spacing, Rng& rng, const SurfaceProjector& project = {},
-                             const DirectedPoints& existing = {});
+                             const DirectedPoints& existing = {},
+                             const std::function<bool(const DirectedPoint&)>& reject = {});
 
-/// The object samples of the paper's Fig. 2: the surface, the convex hull (only where it is away
-/// from the surface), and both together.
+/// The object samples of the paper's Fig. 2: the surface, the convex hull (only where it is more
+/// than 1 mm from the surface: over concavities and openings), and both together.
 struct ObjectSamples {
   DirectedPoints surface;
   DirectedPoints hull;

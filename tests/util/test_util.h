@@ -1,7 +1,9 @@
 // Helpers shared by the tests: a fresh temporary folder, writing files, the source tree.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
+#include <random>
 #include <fstream>
 #include <string>
 #include <unistd.h>
@@ -15,9 +17,10 @@ inline std::filesystem::path SourceDir() { return GRASPSYNTH_SOURCE_DIR; }
 
 /// A new empty folder under the system's temporary folder, unique per call.
 inline std::filesystem::path FreshTempDir(const std::string& name) {
-  static int counter = 0;
+  static std::atomic<int> counter{0};
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("graspsynth_" + name + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+                                    ("graspsynth_" + name + "_" + std::to_string(::getpid()) + "_" +
+                                     std::to_string(counter++) + "_" + std::to_string(std::random_device{}()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
