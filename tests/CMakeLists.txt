@@ -30,3 +30,4 @@ graspsynth_test(hand_sidecar_test SOURCES hand/sidecar_test.cc DEPS graspsynth::
 graspsynth_test(world_test SOURCES world/world_test.cc DEPS graspsynth::world)
 graspsynth_test(objects_test SOURCES objects/object_library_test.cc DEPS graspsynth::objects graspsynth::world)
 graspsynth_test(scene_test SOURCES scene/scene_test.cc scene/random_scene_test.cc DEPS graspsynth::scene)
+graspsynth_test(cli_test SOURCES apps/cli_test.cc DEPS graspsynth_cli)

@@ -290,29 +290,48 @@ std::vector<Eigen::Isometry3d> Hand::LinkPosesInHand(const Eigen::VectorXd& q) c
   return X_RL;
 }
 
-BoundingCylinder Hand::ComputeBoundingCylinder(const std::vector<std::string>& links, const Eigen::VectorXd& q,
-                                               double* protrusion) const {
-  const std::vector<Eigen::Isometry3d> X_HL = LinkPosesInHand(q);
+namespace {
+
+// Every collision vertex of `links` at configuration q, in the root frame (primitives finely
+// tessellated, so curved surfaces are bounded within micrometres).
+std::vector<Eigen::Vector3d> CollisionPoints(const KinematicModel& m, const std::vector<std::string>& links,
+                                             const Eigen::VectorXd& q) {
+  const std::vector<Eigen::Isometry3d> X_RL = m.LinkPoses(q);
+  std::vector<Eigen::Vector3d> points;
+  for (const std::string& name : links) {
+    const int l = m.LinkIndex(name);
+    if (l < 0) continue;
+    const CollisionGeometry& g = m.links()[l].collision;
+    for (const PosedPrimitive& p : g.primitives) {
+      for (const Eigen::Vector3d& v : Tessellate(p.shape, 0.001).vertices) points.push_back(X_RL[l] * p.X_BP * v);
+    }
+    for (const auto& [X_LM, mesh] : g.convex_meshes) {
+      for (const Eigen::Vector3d& v : mesh.vertices) points.push_back(X_RL[l] * X_LM * v);
+    }
+  }
+  return points;
+}
+
+BoundingCylinder CylinderAbout(const std::vector<Eigen::Vector3d>& points_R, const Eigen::Isometry3d& X_RH,
+                               double* protrusion) {
   BoundingCylinder cylinder;
   double front = 0;
-  auto extend = [&](const Eigen::Vector3d& p_H) {
+  const Eigen::Isometry3d X_HR = X_RH.inverse();
+  for (const Eigen::Vector3d& p_R : points_R) {
+    const Eigen::Vector3d p_H = X_HR * p_R;
     cylinder.radius = std::max(cylinder.radius, std::hypot(p_H.x(), p_H.y()));
     cylinder.length = std::max(cylinder.length, -p_H.z());
     front = std::max(front, p_H.z());
-  };
-  for (const std::string& name : links) {
-    const int l = model_.LinkIndex(name);
-    if (l < 0) continue;
-    const CollisionGeometry& g = model_.links()[l].collision;
-    for (const PosedPrimitive& p : g.primitives) {
-      for (const Eigen::Vector3d& v : Tessellate(p.shape, 0.001).vertices) extend(X_HL[l] * p.X_BP * v);
-    }
-    for (const auto& [X_LM, mesh] : g.convex_meshes) {
-      for (const Eigen::Vector3d& v : mesh.vertices) extend(X_HL[l] * X_LM * v);
-    }
   }
   if (protrusion) *protrusion = front;
   return cylinder;
+}
+
+}  // namespace
+
+BoundingCylinder Hand::ComputeBoundingCylinder(const std::vector<std::string>& links, const Eigen::VectorXd& q,
+                                               double* protrusion) const {
+  return CylinderAbout(CollisionPoints(model_, links, q), ApproachFrame(q), protrusion);
 }
 
 std::vector<int> Hand::DistalLinks() const {
@@ -447,10 +466,19 @@ std::string SuggestSidecar(const Hand& hand) {
       << "# To plan grasps, a sidecar YAML must add the keys below; values marked CHECK are guesses.\n";
   out << "name: " << (m.robot_name().empty() ? "hand" : m.robot_name()) << "\n";
   out << "urdf: " << m.path().filename().string() << "\n";
+  // Guess: the approach is the root's +z, from the middle of the fixed part's top.
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.num_dofs());
+  const std::vector<Eigen::Vector3d> fixed_points = CollisionPoints(m, fixed, zero);
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : fixed_points) box.extend(p);
+  Eigen::Isometry3d X_RH = Eigen::Isometry3d::Identity();
+  if (!box.isEmpty()) X_RH.translation() = Eigen::Vector3d(box.center().x(), box.center().y(), box.max().z());
+  const Eigen::Vector3d o = X_RH.translation();
   out << "approach_frame:   # CHECK: origin at the centre of the palm's contact face, +z = approach direction\n"
       << "  link: " << m.links()[m.root_link()].name << "\n"
-      << "  pose: {position: [0, 0, 0], orientation: [1, 0, 0, 0]}\n";
-  const BoundingCylinder guess = hand.ComputeBoundingCylinder(fixed, Eigen::VectorXd::Zero(m.num_dofs()));
+      << "  pose: {position: [" << Number(o.x()) << ", " << Number(o.y()) << ", " << Number(o.z())
+      << "], orientation: [1, 0, 0, 0]}   # guess: the top of the fixed part along the root's +z\n";
+  const BoundingCylinder guess = CylinderAbout(fixed_points, X_RH, nullptr);
   out << "fixed_part:   # links no closing joint moves; the cylinder bounds them about the approach axis\n"
       << "  links: [" << Join(fixed) << "]\n"
       << "  cylinder: {radius: " << Number(guess.radius) << ", length: " << Number(guess.length)

@@ -1,0 +1,179 @@
+// The command line: check on the bundled files, corrupted copies, URDFs without a sidecar, the
+// scene generator's determinism, usage errors and exit statuses.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "cli.h"
+#include "util/test_util.h"
+
+namespace graspsynth {
+namespace {
+
+using testing::SourceDir;
+
+struct Result {
+  int status;
+  std::string out, err;
+};
+
+Result Cli(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int status = cli::Main(args, out, err);
+  return {status, out.str(), err.str()};
+}
+
+std::vector<std::string> BundledYaml() {
+  std::vector<std::string> files;
+  for (const char* dir : {"hands/barrett", "hands/shadow", "scenes", "configs"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(SourceDir() / dir)) {
+      if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(Check, EveryBundledFileIsValid) {
+  const std::vector<std::string> files = BundledYaml();
+  ASSERT_GE(files.size(), 6u);
+  std::vector<std::string> args{"check"};
+  args.insert(args.end(), files.begin(), files.end());
+  const Result r = Cli(args);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  for (const std::string& f : files) EXPECT_NE(r.out.find(f + ": ok"), std::string::npos) << f;
+}
+
+TEST(Check, VerbosePrintsTheSceneSummary) {
+  const Result r = Cli({"check", "-v", (SourceDir() / "scenes/4B-seed7.yaml").string()});
+  EXPECT_EQ(r.status, 0) << r.err;
+  for (const char* text : {"object samples O_dp:", "obstacles (9):", "hand barrett:", "preshape mug: admissible"}) {
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << "\n" << r.out;
+  }
+}
+
+// A scratch tree in which copies of the bundled files resolve their relative references: the
+// hands and the object library are links to the source tree's.
+std::filesystem::path ScratchTree() {
+  const auto root = testing::FreshTempDir("cli");
+  std::filesystem::create_directories(root / "scenes");
+  std::filesystem::create_directory_symlink(SourceDir() / "scenes/objects", root / "scenes/objects");
+  std::filesystem::create_directories(root / "hands");
+  std::filesystem::create_directories(root / "configs");
+  for (const char* hand : {"barrett", "shadow"}) {
+    std::filesystem::create_directories(root / "hands" / hand);
+    for (const auto& entry : std::filesystem::directory_iterator(SourceDir() / "hands" / hand)) {
+      std::filesystem::copy_file(entry.path(), root / "hands" / hand / entry.path().filename());
+    }
+  }
+  return root;
+}
+
+int LineCount(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+
+TEST(Check, ACorruptedCopyOfAnyBundledFileExitsTwoNamingFileAndLine) {
+  const auto root = ScratchTree();
+  for (const std::string& original : BundledYaml()) {
+    const std::filesystem::path relative = std::filesystem::path(original).lexically_relative(SourceDir());
+    const std::filesystem::path copy = root / relative;
+    const std::string text = testing::ReadText(original);
+    // An unknown key at the end of the file.
+    testing::WriteText(copy, text + "bogus_key: 1\n");
+    Result r = Cli({"check", copy.string()});
+    EXPECT_EQ(r.status, 2) << relative;
+    const std::string where = copy.string() + ":" + std::to_string(LineCount(text) + 1) + ":1: error: at 'bogus_key': unknown key";
+    EXPECT_NE(r.err.find(where), std::string::npos) << relative << "\n" << r.err;
+    EXPECT_NE(r.out.find(copy.string() + ": 1 error(s)"), std::string::npos) << r.out;
+    // A YAML syntax error on line 2.
+    const size_t first_newline = text.find('\n');
+    testing::WriteText(copy, text.substr(0, first_newline + 1) + "key: [unclosed\n" + text.substr(first_newline + 1));
+    r = Cli({"check", copy.string()});
+    EXPECT_EQ(r.status, 2) << relative;
+    EXPECT_NE(r.err.find(copy.string() + ":"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("YAML syntax error"), std::string::npos) << relative << "\n" << r.err;
+    // Restore, so that later files that refer to this one still load.
+    testing::WriteText(copy, text);
+  }
+}
+
+TEST(Check, AnInadmissiblePreshapeIsReported) {
+  const Result r = Cli({"check", (SourceDir() / "tests/data/barrett_preshapes_bad.yaml").string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("barrett_preshapes_bad.yaml:8:5: error: at 'preshapes.paddle': preshape 'paddle' is not admissible: "),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(Check, AUrdfWithoutSidecarLoadsAndCheckSaysWhatTheSidecarNeeds) {
+  const auto dir = testing::FreshTempDir("urdf");
+  const auto urdf = testing::WriteText(dir / "gripper.urdf", R"(<?xml version="1.0"?>
+<robot name="gripper">
+  <link name="base"><collision><geometry><box size="0.06 0.04 0.03"/></geometry></collision></link>
+  <link name="left"><collision><origin xyz="0 0 0.03"/><geometry><box size="0.01 0.02 0.06"/></geometry></collision></link>
+  <link name="right"><collision><origin xyz="0 0 0.03"/><geometry><box size="0.01 0.02 0.06"/></geometry></collision></link>
+  <joint name="left_slide" type="prismatic"><parent link="base"/><child link="left"/><origin xyz="0.02 0 0.015"/>
+    <axis xyz="-1 0 0"/><limit lower="0" upper="0.02" effort="1" velocity="1"/></joint>
+  <joint name="right_slide" type="prismatic"><parent link="base"/><child link="right"/><origin xyz="-0.02 0 0.015"/>
+    <axis xyz="1 0 0"/><limit lower="0" upper="0.02" effort="1" velocity="1"/><mimic joint="left_slide"/></joint>
+</robot>
+)");
+  const Result r = Cli({"check", urdf.string()});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find(urdf.string() + ": ok (URDF without a sidecar)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("has no graspsynth sidecar"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3 links, 2 joints with values"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("- {joint: right_slide, leader: left_slide, ratio: 1, offset: 0}"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("# actuated joints: left_slide"), std::string::npos) << r.out;
+}
+
+TEST(Check, MissingFilesAndUsage) {
+  Result r = Cli({"check", "/nonexistent/scene.yaml"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("/nonexistent/scene.yaml: error: cannot open file"), std::string::npos) << r.err;
+  r = Cli({"check"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no FILE given"), std::string::npos);
+  r = Cli({"check", "--frobnicate", "x.yaml"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown option '--frobnicate'"), std::string::npos) << r.err;
+  r = Cli({"check", "--help"});
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out.rfind("usage: graspsynth check", 0), 0u);
+}
+
+TEST(SceneCommand, SameArgumentsSameBytes) {
+  const Result a = Cli({"scene", "--object", "B", "--seed", "7"});
+  const Result b = Cli({"scene", "--seed", "7", "--object", "B"});
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_EQ(a.out, testing::ReadText(SourceDir() / "scenes/4B-seed7.yaml"));
+  const Result c = Cli({"scene", "--object", "D", "--seed", "7"});
+  EXPECT_NE(c.out, a.out);
+  EXPECT_NE(c.out.find("mesh: objects/dog_statue.obj"), std::string::npos);
+  EXPECT_NE(c.out.find("preshape: statue"), std::string::npos);
+}
+
+TEST(SceneCommand, BadUsageExitsTwoAndWritesNothing) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"scene", "--object", "Z", "--seed", "1"}, {"scene", "--object", "B", "--seed", "-3"},
+        {"scene", "--object", "B", "--seed", "7x"}, {"scene", "--object", "B"}, {"scene", "--seed", "1"},
+        {"scene", "--object", "B", "--seed", "1", "--kind", "dishwasher"}, {"scene", "--bogus"}}) {
+    const Result r = Cli(args);
+    EXPECT_EQ(r.status, 2) << args.back();
+    EXPECT_EQ(r.out, "") << args.back();
+    EXPECT_NE(r.err.find("graspsynth scene: "), std::string::npos) << r.err;
+  }
+}
+
+TEST(Main, HelpAndUnknownCommands) {
+  EXPECT_EQ(Cli({"--help"}).status, 0);
+  EXPECT_EQ(Cli({}).status, 2);
+  const Result r = Cli({"frobnicate"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown command 'frobnicate'"), std::string::npos);
+  EXPECT_EQ(Cli({"scene", "--help"}).status, 0);
+}
+
+}  // namespace
+}  // namespace graspsynth
