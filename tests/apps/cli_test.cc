@@ -97,6 +97,48 @@ TEST(Check, ACorruptedCopyOfAnyBundledFileExitsTwoNamingFileAndLine) {
   }
 }
 
+// Each kind of bad input in a copy of a bundled file: exit 2 and one located message.
+TEST(Check, EveryKindOfBadInputExitsTwoWithItsMessage) {
+  struct Case {
+    const char* file;
+    const char* from;
+    const char* to;
+    const char* message;
+  };
+  const std::vector<Case> cases{
+      {"scenes/4B-seed7.yaml", "mesh: objects/pitcher.obj", "mesh: objects/pitcher_missing.obj",
+       "at 'obstacles[6].mesh': file '"},
+      {"scenes/4B-seed7.yaml", "position: [0, 0, 0]", "position: [0, zero, 0]",
+       "at 'object.pose.position[1]': expected a number, got 'zero'"},
+      {"scenes/4B-seed7.yaml", "position: [0, 0, 0]", "position: [0, .inf, 0]",
+       "at 'object.pose.position[1]': expected a finite number, got '.inf'"},
+      {"scenes/4B-seed7.yaml", "orientation: [1, 0, 0, 0]", "orientation: [0, 0, 0, 0]",
+       "at 'object.pose.orientation': expected a unit quaternion [w, x, y, z], got the zero quaternion"},
+      {"scenes/4B-seed7.yaml", "preshape: mug", "preshape: teacup", "at 'preshape': preshape 'teacup' is not in '"},
+      {"hands/barrett/preshapes.yaml", "    f1_prox: 0.05\n", "    f1_prox: 2.6\n",
+       "at 'preshapes.mug.f1_prox': expected a number in [0, 2.443], got 2.6"},
+      {"hands/barrett/preshapes.yaml", "    f1_prox: 0.05\n", "    f1_prox: 0.05\n    f4_prox: 0.05\n",
+       "at 'preshapes.mug.f4_prox': preshape 'mug' sets joint 'f4_prox', which the URDF does not have"},
+      {"hands/barrett/barrett.yaml", "l_max: 0.120", "l_max: -0.1", "at 'l_max': expected a number in (0, inf), got -0.1"},
+      {"hands/shadow/shadow.yaml", "  FFJ3: 1\n", "  FFJ3: 1\n  FFJ9: 1\n", "at 'closing.FFJ9': joint 'FFJ9' does not exist"},
+      {"configs/paper.yaml", "population: 160", "population: 0", "at 'ga.population': expected an integer in [2, 1000000], got 0"},
+      {"configs/paper.yaml", "solver: ipopt", "solver: cplex", "at 'force_closure.solver': expected one of: ipopt, glpk; got 'cplex'"},
+  };
+  for (const Case& k : cases) {
+    const auto root = ScratchTree();
+    const std::filesystem::path copy = root / k.file;
+    std::string text = testing::ReadText(SourceDir() / k.file);
+    const size_t at = text.find(k.from);
+    ASSERT_NE(at, std::string::npos) << k.file << ": " << k.from;
+    text.replace(at, std::string(k.from).size(), k.to);
+    testing::WriteText(copy, text);
+    const Result r = Cli({"check", copy.string()});
+    EXPECT_EQ(r.status, 2) << k.file << ": " << k.to;
+    EXPECT_NE(r.err.find(copy.string() + ":"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(k.message), std::string::npos) << k.file << ": " << k.to << "\n" << r.err;
+  }
+}
+
 TEST(Check, AnInadmissiblePreshapeIsReported) {
   const Result r = Cli({"check", (SourceDir() / "tests/data/barrett_preshapes_bad.yaml").string()});
   EXPECT_EQ(r.status, 2);
