@@ -15,6 +15,7 @@ const char kUsage[] =
     "(Berenson & Srinivasa, Humanoids 2008).\n"
     "\n"
     "commands:\n"
+    "  run SCENE.yaml    plan grasps in a scene and write the grasp file\n"
     "  check FILE...     validate scene, hand sidecar, preshape set, params and URDF files\n"
     "  scene             write a generated clutter scene (YAML) to stdout\n"
     "\n"
@@ -49,7 +50,7 @@ ParsedOptions ParseOptions(const std::vector<std::string>& args, const std::vect
   opterr = 0;
   const int argc = static_cast<int>(storage.size());
   for (;;) {
-    int c = getopt_long(argc, argv.data(), "+:hv", options.data(), nullptr);
+    int c = getopt_long(argc, argv.data(), ":hv", options.data(), nullptr);
     if (c == -1) break;
     if (c == 'h') c = short_name("help");
     else if (c == 'v') c = short_name("verbose");
@@ -64,8 +65,20 @@ ParsedOptions ParseOptions(const std::vector<std::string>& args, const std::vect
       break;
     }
   }
-  for (int i = optind; i < argc; ++i) parsed.positional.push_back(storage[i]);
+  // GNU getopt permutes argv (not the strings behind it): read the positionals through argv.
+  for (int i = optind; i < argc; ++i) parsed.positional.push_back(argv[i]);
   return parsed;
+}
+
+bool ParseUnsigned(const std::string& text, uint64_t* value) {
+  if (text.empty() || text.size() > 19) return false;
+  uint64_t v = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') return false;
+    v = v * 10 + static_cast<uint64_t>(c - '0');
+  }
+  *value = v;
+  return true;
 }
 
 int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -78,9 +91,10 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
     out << kUsage;
     return 0;
   }
+  if (command == "run") return RunCommand(args, out, err);
   if (command == "check") return Check(args, out, err);
   if (command == "scene") return SceneCommand(args, out, err);
-  err << "graspsynth: unknown command '" << command << "' (expected one of: check, scene)\n\n" << kUsage;
+  err << "graspsynth: unknown command '" << command << "' (expected one of: run, check, scene)\n\n" << kUsage;
   return 2;
 }
 

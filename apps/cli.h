@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -15,6 +16,10 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
 
 int Check(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int SceneCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+/// A non-negative decimal integer, the whole string; false otherwise.
+bool ParseUnsigned(const std::string& text, uint64_t* value);
 
 /// The source tree holding hands/, scenes/ and configs/ ($GRASPSYNTH_DATA or the build's source dir).
 std::filesystem::path DataDir();

@@ -49,14 +49,7 @@ int SceneCommand(const std::vector<std::string>& args, std::ostream& out, std::o
   RandomSceneOptions scene;
   scene.object = options.values.at("object");
   const std::string seed = options.values.at("seed");
-  size_t used = 0;
-  try {
-    if (seed.empty() || seed[0] == '-') throw std::invalid_argument(seed);
-    scene.seed = std::stoull(seed, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != seed.size()) return usage_error("--seed '" + seed + "' is not a non-negative integer");
+  if (!ParseUnsigned(seed, &scene.seed)) return usage_error("--seed '" + seed + "' is not a non-negative integer");
   const std::filesystem::path data = DataDir();
   scene.objects_dir = options.Has("objects") ? std::filesystem::path(options.values.at("objects")) : data / "scenes" / "objects";
   scene.scene_dir = options.Has("relative-to") ? std::filesystem::path(options.values.at("relative-to")) : data / "scenes";

@@ -10,7 +10,7 @@ clearance:
   cone_half_angle: 0.7853981633974483     # rad; phi = 45 deg, ConCM cone half-angle
   safety_threshold: 0.05            # m; beta, a sample is unsafe when its ConCM is below this
   cylinder_rings: 3                 # rings of CylCM rays around the axis ray
-  cylinder_rays_per_ring: 12        # rays on the outermost CylCM ring
+  cylinder_ray_spacing: 0.004       # m; arc spacing of CylCM rays on each ring (catches a 4 mm rod)
   cone_rings: 3                     # rings of ConCM rays around the axis ray
   cone_rays_per_ring: 12            # rays on the outermost ConCM ring
   ray_offset: 0.0001                # m; epsilon, rays start at p + eps * n

@@ -24,3 +24,12 @@ graspsynth_stage(objects
 graspsynth_stage(scene
   SOURCES scene/scene.cc scene/random_scene.cc
   DEPS graspsynth::geometry graspsynth::world graspsynth::hand graspsynth::params)
+graspsynth_stage(clearance
+  SOURCES clearance/clearance.cc
+  DEPS graspsynth::world graspsynth::params Threads::Threads)
+graspsynth_stage(planner
+  SOURCES planner/planner.cc
+  DEPS graspsynth::clearance graspsynth::hand nanoflann::nanoflann)
+graspsynth_stage(run
+  SOURCES run/run.cc
+  DEPS graspsynth::planner graspsynth::scene)

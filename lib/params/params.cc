@@ -25,8 +25,8 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
   visit({"clearance", "safety_threshold", &p.clearance.safety_threshold, pos, {},
          "m; beta, ConCM below this marks a sample unsafe"});
   visit({"clearance", "cylinder_rings", &p.clearance.cylinder_rings, Range{0, 64}, {}, "rings of CylCM rays"});
-  visit({"clearance", "cylinder_rays_per_ring", &p.clearance.cylinder_rays_per_ring, Range{3, 1024}, {},
-         "rays on the outermost CylCM ring"});
+  visit({"clearance", "cylinder_ray_spacing", &p.clearance.cylinder_ray_spacing, pos, {},
+         "m; arc spacing of the CylCM rays on each ring"});
   visit({"clearance", "cone_rings", &p.clearance.cone_rings, Range{0, 64}, {}, "rings of ConCM rays"});
   visit({"clearance", "cone_rays_per_ring", &p.clearance.cone_rays_per_ring, Range{3, 1024}, {},
          "rays on the outermost ConCM ring"});

@@ -33,7 +33,8 @@ struct ClearanceParams {
   double cone_half_angle{M_PI / 4};  ///< rad; φ, half-angle of the ConCM cone (45°)
   double safety_threshold{0.05};     ///< m; β, a sample is unsafe when its ConCM is below this
   int cylinder_rings{3};             ///< rings of rays on the CylCM disc (besides the axis ray)
-  int cylinder_rays_per_ring{12};    ///< rays on the outermost CylCM ring (inner rings scale down)
+  double cylinder_ray_spacing{0.004};  ///< m; arc spacing of the rays on each CylCM ring: any rod
+                                       ///< of this diameter crossing the cylinder meets a ray
   int cone_rings{3};                 ///< rings of rays in the ConCM cone (besides the axis ray)
   int cone_rays_per_ring{12};        ///< rays on the outermost ConCM ring
   double ray_offset{1e-4};           ///< m; ε, rays start at p + ε·n

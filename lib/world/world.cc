@@ -70,6 +70,16 @@ btCollisionShape* MakeTriangleMesh(const Mesh& mesh, ShapeStore& store) {
   return shape;
 }
 
+// The closest hit, remembering which triangle of a mesh it was (to tell entries from exits).
+struct ClosestTriangleCallback : btCollisionWorld::ClosestRayResultCallback {
+  using ClosestRayResultCallback::ClosestRayResultCallback;
+  int triangle{-1};
+  btScalar addSingleResult(btCollisionWorld::LocalRayResult& result, bool normal_in_world) override {
+    triangle = result.m_localShapeInfo ? result.m_localShapeInfo->m_triangleIndex : -1;
+    return ClosestRayResultCallback::addSingleResult(result, normal_in_world);
+  }
+};
+
 bool Selected(BodyFilter filter, bool is_object) {
   return filter == BodyFilter::kAll || (filter == BodyFilter::kObject) == is_object;
 }
@@ -208,11 +218,12 @@ RayHit World::CastRay(const Eigen::Vector3d& from, const Eigen::Vector3d& d, dou
       Eigen::Vector3d surface_B, n_B;
       primitive->ProjectToSurface(o_B + t * d_B, &surface_B, &n_B);
       best_distance = t;
-      best = {true, t, from + d * t, X_WB.linear() * (n_B.dot(d_B) > 0 ? -n_B : n_B), static_cast<int>(i)};
+      best = {true, t, from + d * t, X_WB.linear() * (n_B.dot(d_B) > 0 ? -n_B : n_B), static_cast<int>(i),
+              primitive->Contains(o_B)};
       continue;
     }
     const btVector3 to_bt = ToBt(from + d * best_distance);
-    btCollisionWorld::ClosestRayResultCallback callback(from_bt, to_bt);
+    ClosestTriangleCallback callback(from_bt, to_bt);
     btTransform from_t(btMatrix3x3::getIdentity(), from_bt), to_t(btMatrix3x3::getIdentity(), to_bt);
     btCollisionWorld::rayTestSingle(from_t, to_t, w.ray_objects[i].get(), w.ray_shapes[i], w.transforms[i], callback);
     if (!callback.hasHit()) continue;
@@ -224,6 +235,10 @@ RayHit World::CastRay(const Eigen::Vector3d& from, const Eigen::Vector3d& d, dou
     best.p_W = from + d * distance;
     best.n_W = FromBt(callback.m_hitNormalWorld).normalized();
     best.body = static_cast<int>(i);
+    // Leaving through a triangle whose outward normal points along the ray: the origin was inside.
+    const Mesh& surface = w.bodies[i].geometry->surface;
+    best.from_inside = callback.triangle >= 0 && callback.triangle < static_cast<int>(surface.triangles.size()) &&
+                       (w.bodies[i].X_WB.linear() * surface.TriangleNormal(callback.triangle)).dot(d) > 0;
   }
   return best;
 }

@@ -47,6 +47,7 @@ struct RayHit {
   Eigen::Vector3d p_W{0, 0, 0};         ///< hit point
   Eigen::Vector3d n_W{0, 0, 0};         ///< surface normal at the hit, facing the ray's origin
   int body{-1};                         ///< index into the world's bodies
+  bool from_inside{false};              ///< the ray left the body here: its origin was inside it
 };
 
 /// Tunables of the collision world.

@@ -106,7 +106,7 @@ TEST(ParamsTest, OutOfRangeValuesAreRejected) {
       "  parent_fraction: 0\n"
       "clearance:\n"
       "  cone_half_angle: 1.5707963267948966\n"
-      "  cylinder_rays_per_ring: 2\n"
+      "  cone_rays_per_ring: 2\n"
       "sampling:\n"
       "  object_spacing: -0.001\n"
       "  sampling_seed: -1\n",
@@ -119,13 +119,13 @@ TEST(ParamsTest, OutOfRangeValuesAreRejected) {
   EXPECT_THAT(text, HasSubstr("at 'clearance.cone_half_angle': expected a number in (0, 1.5707963267948966), got "
                               "1.5707963267948966"));
   EXPECT_THAT(text,
-              HasSubstr("at 'clearance.cylinder_rays_per_ring': expected an integer in [3, 1024], got 2"));
+              HasSubstr("at 'clearance.cone_rays_per_ring': expected an integer in [3, 1024], got 2"));
   EXPECT_THAT(text, HasSubstr("at 'sampling.object_spacing': expected a number in (0, "));
   EXPECT_THAT(text, HasSubstr("at 'sampling.sampling_seed': expected a non-negative integer, got '-1'"));
   // Nothing invalid was applied.
   EXPECT_EQ(p.ga.mutation_probability, 0.25);
   EXPECT_EQ(p.ga.population, 160);
-  EXPECT_EQ(p.clearance.cylinder_rays_per_ring, 12);
+  EXPECT_EQ(p.clearance.cone_rays_per_ring, 12);
   EXPECT_EQ(p.sampling.object_spacing, 0.005);
 }
 
@@ -160,7 +160,7 @@ Params Unusual() {
   p.clearance.cone_half_angle = 1.0 / 3.0;
   p.clearance.safety_threshold = 123456.789;
   p.clearance.cylinder_rings = 0;
-  p.clearance.cylinder_rays_per_ring = 1024;
+  p.clearance.cylinder_ray_spacing = 0.0123;
   p.clearance.cone_rings = 7;
   p.clearance.cone_rays_per_ring = 5;
   p.clearance.ray_offset = 0;

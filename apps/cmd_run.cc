@@ -1,0 +1,229 @@
+// graspsynth run: plans grasps in one scene and writes the grasp file (SPEC §8).
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <sstream>
+
+#include "cli.h"
+#include "core/files.h"
+#include "run/run.h"
+
+namespace graspsynth::cli {
+namespace {
+
+const char kHelp[] =
+    "usage: graspsynth run SCENE.yaml [--hand FILE] [--preshape NAME] [--method ga|random] [--seed N]\n"
+    "                      [--threads N] [--params FILE] [--out FILE.json|FILE.csv]\n"
+    "\n"
+    "Plans grasps in one scene (paper section IV): clearance maps, seeds, the GA (or random\n"
+    "sampling), and snap of the candidates to validate; prints a summary and writes every\n"
+    "candidate (pose, joints, cost and its parts, timings) as JSON or CSV by the file's extension.\n"
+    "Validation fields are written as not yet validated.\n"
+    "\n"
+    "  --hand FILE       a hand sidecar to use instead of the scene's\n"
+    "  --preshape NAME   a preshape to use instead of the scene's\n"
+    "  --method M        ga (default) or random\n"
+    "  --seed N          the run's random seed (default 1)\n"
+    "  --threads N       threads for the clearance maps (default 1; results do not depend on it)\n"
+    "  --params FILE     parameters (default: built-in, = configs/paper.yaml); the scene's\n"
+    "                    params: block applies on top\n"
+    "  --out FILE        the grasp file (.json or .csv); nothing is written on bad input\n";
+
+std::string Num(double x) { return std::isfinite(x) ? FormatDouble(x) : "null"; }
+
+std::string Vec(const Eigen::Vector3d& v) { return "[" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + "]"; }
+
+std::string PoseJson(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q = CanonicalQuat(X);
+  return "{\"position\": " + Vec(X.translation()) + ", \"orientation\": [" + Num(q.w()) + ", " + Num(q.x()) + ", " +
+         Num(q.y()) + ", " + Num(q.z()) + "]}";
+}
+
+std::string Quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+struct Context {
+  std::string scene_path;
+  const Scene* scene;
+  const RunOptions* options;
+};
+
+std::string GraspJson(const Context& c, const RunResult& r) {
+  const Scene& scene = *c.scene;
+  const Hand& hand = *scene.hand;
+  std::ostringstream out;
+  out << "{\n  \"schema\": \"graspsynth.grasps/1\",\n";
+  out << "  \"scene\": " << Quoted(c.scene_path) << ", \"hand\": " << Quoted(hand.name())
+      << ", \"urdf\": " << Quoted(hand.sidecar().urdf.string()) << ",\n";
+  out << "  \"preshape\": " << Quoted(scene.preshape) << ", \"method\": " << Quoted(MethodName(c.options->method))
+      << ", \"seed\": " << c.options->seed << ",\n";
+  out << "  \"params\": {";
+  bool first = true;
+  for (const auto& [key, value] : FlattenParams(scene.params)) {
+    const bool is_text = key == "force_closure.solver";
+    out << (first ? "" : ", ") << Quoted(key) << ": " << (is_text ? Quoted(value) : value);
+    first = false;
+  }
+  out << "},\n";
+  out << "  \"object\": {\"mesh\": " << Quoted(scene.object.mesh.string()) << ", \"pose\": " << PoseJson(scene.object.X_WB)
+      << ", \"centroid\": " << Vec(r.object_centroid) << ", \"max_radius\": " << Num(r.object_max_radius) << "},\n";
+  out << "  \"planner\": {\"seeds\": " << r.seeds << ", \"eligible_samples\": " << r.eligible_samples
+      << ", \"object_samples\": " << r.object_samples << ", \"hand_samples\": " << r.hand_samples
+      << ", \"generations\": " << r.generations << ", \"hit_generation_cap\": " << (r.hit_generation_cap ? "true" : "false")
+      << ", \"evaluations\": " << r.evaluations << ", \"rays\": " << r.rays << ", \"best_cost\": " << Num(r.best_cost)
+      << ", \"median_cost\": " << Num(r.median_cost) << ", \"to_validate\": " << r.to_validate << "},\n";
+  out << "  \"timings\": {\"sampling_s\": " << Num(r.timings.sampling_s) << ", \"cylcm_s\": " << Num(r.timings.cylcm_s)
+      << ", \"concm_s\": " << Num(r.timings.concm_s) << ", \"cost_s\": " << Num(r.timings.cost_s)
+      << ", \"snap_s\": " << Num(r.timings.snap_s) << ", \"total_s\": " << Num(r.timings.total_s)
+      << ", \"validation_s\": 0},\n";
+  out << "  \"grasps\": [";
+  // Joints: every URDF joint with a value, at the preshape (the controller comes with validation).
+  std::string joints = "{";
+  for (int d = 0; d < hand.model().num_dofs(); ++d) {
+    joints += (d ? ", " : "") + Quoted(hand.model().dof_joint(d).name) + ": " + Num(r.preshape_q[d]);
+  }
+  joints += "}";
+  const Eigen::Isometry3d X_HR = hand.ApproachFrame(r.preshape_q).inverse();
+  for (int k = 0; k < r.to_validate; ++k) {
+    out << (k ? ",\n" : "\n");
+    if (k >= static_cast<int>(r.grasps.size())) {
+      out << "    {\"rank\": " << k + 1 << ", \"cost\": null, \"valid\": false, \"reason\": \"no_candidate\"}";
+      continue;
+    }
+    const PlannedGrasp& g = r.grasps[k];
+    const CostTerms& t = g.candidate.terms;
+    const Eigen::Isometry3d X_WH = g.snapped.Pose();
+    out << "    {\"rank\": " << g.rank << ", \"cost\": " << Num(t.cost) << ", \"cost_terms\": {\"F\": " << Num(t.fit)
+        << ", \"S\": " << Num(t.safety) << ", \"X\": " << Num(t.approach) << ", \"set\": \""
+        << (t.distal_set ? "distal" : "all") << "\"},\n"
+        << "     \"planner_hpo\": " << PoseJson(g.candidate.hpo.Pose()) << ",\n"
+        << "     \"hpo\": " << PoseJson(X_WH) << ",\n"
+        << "     \"root_pose\": " << PoseJson(X_WH * X_HR) << ",\n"
+        << "     \"joints\": " << joints << ",\n"
+        << "     \"valid\": null, \"reason\": \"not_validated\", \"epsilon\": null, \"contacts\": []}";
+  }
+  out << "\n  ]\n}\n";
+  return out.str();
+}
+
+std::string GraspCsv(const RunResult& r) {
+  std::ostringstream out;
+  out << "rank,cost,F,S,X,set,px,py,pz,qw,qx,qy,qz,planner_px,planner_py,planner_pz,planner_qw,planner_qx,planner_qy,"
+         "planner_qz,valid,reason\n";
+  for (int k = 0; k < r.to_validate; ++k) {
+    if (k >= static_cast<int>(r.grasps.size())) {
+      out << k + 1 << ",,,,,,,,,,,,,,,,,,,,false,no_candidate\n";
+      continue;
+    }
+    const PlannedGrasp& g = r.grasps[k];
+    const CostTerms& t = g.candidate.terms;
+    auto pose = [&](const Hpo& h) {
+      const Eigen::Quaterniond q = CanonicalQuat(h.Pose());
+      return Num(h.p.x()) + "," + Num(h.p.y()) + "," + Num(h.p.z()) + "," + Num(q.w()) + "," + Num(q.x()) + "," +
+             Num(q.y()) + "," + Num(q.z());
+    };
+    out << g.rank << "," << Num(t.cost) << "," << Num(t.fit) << "," << Num(t.safety) << "," << Num(t.approach) << ","
+        << (t.distal_set ? "distal" : "all") << "," << pose(g.snapped) << "," << pose(g.candidate.hpo)
+        << ",,not_validated\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const ParsedOptions options = ParseOptions(args, {{"help", false}, {"hand", true}, {"preshape", true}, {"method", true},
+                                                    {"seed", true}, {"threads", true}, {"params", true}, {"out", true}});
+  auto usage_error = [&](const std::string& message) {
+    err << "graspsynth run: " << message << "\n\n" << kHelp;
+    return 2;
+  };
+  if (!options.error.empty()) return usage_error(options.error);
+  if (options.Has("help")) {
+    out << kHelp;
+    return 0;
+  }
+  if (options.positional.size() != 1) return usage_error("expected exactly one SCENE.yaml");
+  RunOptions run;
+  if (options.Has("method") && !ParseMethod(options.values.at("method"), &run.method)) {
+    return usage_error("unknown --method '" + options.values.at("method") + "' (expected ga or random)");
+  }
+  if (options.Has("seed") && !ParseUnsigned(options.values.at("seed"), &run.seed)) {
+    return usage_error("--seed '" + options.values.at("seed") + "' is not a non-negative integer");
+  }
+  if (options.Has("threads")) {
+    uint64_t threads = 0;
+    if (!ParseUnsigned(options.values.at("threads"), &threads) || threads < 1 || threads > 256) {
+      return usage_error("--threads '" + options.values.at("threads") + "' is not an integer in [1, 256]");
+    }
+    run.threads = static_cast<int>(threads);
+  }
+  std::filesystem::path out_path;
+  if (options.Has("out")) {
+    out_path = options.values.at("out");
+    if (out_path.extension() != ".json" && out_path.extension() != ".csv") {
+      return usage_error("--out '" + out_path.string() + "' must end in .json or .csv");
+    }
+  }
+
+  // Inputs, strictly; nothing is written if any is bad.
+  Diagnostics diagnostics;
+  Params params;
+  if (options.Has("params")) LoadParamsFile(options.values.at("params"), &params, diagnostics);
+  std::optional<Scene> scene;
+  if (!diagnostics.HasErrors()) scene = LoadScene(options.positional[0], params, diagnostics);
+  if (scene && options.Has("hand")) {
+    scene->hand = Hand::Load(options.values.at("hand"), diagnostics);
+  }
+  if (scene && scene->hand && options.Has("preshape")) scene->preshape = options.values.at("preshape");
+  if (scene && scene->hand && (options.Has("hand") || options.Has("preshape"))) {
+    const Preshape* preshape = scene->hand->FindPreshape(scene->preshape);
+    if (!preshape) {
+      diagnostics.Error({}, "", "preshape '" + scene->preshape + "' is not a preshape of hand '" + scene->hand->name() + "'");
+    } else if (const Admissibility a = CheckAdmissible(*scene->hand, *preshape, scene->params); !a.admissible) {
+      diagnostics.Error({}, "", "preshape '" + scene->preshape + "' is not admissible: " + a.explanation);
+    }
+  }
+  for (const Diagnostic& d : diagnostics.items()) err << d.Format() << "\n";
+  if (diagnostics.HasErrors() || !scene || !scene->hand) return 2;
+
+  const RunResult r = RunPlanner(*scene, run);
+
+  char line[256];
+  out << "graspsynth run: " << options.positional[0] << ", hand " << scene->hand->name() << ", preshape " << scene->preshape
+      << ", method " << MethodName(run.method) << ", seed " << run.seed << "\n";
+  out << "  object samples " << r.object_samples << " (" << r.eligible_samples << " clear the fixed part), hand samples "
+      << r.hand_samples << "\n";
+  const double clearance_s = r.timings.cylcm_s + r.timings.concm_s;
+  std::snprintf(line, sizeof(line), "  clearance maps: CylCM %.3f s, ConCM %.3f s (%lld rays, %.2f M rays/s, %d thread%s)\n",
+                r.timings.cylcm_s, r.timings.concm_s, r.rays, clearance_s > 0 ? r.rays / clearance_s / 1e6 : 0.0,
+                run.threads, run.threads == 1 ? "" : "s");
+  out << line;
+  std::snprintf(line, sizeof(line), "  search: %d seeds, %d generations%s, %lld cost evaluations, %.3f s (%.1f us each)\n",
+                r.seeds, r.generations, r.hit_generation_cap ? " (hit the cap)" : "", r.evaluations, r.timings.cost_s,
+                r.evaluations ? 1e6 * r.timings.cost_s / r.evaluations : 0.0);
+  out << line;
+  std::snprintf(line, sizeof(line), "  cost: best %.6g, median %.6g; %d to validate, %d with a finite cost; snap %.4f s; total %.3f s\n",
+                r.best_cost, r.median_cost, r.to_validate, static_cast<int>(r.grasps.size()), r.timings.snap_s,
+                r.timings.total_s);
+  out << line;
+  if (!out_path.empty()) {
+    const Context context{options.positional[0], &*scene, &run};
+    try {
+      WriteFileAtomically(out_path, out_path.extension() == ".json" ? GraspJson(context, r) : GraspCsv(r));
+    } catch (const std::exception& e) {
+      err << "graspsynth run: " << e.what() << "\n";
+      return 1;
+    }
+    out << "  wrote " << out_path.string() << "\n";
+  }
+  return r.grasps.empty() ? 1 : 0;
+}
+
+}  // namespace graspsynth::cli

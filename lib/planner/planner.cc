@@ -1,0 +1,294 @@
+#include "planner/planner.h"
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace graspsynth {
+
+Hpo Hpo::FromPose(const Eigen::Isometry3d& X_WH) {
+  Hpo h;
+  h.p = X_WH.translation();
+  h.q = Eigen::Quaterniond(X_WH.rotation()).normalized();
+  return h;
+}
+
+// ---- The kd-tree over (p, α·n) ----
+
+struct CostModel::Index {
+  // nanoflann's dataset adaptor over a flat array of 6-D points.
+  struct Points {
+    std::vector<std::array<double, 6>> data;
+    size_t kdtree_get_point_count() const { return data.size(); }
+    double kdtree_get_pt(size_t i, size_t dim) const { return data[i][dim]; }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const {
+      return false;
+    }
+  };
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>, Points, 6, uint32_t>;
+  Points points;
+  std::unique_ptr<Tree> tree;
+};
+
+CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, HandSamples hand_samples,
+                     BoundingCylinder cylinder, const CostParams& params)
+    : object_samples_(std::move(object_samples)),
+      unsafe_(std::move(unsafe)),
+      hand_samples_(std::move(hand_samples)),
+      cylinder_(cylinder),
+      params_(params),
+      index_(std::make_unique<Index>()) {
+  const double a = params_.direction_weight;
+  for (const DirectedPoint& s : object_samples_) {
+    index_->points.data.push_back({s.p.x(), s.p.y(), s.p.z(), a * s.n.x(), a * s.n.y(), a * s.n.z()});
+  }
+  index_->tree = std::make_unique<Index::Tree>(6, index_->points, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  index_->tree->buildIndex();
+  // The fixed part's cylinder in H spans z in [-length, 0].
+  CollisionGeometry g;
+  Eigen::Isometry3d X_HC = Eigen::Isometry3d::Identity();
+  X_HC.translation().z() = -0.5 * cylinder_.length;
+  g.primitives.push_back({Primitive::Cylinder(cylinder_.radius, cylinder_.length), X_HC});
+  cylinder_shape_ = std::make_unique<CollisionShape>(g);
+}
+
+CostModel::~CostModel() = default;
+
+int CostModel::Nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double* distance) const {
+  const double a = params_.direction_weight;
+  const double query[6] = {p.x(), p.y(), p.z(), a * d.x(), a * d.y(), a * d.z()};
+  uint32_t index = 0;
+  double squared = 0;
+  index_->tree->knnSearch(query, 1, &index, &squared);
+  // nanoflann gives squared distances; the cost uses distances.
+  *distance = std::sqrt(squared);
+  return static_cast<int>(index);
+}
+
+CostTerms CostModel::Fit(const Hpo& hpo) const {
+  const Eigen::Isometry3d X_WH = hpo.Pose();
+  const Eigen::Matrix3d R = X_WH.linear();
+  double sum_all = 0, sum_distal = 0;
+  int n_all = 0, n_distal = 0;
+  double unsafe_all = 0, unsafe_distal = 0;
+  const DirectedPoints& h = hand_samples_.points;
+  for (size_t i = 0; i < h.size(); ++i) {
+    // Hand directions are negated: a perfect fit has d_hand = -n_object.
+    double distance = 0;
+    const int nn = Nearest(X_WH * h[i].p, -(R * h[i].n), &distance);
+    const double unsafe = distance <= params_.match_radius ? unsafe_[nn] : 0.0;
+    sum_all += distance;
+    unsafe_all += unsafe;
+    ++n_all;
+    if (hand_samples_.distal[i]) {
+      sum_distal += distance;
+      unsafe_distal += unsafe;
+      ++n_distal;
+    }
+  }
+  CostTerms terms;
+  const double f_all = n_all ? sum_all / n_all : std::numeric_limits<double>::infinity();
+  const double f_distal = n_distal ? sum_distal / n_distal : std::numeric_limits<double>::infinity();
+  terms.distal_set = f_distal < f_all;
+  terms.fit = std::min(f_all, f_distal);
+  terms.safety = terms.distal_set ? unsafe_distal : unsafe_all;
+  terms.approach = 1;
+  terms.cost = terms.fit + params_.safety_weight * terms.safety;
+  return terms;
+}
+
+CostTerms CostModel::Evaluate(const Hpo& hpo, ContactQuery& query) const {
+  // X first: a blocked approach makes the rest irrelevant.
+  if (query.MaxPenetration(*cylinder_shape_, hpo.Pose(), BodyFilter::kObstacles) > 0) {
+    CostTerms blocked;
+    blocked.approach = 0;
+    blocked.cost = std::numeric_limits<double>::infinity();
+    const CostTerms fit = Fit(hpo);
+    blocked.fit = fit.fit;
+    blocked.safety = fit.safety;
+    blocked.distal_set = fit.distal_set;
+    return blocked;
+  }
+  return Fit(hpo);
+}
+
+std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> CostModel::Matches(const Hpo& hpo, bool distal_set) const {
+  const Eigen::Isometry3d X_WH = hpo.Pose();
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> matches;
+  const DirectedPoints& h = hand_samples_.points;
+  for (size_t i = 0; i < h.size(); ++i) {
+    if (distal_set && !hand_samples_.distal[i]) continue;
+    double distance = 0;
+    const Eigen::Vector3d p_W = X_WH * h[i].p;
+    const int nn = Nearest(p_W, -(X_WH.linear() * h[i].n), &distance);
+    matches.emplace_back(p_W, object_samples_[nn].p);
+  }
+  return matches;
+}
+
+// ---- Seeds ----
+
+std::vector<Hpo> DrawSeeds(const DirectedPoints& samples, const std::vector<double>& cylcm, double cylinder_length,
+                           double l_max, int count, Rng& rng, std::vector<int>* chosen) {
+  // Cumulative CylCM over the samples that clear the fixed part.
+  std::vector<int> eligible;
+  std::vector<double> cumulative;
+  double total = 0;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    if (cylcm[i] <= cylinder_length) continue;
+    total += cylcm[i];
+    eligible.push_back(static_cast<int>(i));
+    cumulative.push_back(total);
+  }
+  std::vector<Hpo> seeds;
+  if (eligible.empty()) return seeds;
+  for (int k = 0; k < count; ++k) {
+    const double u = rng.Uniform() * total;
+    const size_t j = std::min(eligible.size() - 1, static_cast<size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), u) -
+                                                                        cumulative.begin()));
+    const DirectedPoint& s = samples[eligible[j]];
+    const double h = rng.Uniform();
+    const double roll = rng.Uniform(0, 2 * M_PI);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = RotationZTo(-s.n) * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    X.translation() = s.p + h * l_max * s.n;
+    seeds.push_back(Hpo::FromPose(X));
+    if (chosen) chosen->push_back(eligible[j]);
+  }
+  return seeds;
+}
+
+// ---- GA ----
+
+std::pair<Hpo, Hpo> Crossover(const Hpo& a, const Hpo& b) {
+  Hpo first, second;
+  first.q = a.q;
+  first.p = b.p;
+  second.q = b.q;
+  second.p = a.p;
+  return {first, second};
+}
+
+Hpo Mutate(const Hpo& hpo, const GaParams& params, Rng& rng) {
+  Hpo out = hpo;
+  double* q[4] = {&out.q.w(), &out.q.x(), &out.q.y(), &out.q.z()};
+  for (double* value : q) {
+    if (rng.Uniform() < params.mutation_probability) *value += rng.Uniform(-params.quaternion_mutation, params.quaternion_mutation);
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (rng.Uniform() < params.mutation_probability) out.p[a] += rng.Uniform(-params.position_mutation, params.position_mutation);
+  }
+  if (out.q.norm() < 1e-12) out.q = hpo.q;  // a (measure-zero) collapse keeps the parent's
+  out.q.normalize();
+  return out;
+}
+
+bool Converged(const std::vector<double>& best, double tolerance, int generations) {
+  if (static_cast<int>(best.size()) <= generations) return false;
+  // The last `generations` changes must each be below tolerance (relative to the earlier best).
+  for (size_t i = best.size() - generations; i < best.size(); ++i) {
+    const double before = best[i - 1], now = best[i];
+    if (std::isinf(before) && std::isinf(now)) continue;
+    if (std::isinf(before) || std::isinf(now)) return false;
+    if (std::abs(before - now) > tolerance * std::abs(before)) return false;
+  }
+  return true;
+}
+
+namespace {
+
+void SortByCost(std::vector<Candidate>* population) {
+  // Stable: equal costs keep their order, so the ranking is deterministic.
+  std::stable_sort(population->begin(), population->end(),
+                   [](const Candidate& a, const Candidate& b) { return a.terms.cost < b.terms.cost; });
+}
+
+}  // namespace
+
+GaResult RunGa(const CostModel& model, const std::vector<Hpo>& seeds, const GaParams& params, Rng& rng, ContactQuery& query) {
+  GaResult result;
+  for (const Hpo& s : seeds) result.population.push_back({s, model.Evaluate(s, query)});
+  result.evaluations = static_cast<long long>(seeds.size());
+  SortByCost(&result.population);
+  if (result.population.empty()) return result;
+  result.best_history.push_back(result.population.front().terms.cost);
+
+  const size_t size = result.population.size();
+  if (size < 2) return result;
+  const size_t parents = std::clamp<size_t>(static_cast<size_t>(std::round(params.parent_fraction * size)), 2, size);
+  while (!Converged(result.best_history, params.convergence_tolerance, params.convergence_generations)) {
+    if (result.generations >= params.max_generations) {
+      result.hit_cap = true;
+      break;
+    }
+    ++result.generations;
+    // The best `parents` survive; random pairs of them fill the rest with mutated children.
+    std::vector<Candidate> next(result.population.begin(), result.population.begin() + parents);
+    while (next.size() < size) {
+      const size_t i = rng.UniformIndex(parents);
+      size_t j = rng.UniformIndex(parents - 1);
+      if (j >= i) ++j;
+      auto [a, b] = Crossover(next[i].hpo, next[j].hpo);
+      for (Hpo child : {a, b}) {
+        if (next.size() >= size) break;
+        child = Mutate(child, params, rng);
+        next.push_back({child, model.Evaluate(child, query)});
+        ++result.evaluations;
+      }
+    }
+    result.population = std::move(next);
+    SortByCost(&result.population);
+    result.best_history.push_back(result.population.front().terms.cost);
+  }
+  return result;
+}
+
+std::vector<Candidate> RankSeeds(const CostModel& model, const std::vector<Hpo>& seeds, ContactQuery& query) {
+  std::vector<Candidate> ranked;
+  ranked.reserve(seeds.size());
+  for (const Hpo& s : seeds) ranked.push_back({s, model.Evaluate(s, query)});
+  SortByCost(&ranked);
+  return ranked;
+}
+
+// ---- Snap ----
+
+Eigen::Isometry3d RigidFit(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  if (a.empty() || a.size() != b.size()) return X;
+  Eigen::Vector3d ca = Eigen::Vector3d::Zero(), cb = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < a.size(); ++i) {
+    ca += a[i];
+    cb += b[i];
+  }
+  ca /= static_cast<double>(a.size());
+  cb /= static_cast<double>(b.size());
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < a.size(); ++i) H += (a[i] - ca) * (b[i] - cb).transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  // R = V diag(1, 1, det(V Uᵀ)) Uᵀ: the nearest rotation, never a reflection.
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
+  const Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();
+  X.linear() = R;
+  X.translation() = cb - R * ca;
+  return X;
+}
+
+Hpo Snap(const CostModel& model, const Candidate& candidate) {
+  const auto matches = model.Matches(candidate.hpo, candidate.terms.distal_set);
+  std::vector<Eigen::Vector3d> from, to;
+  for (const auto& [hand, object] : matches) {
+    from.push_back(hand);
+    to.push_back(object);
+  }
+  if (from.size() < 3) return candidate.hpo;
+  return Hpo::FromPose(RigidFit(from, to) * candidate.hpo.Pose());
+}
+
+}  // namespace graspsynth

@@ -1,0 +1,121 @@
+// The planner of the paper's §IV (SPEC §3): seeds from the cylindrical clearance map, the cost
+// C = (F + ζ·S) / X, the genetic algorithm, the random-sampling baseline and snap.
+//
+// `CostModel` is the const per-scene model (object samples with their kd-tree and safety costs,
+// the hand's contact samples, the fixed part's cylinder); evaluations take a per-thread
+// ContactQuery for the X term. Every random draw comes from the Rng passed in.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "clearance/clearance.h"
+#include "core/pose.h"
+#include "geometry/sampling.h"
+#include "hand/hand.h"
+#include "params/params.h"
+#include "world/world.h"
+
+namespace graspsynth {
+
+/// A hand position and orientation: the pose X_WH of the hand frame H in the world.
+struct Hpo {
+  Eigen::Vector3d p{0, 0, 0};
+  Eigen::Quaterniond q{Eigen::Quaterniond::Identity()};
+  Eigen::Isometry3d Pose() const { return MakePose(p, q); }
+  static Hpo FromPose(const Eigen::Isometry3d& X_WH);
+};
+
+/// The cost and its parts.
+struct CostTerms {
+  double fit{0};          ///< F, mean 6-D nearest-neighbour distance of the better sample set
+  double safety{0};       ///< S, unsafe matched object samples within γ
+  double approach{1};     ///< X, 0 when the fixed part's cylinder meets an obstacle
+  double cost{0};         ///< C = (F + ζ·S) / X (+inf when X = 0)
+  bool distal_set{false}; ///< F (and S) came from the fingertip samples, not all samples
+};
+
+/// One evaluated pose.
+struct Candidate {
+  Hpo hpo;
+  CostTerms terms;
+};
+
+/// The per-scene cost model (const, shared by threads).
+class CostModel {
+ public:
+  /// `object_samples` with their safety costs `unsafe` (index-aligned), the hand samples in H,
+  /// the fixed part's bounding cylinder.
+  CostModel(DirectedPoints object_samples, std::vector<char> unsafe, HandSamples hand_samples,
+            BoundingCylinder cylinder, const CostParams& params);
+  ~CostModel();
+  CostModel(const CostModel&) = delete;
+  CostModel& operator=(const CostModel&) = delete;
+
+  /// C and its parts at the pose; `query` (this thread's) tests the cylinder against obstacles.
+  CostTerms Evaluate(const Hpo& hpo, ContactQuery& query) const;
+  /// The fit part only (no X test), for tests and snap.
+  CostTerms Fit(const Hpo& hpo) const;
+
+  /// Nearest object sample (6-D metric) to a directed query point; its distance in *distance.
+  int Nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double* distance) const;
+
+  /// (hand sample in world, its nearest object sample's position) for the chosen sample set.
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> Matches(const Hpo& hpo, bool distal_set) const;
+
+  const DirectedPoints& object_samples() const { return object_samples_; }
+  const HandSamples& hand_samples() const { return hand_samples_; }
+  const BoundingCylinder& cylinder() const { return cylinder_; }
+  const CostParams& params() const { return params_; }
+
+ private:
+  struct Index;
+  DirectedPoints object_samples_;
+  std::vector<char> unsafe_;
+  HandSamples hand_samples_;
+  BoundingCylinder cylinder_;
+  CostParams params_;
+  std::unique_ptr<Index> index_;
+  std::unique_ptr<CollisionShape> cylinder_shape_;
+};
+
+/// Seeds (paper Eq. 1): among samples whose CylCM exceeds `cylinder_length`, draw `count` with
+/// probability proportional to CylCM (with replacement); HPO_p = p + h·l_max·n with h ~ U[0, 1];
+/// H's +z along −n with a uniformly random roll. `chosen` receives the sample indices.
+std::vector<Hpo> DrawSeeds(const DirectedPoints& samples, const std::vector<double>& cylcm, double cylinder_length,
+                           double l_max, int count, Rng& rng, std::vector<int>* chosen = nullptr);
+
+/// Crossover (SPEC §3.5): child a takes a's orientation and b's position, child b the reverse.
+std::pair<Hpo, Hpo> Crossover(const Hpo& a, const Hpo& b);
+/// Mutation: each of the 7 values perturbed with probability p (uniform ±quaternion_mutation for
+/// the quaternion's components, ±position_mutation for the position), then renormalised.
+Hpo Mutate(const Hpo& hpo, const GaParams& params, Rng& rng);
+/// The convergence rule: true when the best cost has changed by less than `tolerance` (relative)
+/// over the last `generations` generations (history holds the best cost of every generation).
+bool Converged(const std::vector<double>& best_history, double tolerance, int generations);
+
+/// What a GA run returns.
+struct GaResult {
+  std::vector<Candidate> population;  ///< final population, ranked by cost
+  int generations{0};
+  bool hit_cap{false};
+  long long evaluations{0};
+  std::vector<double> best_history;
+};
+
+/// The genetic algorithm from `seeds` (their count is the population).
+GaResult RunGa(const CostModel& model, const std::vector<Hpo>& seeds, const GaParams& params, Rng& rng, ContactQuery& query);
+
+/// Every seed evaluated and ranked by cost (the random-sampling baseline, SPEC §3.6).
+std::vector<Candidate> RankSeeds(const CostModel& model, const std::vector<Hpo>& seeds, ContactQuery& query);
+
+/// The rigid transform (R, t) minimising Σ |R·a_i + t − b_i|² (Arun et al. by SVD, with the
+/// reflection case det = −1 corrected as in Umeyama/Eggert).
+Eigen::Isometry3d RigidFit(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b);
+
+/// Snap (SPEC §3.7): the candidate moved by the rigid fit of its matched hand samples (of the set
+/// that gave F) onto their nearest object samples.
+Hpo Snap(const CostModel& model, const Candidate& candidate);
+
+}  // namespace graspsynth

@@ -1,0 +1,57 @@
+// One planning run on a scene (SPEC §1 `graspsynth run`): object samples, clearance maps, hand
+// samples, the cost model, GA or random sampling, and snap of the candidates to validate.
+// Validation (the grasping controller and force closure) is a later stage.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "planner/planner.h"
+#include "scene/scene.h"
+
+namespace graspsynth {
+
+enum class Method { kGa, kRandom };
+
+/// Parses "ga" / "random"; false otherwise.
+bool ParseMethod(const std::string& text, Method* method);
+std::string MethodName(Method method);
+
+struct RunOptions {
+  Method method{Method::kGa};
+  uint64_t seed{1};
+  int threads{1};  ///< for the clearance maps; results do not depend on it
+};
+
+/// A candidate handed to validation: the planner's pose and cost, and the snapped pose.
+struct PlannedGrasp {
+  int rank{0};
+  Candidate candidate;  ///< as the planner ranked it
+  Hpo snapped;          ///< after snap: what validation receives
+};
+
+struct RunResult {
+  std::vector<PlannedGrasp> grasps;  ///< the top candidates with finite cost, ranked
+  int to_validate{0};                ///< how many the method must validate (16 for the GA)
+  int seeds{0};
+  int eligible_samples{0};  ///< object samples whose CylCM exceeds the fixed cylinder's length
+  int generations{0};
+  bool hit_generation_cap{false};
+  long long evaluations{0};
+  long long rays{0};
+  double best_cost{0};
+  double median_cost{0};  ///< of the finite costs of the final population / ranking
+  int object_samples{0};
+  int hand_samples{0};
+  Eigen::Vector3d object_centroid{0, 0, 0};
+  double object_max_radius{0};
+  Eigen::VectorXd preshape_q;
+  struct Timings {
+    double sampling_s{0}, cylcm_s{0}, concm_s{0}, cost_s{0}, snap_s{0}, total_s{0};
+  } timings;
+};
+
+/// Plans grasps in a loaded scene with its hand and preshape.
+RunResult RunPlanner(const Scene& scene, const RunOptions& options);
+
+}  // namespace graspsynth
