@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's first command: set up, build, and run the main job on the bundled scene.
-# (Until `graspsynth run` exists, the main job is the scene's summary: `graspsynth check -v`.)
+# The main job: the scene's summary, then `graspsynth run` (planning; validation is not built yet).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh" >/dev/null
 "$root/build/apps/graspsynth" check -v "$root/scenes/4B-seed7.yaml"
+"$root/build/apps/graspsynth" run "$root/scenes/4B-seed7.yaml" --out "$root/build/grasps-4B-seed7.json"

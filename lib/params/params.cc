@@ -43,6 +43,7 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
   visit({"ga", "position_mutation", &p.ga.position_mutation, nonneg, {}, "m; +- position perturbation"});
   visit({"ga", "convergence_tolerance", &p.ga.convergence_tolerance, nonneg, {}, "relative best-cost change"});
   visit({"ga", "convergence_generations", &p.ga.convergence_generations, count, {}, "generations without change"});
+  visit({"ga", "convergence_top", &p.ga.convergence_top, count, {}, "best individuals whose mean cost the rule watches"});
   visit({"ga", "max_generations", &p.ga.max_generations, count, {}, "generation cap"});
   visit({"ga", "validate_fraction", &p.ga.validate_fraction, unit_open, {}, "top fraction validated"});
 

@@ -202,6 +202,14 @@ bool Converged(const std::vector<double>& best, double tolerance, int generation
 
 namespace {
 
+// The quantity the stopping rule watches: the mean cost of the `top` best (sorted) individuals.
+double Watched(const std::vector<Candidate>& sorted, int top) {
+  const size_t k = std::min<size_t>(std::max(1, top), sorted.size());
+  double sum = 0;
+  for (size_t i = 0; i < k; ++i) sum += sorted[i].terms.cost;
+  return sum / static_cast<double>(k);
+}
+
 void SortByCost(std::vector<Candidate>* population) {
   // Stable: equal costs keep their order, so the ranking is deterministic.
   std::stable_sort(population->begin(), population->end(),
@@ -216,7 +224,7 @@ GaResult RunGa(const CostModel& model, const std::vector<Hpo>& seeds, const GaPa
   result.evaluations = static_cast<long long>(seeds.size());
   SortByCost(&result.population);
   if (result.population.empty()) return result;
-  result.best_history.push_back(result.population.front().terms.cost);
+  result.best_history.push_back(Watched(result.population, params.convergence_top));
 
   const size_t size = result.population.size();
   if (size < 2) return result;
@@ -243,7 +251,7 @@ GaResult RunGa(const CostModel& model, const std::vector<Hpo>& seeds, const GaPa
     }
     result.population = std::move(next);
     SortByCost(&result.population);
-    result.best_history.push_back(result.population.front().terms.cost);
+    result.best_history.push_back(Watched(result.population, params.convergence_top));
   }
   return result;
 }

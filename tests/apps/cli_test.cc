@@ -208,6 +208,77 @@ TEST(SceneCommand, BadUsageExitsTwoAndWritesNothing) {
   }
 }
 
+// Timing values replaced by a placeholder: everything else must match byte for byte.
+std::string MaskTimings(const std::string& text) {
+  std::string out;
+  size_t at = 0;
+  while (true) {
+    const size_t key = text.find("_s\": ", at);
+    if (key == std::string::npos) break;
+    const size_t value = key + 5;
+    size_t end = value;
+    while (end < text.size() && text[end] != ',' && text[end] != '}') ++end;
+    out += text.substr(at, value - at) + "T";
+    at = end;
+  }
+  return out + text.substr(at);
+}
+
+TEST(RunCommand, SameSeedSameFileForOneAndTwoThreads) {
+  const auto dir = testing::FreshTempDir("run");
+  const std::string scene = (SourceDir() / "scenes/4B-seed7.yaml").string();
+  const Result one = Cli({"run", scene, "--seed", "5", "--threads", "1", "--out", (dir / "one.json").string()});
+  const Result two = Cli({"run", scene, "--seed", "5", "--threads", "2", "--out", (dir / "two.json").string()});
+  ASSERT_EQ(one.status, 0) << one.err;
+  ASSERT_EQ(two.status, 0) << two.err;
+  const std::string a = testing::ReadText(dir / "one.json"), b = testing::ReadText(dir / "two.json");
+  EXPECT_EQ(MaskTimings(a), MaskTimings(b));
+  EXPECT_NE(a.find("\"cylcm_s\": "), std::string::npos);
+  EXPECT_NE(MaskTimings(a).find("\"cylcm_s\": T"), std::string::npos);
+  // The file's fixed keys (SPEC §8).
+  for (const char* key : {"\"scene\": ", "\"hand\": \"barrett\"", "\"urdf\": ", "\"preshape\": \"mug\"", "\"method\": \"ga\"",
+                          "\"seed\": 5", "\"params\": {", "\"object\": {", "\"centroid\": ", "\"max_radius\": ", "\"timings\": {",
+                          "\"grasps\": [", "\"rank\": 16", "\"hpo\": ", "\"root_pose\": ", "\"joints\": {\"f1_spread\": 0",
+                          "\"cost_terms\": {\"F\": "}) {
+    EXPECT_NE(a.find(key), std::string::npos) << key;
+  }
+  EXPECT_NE(one.out.find("search: 160 seeds"), std::string::npos) << one.out;
+  // A different seed, a different file.
+  const Result other = Cli({"run", scene, "--seed", "6", "--out", (dir / "other.json").string()});
+  ASSERT_EQ(other.status, 0);
+  EXPECT_NE(MaskTimings(testing::ReadText(dir / "other.json")), MaskTimings(a));
+}
+
+TEST(RunCommand, RandomSamplingToCsv) {
+  const auto dir = testing::FreshTempDir("run");
+  const Result r = Cli({"run", (SourceDir() / "scenes/4B-seed7.yaml").string(), "--method", "random", "--out",
+                        (dir / "g.csv").string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = testing::ReadText(dir / "g.csv");
+  EXPECT_EQ(csv.rfind("rank,cost,F,S,X,set,px,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1008);  // the top 10 % of 10,080
+  EXPECT_NE(r.out.find("search: 10080 seeds"), std::string::npos) << r.out;
+}
+
+TEST(RunCommand, BadInputWritesNothing) {
+  const auto dir = testing::FreshTempDir("run");
+  const auto out = dir / "g.json";
+  const std::string scene = (SourceDir() / "scenes/4B-seed7.yaml").string();
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"run", scene, "--method", "annealing", "--out", out.string()},
+        {"run", scene, "--seed", "x", "--out", out.string()},
+        {"run", scene, "--threads", "0", "--out", out.string()},
+        {"run", scene, "--out", (dir / "g.txt").string()},
+        {"run", scene, "--preshape", "cup", "--out", out.string()},
+        {"run", "/nonexistent.yaml", "--out", out.string()},
+        {"run", "--out", out.string()}}) {
+    const Result r = Cli(args);
+    EXPECT_EQ(r.status, 2) << args[2];
+    EXPECT_FALSE(std::filesystem::exists(out)) << args[2];
+    EXPECT_FALSE(std::filesystem::exists(dir / "g.txt"));
+  }
+}
+
 TEST(Main, HelpAndUnknownCommands) {
   EXPECT_EQ(Cli({"--help"}).status, 0);
   EXPECT_EQ(Cli({}).status, 2);

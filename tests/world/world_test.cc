@@ -164,6 +164,17 @@ TEST(WorldRays, TwoThreadsGiveExactlyTheSameHitsAsOne) {
   EXPECT_GT(hits, 500);
 }
 
+TEST(WorldRays, RaysThatStartInsideABodySaySo) {
+  World world({{PrimitiveBody(Primitive::Box({0.1, 0.1, 0.1}), "box"), At(0, 0, 0), false},
+               {MeshBody(Primitive::Sphere(0.05), 0.004, "ball"), At(0.3, 0, 0), false}});
+  EXPECT_TRUE(world.CastRay({0, 0, 0}, Eigen::Vector3d::UnitX(), 1.0).from_inside);       // inside the box
+  EXPECT_TRUE(world.CastRay({0.3, 0, 0}, Eigen::Vector3d::UnitY(), 1.0).from_inside);     // inside the mesh ball
+  const RayHit outside = world.CastRay({0.15, 0, 0}, Eigen::Vector3d::UnitX(), 1.0);
+  ASSERT_TRUE(outside.hit);
+  EXPECT_FALSE(outside.from_inside);
+  EXPECT_FALSE(world.CastRay({-0.2, 0, 0}, Eigen::Vector3d::UnitX(), 1.0).from_inside);
+}
+
 TEST(WorldInside, PrimitivesAndMeshes) {
   World world({{PrimitiveBody(Primitive::Box({0.1, 0.1, 0.1}), "box"), At(0, 0, 0), false},
                {MeshBody(Primitive::Sphere(0.05), 0.004, "ball"), At(0.3, 0, 0), true}});

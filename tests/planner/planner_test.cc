@@ -1,0 +1,328 @@
+// The planner's parts against brute force and constructed cases: nearest neighbours, F, S, X,
+// seeds (Eq. 1, proportional choice, uniform h and roll), the GA operators and stopping rule,
+// and snap.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/planner.h"
+#include "util/test_util.h"
+
+namespace graspsynth {
+namespace {
+
+DirectedPoint Dp(const Eigen::Vector3d& p, const Eigen::Vector3d& n) { return {p, n.normalized()}; }
+
+DirectedPoints RandomPoints(int n, Rng& rng, double extent = 0.1) {
+  DirectedPoints points;
+  for (int i = 0; i < n; ++i) {
+    points.push_back(Dp({rng.Uniform(-extent, extent), rng.Uniform(-extent, extent), rng.Uniform(-extent, extent)},
+                        rng.UniformRotation() * Eigen::Vector3d::UnitZ()));
+  }
+  return points;
+}
+
+HandSamples MakeHand(const DirectedPoints& points, const std::vector<bool>& distal) {
+  HandSamples h;
+  h.points = points;
+  h.distal = distal;
+  h.link.assign(points.size(), 0);
+  return h;
+}
+
+// The 6-D metric of SPEC §2, directly.
+double Distance6(const Eigen::Vector3d& p, const Eigen::Vector3d& d, const DirectedPoint& o, double alpha) {
+  Eigen::Matrix<double, 6, 1> v;
+  v << p - o.p, alpha * (d - o.n);
+  return v.norm();
+}
+
+const BoundingCylinder kCylinder{0.067, 0.080};
+
+TEST(CostModel, NearestNeighbourEqualsBruteForce) {
+  Rng rng(testing::TestSeed(1));
+  const DirectedPoints object = RandomPoints(3000, rng);
+  const CostModel model(object, std::vector<char>(object.size(), 0), MakeHand({}, {}), kCylinder, CostParams{});
+  for (int q = 0; q < 500; ++q) {
+    const DirectedPoint query = RandomPoints(1, rng, 0.12)[0];
+    double distance = 0;
+    const int nn = model.Nearest(query.p, query.n, &distance);
+    double best = std::numeric_limits<double>::infinity();
+    for (const DirectedPoint& o : object) best = std::min(best, Distance6(query.p, query.n, o, 0.01));
+    EXPECT_NEAR(distance, best, 1e-12);
+    EXPECT_NEAR(Distance6(query.p, query.n, object[nn], 0.01), best, 1e-12);
+  }
+}
+
+TEST(CostModel, FitIsTheMeanOfUnsquaredSixDimensionalDistances) {
+  Rng rng(testing::TestSeed(2));
+  const DirectedPoints object = RandomPoints(800, rng);
+  const DirectedPoints hand = RandomPoints(60, rng, 0.05);
+  std::vector<bool> distal(hand.size());
+  for (size_t i = 0; i < hand.size(); ++i) distal[i] = i % 3 == 0;
+  const CostModel model(object, std::vector<char>(object.size(), 0), MakeHand(hand, distal), kCylinder, CostParams{});
+  for (int k = 0; k < 20; ++k) {
+    Hpo hpo;
+    hpo.p = Eigen::Vector3d(rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05));
+    hpo.q = rng.UniformRotation();
+    const Eigen::Isometry3d X = hpo.Pose();
+    double all = 0, tips = 0;
+    int n_tips = 0;
+    for (size_t i = 0; i < hand.size(); ++i) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const DirectedPoint& o : object) best = std::min(best, Distance6(X * hand[i].p, -(X.linear() * hand[i].n), o, 0.01));
+      all += best;
+      if (distal[i]) {
+        tips += best;
+        ++n_tips;
+      }
+    }
+    all /= hand.size();
+    tips /= n_tips;
+    const CostTerms t = model.Fit(hpo);
+    EXPECT_NEAR(t.fit, std::min(all, tips), 1e-12);
+    EXPECT_EQ(t.distal_set, tips < all);
+    EXPECT_NEAR(t.cost, t.fit, 1e-15);  // S = 0: nothing unsafe
+  }
+}
+
+TEST(CostModel, PerfectFitIsZeroAndTheBetterSetIsUsed) {
+  Rng rng(3);
+  const DirectedPoints hand = RandomPoints(20, rng, 0.03);
+  // Object samples on the fingertip samples with opposite normals; the others far away.
+  std::vector<bool> distal(hand.size(), false);
+  DirectedPoints object;
+  for (size_t i = 0; i < hand.size(); ++i) {
+    distal[i] = i < 5;
+    if (distal[i]) object.push_back(Dp(hand[i].p, -hand[i].n));
+  }
+  object.push_back(Dp({1, 1, 1}, {0, 0, 1}));
+  const CostModel model(object, std::vector<char>(object.size(), 0), MakeHand(hand, distal), kCylinder, CostParams{});
+  const CostTerms t = model.Fit(Hpo{});
+  EXPECT_NEAR(t.fit, 0.0, 1e-15);
+  EXPECT_TRUE(t.distal_set);
+  // With every sample matched the all-points mean is 0 as well and is not worse.
+  DirectedPoints all_object;
+  for (const DirectedPoint& h : hand) all_object.push_back(Dp(h.p, -h.n));
+  const CostModel all_model(all_object, std::vector<char>(all_object.size(), 0), MakeHand(hand, distal), kCylinder, CostParams{});
+  EXPECT_NEAR(all_model.Fit(Hpo{}).fit, 0.0, 1e-15);
+}
+
+TEST(CostModel, SafetyCountsExactlyTheUnsafeMatchesWithinGamma) {
+  // Five hand samples, each with an object sample straight below it at a chosen gap.
+  DirectedPoints hand, object;
+  std::vector<char> unsafe;
+  const double gaps[5] = {0.001, 0.005, 0.019, 0.021, 0.010};
+  const char flags[5] = {1, 0, 1, 1, 1};
+  for (int i = 0; i < 5; ++i) {
+    hand.push_back(Dp({0.1 * i, 0, 0}, {0, 0, -1}));         // pointing at the object below
+    object.push_back(Dp({0.1 * i, 0, -gaps[i]}, {0, 0, 1}));  // opposite normal: only distance counts
+    unsafe.push_back(flags[i]);
+  }
+  const CostModel model(object, unsafe, MakeHand(hand, std::vector<bool>(5, false)), kCylinder, CostParams{});
+  const CostTerms t = model.Fit(Hpo{});
+  // Matched within gamma = 0.02: samples 0, 1, 2, 4; unsafe among them: 0, 2, 4.
+  EXPECT_EQ(t.safety, 3.0);
+  EXPECT_NEAR(t.cost, t.fit + 0.02 * 3, 1e-15);
+  EXPECT_NEAR(t.fit, (0.001 + 0.005 + 0.019 + 0.021 + 0.010) / 5, 1e-15);
+}
+
+TEST(CostModel, ApproachIsBlockedByObstaclesButNotByTheObject) {
+  auto box = [](const Eigen::Vector3d& centre, bool is_object) {
+    auto g = std::make_shared<BodyGeometry>();
+    g->primitive = Primitive::Box({0.1, 0.1, 0.1});
+    g->surface = Tessellate(*g->primitive);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = centre;
+    return WorldBody{g, X, is_object};
+  };
+  const DirectedPoints object{Dp({0, 0, 0}, {0, 0, 1})};
+  const CostModel model(object, {0}, MakeHand({Dp({0, 0, 0.01}, {0, 0, 1})}, {true}), kCylinder, CostParams{});
+  // H at the origin looking down -z? H's +z is the approach; the cylinder spans z_H in [-0.08, 0].
+  Hpo hpo;
+  hpo.p = Eigen::Vector3d(0, 0, 0.2);
+  // The cylinder (z from 0.12 to 0.2) overlaps a box centred at z = 0.15 ...
+  World with_obstacle({box({0, 0, 0.15}, false)});
+  ContactQuery q1(with_obstacle);
+  EXPECT_EQ(model.Evaluate(hpo, q1).approach, 0.0);
+  EXPECT_TRUE(std::isinf(model.Evaluate(hpo, q1).cost));
+  // ... but the same box as the object does not block the approach.
+  World with_object({box({0, 0, 0.15}, true)});
+  ContactQuery q2(with_object);
+  EXPECT_EQ(model.Evaluate(hpo, q2).approach, 1.0);
+  EXPECT_TRUE(std::isfinite(model.Evaluate(hpo, q2).cost));
+  // And an obstacle beside the cylinder's radius does not either.
+  World beside({box({0.067 + 0.05 + 0.002, 0, 0.15}, false)});
+  ContactQuery q3(beside);
+  EXPECT_EQ(model.Evaluate(hpo, q3).approach, 1.0);
+}
+
+// Kolmogorov–Smirnov statistic of samples against U[0, 1].
+double KsUniform(std::vector<double> u) {
+  std::sort(u.begin(), u.end());
+  double d = 0;
+  const double n = static_cast<double>(u.size());
+  for (size_t i = 0; i < u.size(); ++i) d = std::max({d, (i + 1) / n - u[i], u[i] - i / n});
+  return d;
+}
+
+TEST(Seeds, EquationOneProportionalChoiceUniformHeightAndRoll) {
+  Rng rng(testing::TestSeed(5));
+  // Ten samples, CylCM from 0.05 to 0.2; those at or below the cylinder's length are never drawn.
+  DirectedPoints samples;
+  std::vector<double> cylcm;
+  for (int i = 0; i < 10; ++i) {
+    samples.push_back(Dp({0.01 * i, 0.02 * i, 0}, rng.UniformRotation() * Eigen::Vector3d::UnitZ()));
+    cylcm.push_back(0.05 + 0.15 * i / 9);
+  }
+  const double l_max = 0.12;
+  const int n = 40000;
+  std::vector<int> chosen;
+  const std::vector<Hpo> seeds = DrawSeeds(samples, cylcm, kCylinder.length, l_max, n, rng, &chosen);
+  ASSERT_EQ(seeds.size(), static_cast<size_t>(n));
+  std::vector<int> counts(10, 0);
+  std::vector<double> heights, rolls;
+  for (int k = 0; k < n; ++k) {
+    const DirectedPoint& s = samples[chosen[k]];
+    ASSERT_GT(cylcm[chosen[k]], kCylinder.length);
+    ++counts[chosen[k]];
+    const Eigen::Isometry3d X = seeds[k].Pose();
+    // Approach (H's +z) = -n; HPO_p = p + h l_max n with h in [0, 1].
+    EXPECT_LT((X.linear().col(2) + s.n).norm(), 1e-9);
+    const Eigen::Vector3d offset = X.translation() - s.p;
+    const double h = offset.dot(s.n) / l_max;
+    EXPECT_LT((offset - h * l_max * s.n).norm(), 1e-12);
+    ASSERT_GE(h, 0.0);
+    ASSERT_LE(h, 1.0);
+    heights.push_back(h);
+    const Eigen::Matrix3d roll = RotationZTo(-s.n).transpose() * X.linear();
+    rolls.push_back((std::atan2(roll(1, 0), roll(0, 0)) + M_PI) / (2 * M_PI));
+  }
+  // Chi-square of the counts against CylCM-proportional probabilities (eligible samples only).
+  double total = 0;
+  for (int i = 0; i < 10; ++i)
+    if (cylcm[i] > kCylinder.length) total += cylcm[i];
+  double chi2 = 0;
+  int dof = -1;
+  for (int i = 0; i < 10; ++i) {
+    if (cylcm[i] <= kCylinder.length) {
+      EXPECT_EQ(counts[i], 0);
+      continue;
+    }
+    const double expected = n * cylcm[i] / total;
+    chi2 += (counts[i] - expected) * (counts[i] - expected) / expected;
+    ++dof;
+  }
+  // 99.9 % quantile of chi-square with 7 degrees of freedom is 24.3.
+  ASSERT_EQ(dof, 7);
+  EXPECT_LT(chi2, 24.3);
+  // KS at 99.9 %: 1.95 / sqrt(n).
+  EXPECT_LT(KsUniform(heights), 1.95 / std::sqrt(n));
+  EXPECT_LT(KsUniform(rolls), 1.95 / std::sqrt(n));
+}
+
+TEST(Seeds, NoEligibleSampleNoSeed) {
+  Rng rng(1);
+  EXPECT_TRUE(DrawSeeds({Dp({0, 0, 0}, {0, 0, 1})}, {0.05}, 0.08, 0.12, 10, rng).empty());
+}
+
+TEST(Ga, CrossoverSwapsOrientationAndPosition) {
+  Hpo a, b;
+  a.p = Eigen::Vector3d(1, 2, 3);
+  a.q = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
+  b.p = Eigen::Vector3d(-1, -2, -3);
+  b.q = Eigen::Quaterniond(Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitY()));
+  const auto [c, d] = Crossover(a, b);
+  EXPECT_EQ(c.q.coeffs(), a.q.coeffs());
+  EXPECT_EQ(c.p, b.p);
+  EXPECT_EQ(d.q.coeffs(), b.q.coeffs());
+  EXPECT_EQ(d.p, a.p);
+}
+
+TEST(Ga, MutationRatesBoundsAndUnitQuaternions) {
+  Rng rng(testing::TestSeed(6));
+  const GaParams params;
+  Hpo base;
+  base.p = Eigen::Vector3d(0.1, -0.2, 0.3);
+  base.q = Eigen::Quaterniond(0.5, 0.5, 0.5, 0.5);
+  const int n = 40000;
+  int position_changed = 0, quaternion_untouched = 0;
+  for (int k = 0; k < n; ++k) {
+    const Hpo m = Mutate(base, params, rng);
+    EXPECT_NEAR(m.q.norm(), 1.0, 1e-12);
+    for (int a = 0; a < 3; ++a) {
+      const double delta = m.p[a] - base.p[a];
+      EXPECT_LE(std::abs(delta), params.position_mutation + 1e-15);
+      position_changed += delta != 0;
+    }
+    quaternion_untouched += (m.q.coeffs() - base.q.coeffs()).norm() < 1e-15;
+    // A perturbed component moves by at most 0.1 before renormalisation: the result stays close.
+    EXPECT_LT((m.q.coeffs() - base.q.coeffs()).norm(), 0.45);
+  }
+  // Per-value probability 0.25: position values, and all four quaternion values untouched 0.75^4.
+  const double p_hat = position_changed / (3.0 * n);
+  EXPECT_NEAR(p_hat, 0.25, 4 * std::sqrt(0.25 * 0.75 / (3.0 * n)));
+  const double untouched = quaternion_untouched / static_cast<double>(n);
+  EXPECT_NEAR(untouched, std::pow(0.75, 4), 4 * std::sqrt(0.316 * 0.684 / n));
+}
+
+TEST(Ga, ConvergenceRuleStopsExactlyAsDefined) {
+  // Four generations in a row with a relative change below 1e-4.
+  EXPECT_FALSE(Converged({1.0, 0.5, 0.5, 0.5, 0.5}, 1e-4, 4));       // three unchanged steps
+  EXPECT_TRUE(Converged({1.0, 0.5, 0.5, 0.5, 0.5, 0.5}, 1e-4, 4));   // four
+  EXPECT_TRUE(Converged({1.0, 0.5, 0.49997, 0.49995, 0.49993, 0.49991}, 1e-4, 4));  // each below 1e-4
+  EXPECT_FALSE(Converged({1.0, 0.5, 0.5, 0.4999, 0.4999, 0.4999}, 1e-4, 4));        // 2e-4 breaks it
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(Converged({inf, inf, inf, inf, inf}, 1e-4, 4));
+  EXPECT_FALSE(Converged({inf, inf, inf, inf, 0.5}, 1e-4, 4));
+}
+
+TEST(Snap, RigidFitRecoversAKnownTransformAndNeverReflects) {
+  Rng rng(testing::TestSeed(7));
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = rng.UniformRotation().toRotationMatrix();
+    X.translation() = Eigen::Vector3d(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+    std::vector<Eigen::Vector3d> a, b;
+    // Every other trial uses coplanar points: the SVD's third direction is then free, and the
+    // naive V·Uᵀ is a reflection half of the time.
+    for (int i = 0; i < 12; ++i) {
+      const Eigen::Vector3d p(rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1), trial % 2 ? 0.0 : rng.Uniform(-0.1, 0.1));
+      a.push_back(p);
+      b.push_back(X * p);
+    }
+    const Eigen::Isometry3d fit = RigidFit(a, b);
+    EXPECT_NEAR(fit.linear().determinant(), 1.0, 1e-12);
+    EXPECT_LT((fit.linear() - X.linear()).norm(), 1e-9) << "trial " << trial;
+    EXPECT_LT((fit.translation() - X.translation()).norm(), 1e-9) << "trial " << trial;
+  }
+}
+
+TEST(Snap, UsesTheSampleSetThatGaveTheFit) {
+  // Fingertip samples match object samples after a known 5 mm shift; the other samples' nearest
+  // object samples would pull elsewhere. Snap must move the hand by exactly the shift.
+  DirectedPoints hand, object;
+  std::vector<bool> distal;
+  const Eigen::Vector3d shift(0.005, -0.002, 0.001);
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector3d p(0.02 * std::cos(i), 0.02 * std::sin(i), 0.01 * i);
+    hand.push_back(Dp(p, {0, 0, 1}));
+    distal.push_back(true);
+    object.push_back(Dp(p + shift, {0, 0, -1}));
+  }
+  for (int i = 0; i < 30; ++i) {
+    hand.push_back(Dp({0.5 + 0.01 * i, 0, 0}, {0, 0, 1}));  // far from everything
+    distal.push_back(false);
+  }
+  const CostModel model(object, std::vector<char>(object.size(), 0), MakeHand(hand, distal), kCylinder, CostParams{});
+  Candidate c{Hpo{}, model.Fit(Hpo{})};
+  ASSERT_TRUE(c.terms.distal_set);
+  const Hpo snapped = Snap(model, c);
+  EXPECT_LT((snapped.p - shift).norm(), 1e-9);
+  EXPECT_LT(Eigen::AngleAxisd(snapped.q).angle(), 1e-9);
+  EXPECT_NEAR(model.Fit(snapped).fit, 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace graspsynth

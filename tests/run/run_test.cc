@@ -1,0 +1,110 @@
+// Whole runs: the GA finds lower-cost candidates than random sampling at the paper's budgets,
+// and a run is a function of its seed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "run/run.h"
+#include "scene/random_scene.h"
+#include "util/test_util.h"
+
+namespace graspsynth {
+namespace {
+
+std::optional<Scene> Load(const std::filesystem::path& path) {
+  Diagnostics d;
+  auto scene = LoadScene(path, Params{}, d);
+  EXPECT_TRUE(scene.has_value()) << (d.items().empty() ? "" : d.items().front().Format());
+  return scene;
+}
+
+std::filesystem::path Generated(const std::string& object, uint64_t seed) {
+  RandomSceneOptions o;
+  o.object = object;
+  o.seed = seed;
+  o.objects_dir = testing::SourceDir() / "scenes/objects";
+  const auto dir = testing::FreshTempDir("run");
+  o.scene_dir = dir;
+  o.hand = testing::SourceDir() / "hands/barrett/barrett.yaml";
+  return testing::WriteText(dir / "scene.yaml", RandomSceneYaml(o));
+}
+
+double MeanTopCost(const std::vector<Candidate>& ranked, size_t k) {
+  double sum = 0;
+  size_t n = 0;
+  for (; n < k && n < ranked.size() && std::isfinite(ranked[n].terms.cost); ++n) sum += ranked[n].terms.cost;
+  return n == k ? sum / k : std::numeric_limits<double>::infinity();
+}
+
+// Per scene: the models once, then 10 seeds of each method at the paper's seed budgets (160 vs
+// 10,080). The GA must always improve on its own seeds. With the stopping rule watching the mean
+// cost of the top 16 (the candidates that are validated), the GA's top 16 must have a lower mean
+// cost than random sampling's. With the paper's rule (the best individual alone, the default) the
+// GA stops after about 10 generations; those numbers are printed, not asserted (see README).
+TEST(GaVersusRandom, PaperBudgets) {
+  const std::vector<std::filesystem::path> scenes{testing::SourceDir() / "scenes/4B-seed7.yaml", Generated("B", 21),
+                                                  Generated("D", 22)};
+  for (const auto& path : scenes) {
+    auto scene = Load(path);
+    ASSERT_TRUE(scene.has_value());
+    const Params& p = scene->params;
+    const HandSidecar& sc = scene->hand->sidecar();
+    const std::unique_ptr<World> world = MakeWorld(*scene);
+    const ObjectSamples samples = SampleSceneObject(*scene);
+    const Eigen::VectorXd q = scene->hand->Configuration(*scene->hand->FindPreshape(scene->preshape));
+    const ClearanceMaps maps =
+        ComputeClearanceMaps(*world, samples.combined, sc.cylinder.radius, sc.cylinder.length, sc.l_max, p.clearance, 2);
+    const CostModel model(samples.combined, maps.unsafe, SampleHandSurface(*scene->hand, q, p.sampling), sc.cylinder, p.cost);
+    ContactQuery query(*world);
+    GaParams top16 = p.ga;
+    top16.convergence_top = 16;
+    double paper_rule = 0, top_rule = 0, own_seeds = 0, random = 0;
+    double paper_generations = 0, top_generations = 0;
+    for (uint64_t seed = 1; seed <= 10; ++seed) {
+      Rng master(seed);
+      Rng seeds_rng = master.Child(1);
+      const auto ga_seeds = DrawSeeds(samples.combined, maps.cylinder, sc.cylinder.length, sc.l_max, p.ga.population, seeds_rng);
+      Rng a = master.Child(2), b = master.Child(2);
+      const GaResult with_paper_rule = RunGa(model, ga_seeds, p.ga, a, query);
+      const GaResult with_top_rule = RunGa(model, ga_seeds, top16, b, query);
+      paper_rule += MeanTopCost(with_paper_rule.population, 16);
+      top_rule += MeanTopCost(with_top_rule.population, 16);
+      paper_generations += with_paper_rule.generations;
+      top_generations += with_top_rule.generations;
+      own_seeds += MeanTopCost(RankSeeds(model, ga_seeds, query), 16);
+      Rng random_rng = master.Child(3);
+      random += MeanTopCost(RankSeeds(model, DrawSeeds(samples.combined, maps.cylinder, sc.cylinder.length, sc.l_max,
+                                                       p.random.seed_multiplier * p.ga.population, random_rng),
+                                      query),
+                            16);
+    }
+    std::printf("%s: mean top-16 cost over 10 seeds: random sampling (10,080) %.5f; GA seeds %.5f; GA, paper's rule "
+                "%.5f (%.1f generations); GA, top-16 rule %.5f (%.1f generations)\n",
+                path.filename().string().c_str(), random / 10, own_seeds / 10, paper_rule / 10, paper_generations / 10,
+                top_rule / 10, top_generations / 10);
+    EXPECT_LT(paper_rule, own_seeds) << path;
+    EXPECT_LT(top_rule, paper_rule) << path;
+    EXPECT_LT(top_rule, random) << path;
+  }
+}
+
+TEST(Run, ASeedDeterminesTheRun) {
+  auto scene = Load(testing::SourceDir() / "scenes/4B-seed7.yaml");
+  ASSERT_TRUE(scene.has_value());
+  const RunResult a = RunPlanner(*scene, {Method::kGa, 3, 1});
+  const RunResult b = RunPlanner(*scene, {Method::kGa, 3, 2});
+  const RunResult c = RunPlanner(*scene, {Method::kGa, 4, 1});
+  ASSERT_EQ(a.grasps.size(), 16u);
+  ASSERT_EQ(a.grasps.size(), b.grasps.size());
+  for (size_t i = 0; i < a.grasps.size(); ++i) {
+    EXPECT_EQ(a.grasps[i].candidate.terms.cost, b.grasps[i].candidate.terms.cost);
+    EXPECT_EQ(a.grasps[i].snapped.p, b.grasps[i].snapped.p);
+    EXPECT_EQ(a.grasps[i].snapped.q.coeffs(), b.grasps[i].snapped.q.coeffs());
+  }
+  EXPECT_NE(a.grasps[0].candidate.hpo.p, c.grasps[0].candidate.hpo.p);
+  EXPECT_EQ(a.to_validate, 16);
+  EXPECT_GE(a.generations, scene->params.ga.convergence_generations);
+}
+
+}  // namespace
+}  // namespace graspsynth
