@@ -50,6 +50,10 @@ endfunction()
 add_subdirectory(lib)
 add_subdirectory(apps)
 
+if(GRASPSYNTH_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
 if(GRASPSYNTH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

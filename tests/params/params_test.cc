@@ -170,6 +170,7 @@ Params Unusual() {
   p.ga.population = 1000000;
   p.ga.parent_fraction = 1;
   p.ga.mutation_probability = 0;
+  p.ga.convergence_top = 7;
   p.ga.quaternion_mutation = 0.123456789012345678;
   p.ga.position_mutation = 3;
   p.ga.convergence_tolerance = 1e-15;
@@ -226,6 +227,32 @@ TEST(ParamsTest, LoadParamsFileReadsAFileAndReportsAMissingOne) {
   LoadParamsFile(dir / "absent.yaml", &p, diag);
   ASSERT_EQ(diag.error_count(), 1);
   EXPECT_THAT(diag.items()[0].Format(), HasSubstr("absent.yaml: error: cannot open file"));
+}
+
+// configs/paper.yaml holds every parameter, each with the built-in default (the paper's value).
+TEST(PaperConfig, HoldsEveryParameterWithThePapersValue) {
+  const std::filesystem::path path = std::filesystem::path(GRASPSYNTH_SOURCE_DIR) / "configs/paper.yaml";
+  Params from_file = Unusual();  // every field differs from the default before loading
+  Diagnostics diag;
+  LoadParamsFile(path, &from_file, diag);
+  ASSERT_FALSE(diag.HasErrors()) << AllText(diag);
+  EXPECT_EQ(FlattenParams(from_file), FlattenParams(Params{}));
+  // The paper's numbers, spelled out.
+  EXPECT_DOUBLE_EQ(from_file.clearance.cone_half_angle, M_PI / 4);
+  EXPECT_DOUBLE_EQ(from_file.clearance.safety_threshold, 0.05);
+  EXPECT_DOUBLE_EQ(from_file.cost.match_radius, 0.02);
+  EXPECT_DOUBLE_EQ(from_file.cost.safety_weight, 0.02);
+  EXPECT_DOUBLE_EQ(from_file.cost.direction_weight, 0.01);
+  EXPECT_DOUBLE_EQ(from_file.force_closure.friction, 0.75);
+  EXPECT_EQ(from_file.force_closure.pyramid_edges, 8);
+  EXPECT_EQ(from_file.ga.population, 160);
+  EXPECT_DOUBLE_EQ(from_file.ga.parent_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(from_file.ga.mutation_probability, 0.25);
+  EXPECT_DOUBLE_EQ(from_file.ga.quaternion_mutation, 0.1);
+  EXPECT_DOUBLE_EQ(from_file.ga.position_mutation, 0.03);
+  EXPECT_EQ(from_file.ga.convergence_generations, 4);
+  EXPECT_DOUBLE_EQ(from_file.ga.validate_fraction, 0.1);
+  EXPECT_EQ(from_file.random.seed_multiplier, 63);
 }
 
 }  // namespace
