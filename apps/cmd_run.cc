@@ -1,6 +1,7 @@
 // graspsynth run: plans grasps in one scene and writes the grasp file (SPEC §8).
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ostream>
 #include <sstream>
 
@@ -39,13 +40,30 @@ std::string PoseJson(const Eigen::Isometry3d& X) {
          Num(q.y()) + ", " + Num(q.z()) + "]}";
 }
 
+// A JSON string: quotes, backslashes and control characters escaped.
 std::string Quoted(const std::string& s) {
   std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
+      out += buffer;
+    } else {
+      out += static_cast<char>(c);
+    }
   }
   return out + "\"";
+}
+
+// A parameter value as JSON: numbers as they are, anything else as a string.
+std::string ParamJson(const std::string& value) {
+  char* end = nullptr;
+  std::strtod(value.c_str(), &end);
+  const bool number = !value.empty() && end == value.c_str() + value.size() && value.find_first_of("xXnN") == std::string::npos;
+  return number ? value : Quoted(value);
 }
 
 struct Context {
@@ -58,7 +76,9 @@ std::string GraspJson(const Context& c, const RunResult& r) {
   const Scene& scene = *c.scene;
   const Hand& hand = *scene.hand;
   std::ostringstream out;
-  out << "{\n  \"schema\": \"graspsynth.grasps/1\",\n";
+  // Validation is not built yet: every grasp says so (validated: false), with SPEC §8's keys all
+  // present so that readers of the fixed shape can load the file.
+  out << "{\n  \"schema\": \"graspsynth.grasps/1\", \"validated\": false,\n";
   out << "  \"scene\": " << Quoted(c.scene_path) << ", \"hand\": " << Quoted(hand.name())
       << ", \"urdf\": " << Quoted(hand.sidecar().urdf.string()) << ",\n";
   out << "  \"preshape\": " << Quoted(scene.preshape) << ", \"method\": " << Quoted(MethodName(c.options->method))
@@ -66,8 +86,7 @@ std::string GraspJson(const Context& c, const RunResult& r) {
   out << "  \"params\": {";
   bool first = true;
   for (const auto& [key, value] : FlattenParams(scene.params)) {
-    const bool is_text = key == "force_closure.solver";
-    out << (first ? "" : ", ") << Quoted(key) << ": " << (is_text ? Quoted(value) : value);
+    out << (first ? "" : ", ") << Quoted(key) << ": " << ParamJson(value);
     first = false;
   }
   out << "},\n";
@@ -93,7 +112,9 @@ std::string GraspJson(const Context& c, const RunResult& r) {
   for (int k = 0; k < r.to_validate; ++k) {
     out << (k ? ",\n" : "\n");
     if (k >= static_cast<int>(r.grasps.size())) {
-      out << "    {\"rank\": " << k + 1 << ", \"cost\": null, \"valid\": false, \"reason\": \"no_candidate\"}";
+      out << "    {\"rank\": " << k + 1 << ", \"cost\": null, \"cost_terms\": null, \"planner_hpo\": null, \"hpo\": null, "
+          << "\"root_pose\": null, \"joints\": " << joints << ", \"validated\": false, \"valid\": false, "
+          << "\"reason\": \"no_candidate\", \"epsilon\": 0, \"contacts\": []}";
       continue;
     }
     const PlannedGrasp& g = r.grasps[k];
@@ -106,7 +127,7 @@ std::string GraspJson(const Context& c, const RunResult& r) {
         << "     \"hpo\": " << PoseJson(X_WH) << ",\n"
         << "     \"root_pose\": " << PoseJson(X_WH * X_HR) << ",\n"
         << "     \"joints\": " << joints << ",\n"
-        << "     \"valid\": null, \"reason\": \"not_validated\", \"epsilon\": null, \"contacts\": []}";
+        << "     \"validated\": false, \"valid\": false, \"reason\": \"not_validated\", \"epsilon\": 0, \"contacts\": []}";
   }
   out << "\n  ]\n}\n";
   return out.str();

@@ -71,7 +71,7 @@ void BM_CylCM(benchmark::State& state) {
   for (auto _ : state) {
     int cast = 0;
     for (const DirectedPoint& s : p.samples.combined) {
-      benchmark::DoNotOptimize(CylinderClearance(*p.world, s, sc.cylinder.radius, sc.l_max + sc.cylinder.length, bundle,
+      benchmark::DoNotOptimize(CylinderClearance(*p.world, s, sc.l_max + sc.cylinder.length, bundle,
                                                  p.scene.params.clearance, &cast));
     }
     rays += cast;

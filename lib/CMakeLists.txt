@@ -7,8 +7,8 @@ graspsynth_stage(geometry
           geometry/convex_hull.cc geometry/surface_nets.cc
   DEPS graspsynth::core assimp::assimp Qhull::qhull_r)
 graspsynth_stage(forceclosure
-  SOURCES forceclosure/force_closure.cc
-  DEPS graspsynth::core graspsynth_glpk)
+  SOURCES forceclosure/force_closure.cc forceclosure/lp_ipopt.cc forceclosure/epsilon.cc
+  DEPS graspsynth::core graspsynth_glpk PkgConfig::IPOPT Qhull::qhull_r)
 graspsynth_stage(params
   SOURCES params/params.cc
   DEPS graspsynth::core)

@@ -39,11 +39,22 @@ std::vector<Eigen::Vector3d> ConeBundle(const ClearanceParams& params) {
   return directions;
 }
 
-double CylinderClearance(const World& world, const DirectedPoint& sample, double radius, double cap,
-                         const std::vector<Eigen::Vector2d>& bundle, const ClearanceParams& params, int* rays) {
-  (void)radius;  // the bundle already holds the disc
+double CylinderClearance(const World& world, const DirectedPoint& sample, double cap, const std::vector<Eigen::Vector2d>& bundle,
+                         const ClearanceParams& params, int* rays) {
   const Eigen::Matrix3d R = RotationZTo(sample.n);
   const Eigen::Vector3d base = sample.p + params.ray_offset * sample.n;
+  // The base disc must be free: its centre and eight points of its rim are tested exactly (a
+  // ray from inside a large body may not leave it within reach).
+  const double rim = bundle.empty() ? 0.0 : bundle.back().norm();
+  for (int k = -1; k < 8; ++k) {
+    const double a = 2 * M_PI * k / 8;
+    const Eigen::Vector3d q = k < 0 ? base : Eigen::Vector3d(base + rim * (std::cos(a) * R.col(0) + std::sin(a) * R.col(1)));
+    if (world.IsInside(q)) {
+      if (rays) *rays += 3 * (k + 2);
+      return 0;
+    }
+  }
+  if (rays) *rays += 27;
   double best = cap;
   int cast = 0;
   for (const Eigen::Vector2d& o : bundle) {
@@ -68,6 +79,11 @@ double ConeClearance(const World& world, const DirectedPoint& sample, double cap
                      const ClearanceParams& params, int* rays) {
   const Eigen::Matrix3d R = RotationZTo(sample.n);
   const Eigen::Vector3d apex = sample.p + params.ray_offset * sample.n;
+  if (world.IsInside(apex)) {
+    if (rays) *rays += 3;
+    return 0;
+  }
+  if (rays) *rays += 3;
   double best = cap;
   int cast = 0;
   for (const Eigen::Vector3d& u : bundle) {
@@ -114,7 +130,7 @@ ClearanceMaps ComputeClearanceMaps(const World& world, const DirectedPoints& sam
   auto start = Clock::now();
   run([&](size_t i, int t) {
     int cast = 0;
-    maps.cylinder[i] = CylinderClearance(world, samples[i], cylinder_radius, l_max + cylinder_length, disc, params, &cast);
+    maps.cylinder[i] = CylinderClearance(world, samples[i], l_max + cylinder_length, disc, params, &cast);
     rays[t] += cast;
   });
   maps.cylinder_seconds = std::chrono::duration<double>(Clock::now() - start).count();

@@ -30,11 +30,13 @@ std::vector<Eigen::Vector2d> CylinderBundle(double radius, const ClearanceParams
 std::vector<Eigen::Vector3d> ConeBundle(const ClearanceParams& params);
 
 /// CylCM of one sample: the smallest hit distance (from p) of the bundle's rays, cast along n
-/// from p + ε·n + offset, capped at `cap`; 0 when a ray starts inside a body.
-double CylinderClearance(const World& world, const DirectedPoint& sample, double radius, double cap,
-                         const std::vector<Eigen::Vector2d>& bundle, const ClearanceParams& params, int* rays = nullptr);
+/// from p + ε·n + offset, capped at `cap`; 0 when the disc's centre or one of 8 points on its rim
+/// lies inside a body (tested exactly), or a ray leaves a body (it started inside). `rays` counts
+/// every ray cast, the inside tests' included.
+double CylinderClearance(const World& world, const DirectedPoint& sample, double cap, const std::vector<Eigen::Vector2d>& bundle,
+                         const ClearanceParams& params, int* rays = nullptr);
 /// ConCM of one sample: min over the cone's rays of t_i·cos θ_i (the tallest cone with no hit),
-/// capped at `cap`; 0 when the sample's ray origin is inside a body.
+/// capped at `cap`; 0 when the apex p + ε·n is inside a body.
 double ConeClearance(const World& world, const DirectedPoint& sample, double cap, const std::vector<Eigen::Vector3d>& bundle,
                      const ClearanceParams& params, int* rays = nullptr);
 

@@ -88,6 +88,10 @@ InteriorLp InteriorLpGlpk(const Eigen::MatrixXd& W) {
   return result;
 }
 
+InteriorLp InteriorLpSolve(const Eigen::MatrixXd& W, LpSolver solver) {
+  return solver == LpSolver::kIpopt ? InteriorLpIpopt(W) : InteriorLpGlpk(W);
+}
+
 ForceClosureResult TestForceClosure(const std::vector<ContactPoint>& contacts, const Eigen::Vector3d& centre,
                                     double radius, const ForceClosureOptions& options) {
   ForceClosureResult result;
@@ -102,7 +106,7 @@ ForceClosureResult TestForceClosure(const std::vector<ContactPoint>& contacts, c
     result.reason = "rank_deficient";
     return result;
   }
-  const InteriorLp lp = InteriorLpGlpk(W);
+  const InteriorLp lp = InteriorLpSolve(W, options.solver);
   if (lp.status == InteriorLp::Status::kFailed) {
     result.reason = "lp_failed";
     return result;

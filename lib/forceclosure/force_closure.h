@@ -16,8 +16,12 @@ struct ContactPoint {
   Eigen::Vector3d force_direction{0, 0, 1};
 };
 
+/// The LP backend.
+enum class LpSolver { kIpopt, kGlpk };
+
 /// Parameters of the force-closure test.
 struct ForceClosureOptions {
+  LpSolver solver{LpSolver::kIpopt};  ///< the design's backend; GLPK is ~200× faster here
   double friction{0.75};         ///< μ
   int pyramid_edges{8};          ///< ρ, edges of the inscribed friction pyramid
   double interior_margin{1e-6};  ///< normalised LP value m·t must exceed this
@@ -51,6 +55,21 @@ struct InteriorLp {
 /// the origin is not even in the hull of the columns; optimal with m·t > 0 means it is strictly
 /// inside the cone they span (with rank 6: inside the hull's interior).
 InteriorLp InteriorLpGlpk(const Eigen::MatrixXd& W);
+
+/// The same LP with Ipopt (C++ interface, one configured application per thread).
+InteriorLp InteriorLpIpopt(const Eigen::MatrixXd& W);
+
+/// The LP with the chosen backend.
+InteriorLp InteriorLpSolve(const Eigen::MatrixXd& W, LpSolver solver);
+
+/// The convex hull of the wrench columns (qhull, 6-D) and the Ferrari–Canny L1 quality: the
+/// radius of the largest ball about the origin inside the hull; 0 when the origin is not strictly
+/// inside or the hull cannot be built (rank < 6, fewer than 7 columns).
+struct HullTest {
+  bool hull_built{false};
+  double epsilon{0};
+};
+HullTest WrenchHullTest(const Eigen::MatrixXd& W);
 
 /// Rank test, then the LP: in force closure ⇔ rank 6 and m·t > interior_margin.
 ForceClosureResult TestForceClosure(const std::vector<ContactPoint>& contacts, const Eigen::Vector3d& centre,

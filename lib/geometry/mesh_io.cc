@@ -91,7 +91,7 @@ std::optional<Mesh> LoadMesh(const std::filesystem::path& path, double scale, co
                         name + "is not watertight (" + std::to_string(report.boundary_edges) + " boundary, " +
                             std::to_string(report.nonmanifold_edges) + " non-manifold, " +
                             std::to_string(report.misoriented_edges) +
-                            " misoriented edges); inside tests and normals may be unreliable");
+                            " misoriented edges); inside tests, normals and clearance maps may be unreliable");
   }
   return mesh;
 }

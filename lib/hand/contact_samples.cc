@@ -144,6 +144,7 @@ Admissibility CheckAdmissible(const Hand& hand, const Preshape& preshape, const 
   double radius = 0;
   for (const DirectedPoint& dp : tips) radius = std::max(radius, (dp.p - centre).norm());
   ForceClosureOptions options;
+  options.solver = params.force_closure.solver == "glpk" ? LpSolver::kGlpk : LpSolver::kIpopt;
   options.friction = params.force_closure.friction;
   options.pyramid_edges = params.force_closure.pyramid_edges;
   options.interior_margin = params.force_closure.interior_margin;

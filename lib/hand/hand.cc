@@ -203,19 +203,26 @@ std::optional<Hand> Hand::Load(const std::filesystem::path& path, Diagnostics& d
   const bool structure_ok = diagnostics.error_count() == errors_before;
   if (!structure_ok) return std::nullopt;
 
-  // The fixed part: no closing joint may move it, and the cylinder must bound it.
+  // The fixed part: no joint may move a fixed link relative to the approach link (so the
+  // cylinder about H bounds it in every configuration), and the approach link itself must not be
+  // moved by a closing joint.
   const int approach = m.LinkIndex(sc.approach_link);
-  for (const auto& [joint, sign] : sc.closing) {
-    const std::vector<int> below = m.LinksBelow(m.JointIndex(joint));
-    if (std::find(below.begin(), below.end(), approach) != below.end()) {
-      approach_link_value->Error("the approach link '" + sc.approach_link + "' is moved by the closing joint '" + joint +
+  for (const JointInfo& joint : m.joints()) {
+    if (joint.dof < 0) continue;
+    const std::vector<int> below = m.LinksBelow(m.JointIndex(joint.name));
+    const bool moves_approach = std::find(below.begin(), below.end(), approach) != below.end();
+    bool closes = false;
+    for (const auto& [name, sign] : sc.closing) closes = closes || name == joint.name;
+    if (moves_approach && closes) {
+      approach_link_value->Error("the approach link '" + sc.approach_link + "' is moved by the closing joint '" + joint.name +
                                  "' (expected a link of the fixed part)");
       continue;
     }
     for (const std::string& link : sc.fixed_links) {
-      if (std::find(below.begin(), below.end(), m.LinkIndex(link)) != below.end()) {
-        fixed_links_value->Error("fixed link '" + link + "' is moved by the closing joint '" + joint +
-                                 "' (the fixed part is what no closing joint moves)");
+      const bool moves_link = std::find(below.begin(), below.end(), m.LinkIndex(link)) != below.end();
+      if (moves_link != moves_approach) {
+        fixed_links_value->Error("fixed link '" + link + "' is moved relative to the approach link by joint '" + joint.name +
+                                 "' (the fixed part is what no joint moves)");
       }
     }
   }

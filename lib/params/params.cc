@@ -30,7 +30,7 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
   visit({"clearance", "cone_rings", &p.clearance.cone_rings, Range{0, 64}, {}, "rings of ConCM rays"});
   visit({"clearance", "cone_rays_per_ring", &p.clearance.cone_rays_per_ring, Range{3, 1024}, {},
          "rays on the outermost ConCM ring"});
-  visit({"clearance", "ray_offset", &p.clearance.ray_offset, nonneg, {}, "m; epsilon, rays start at p + eps*n"});
+  visit({"clearance", "ray_offset", &p.clearance.ray_offset, pos, {}, "m; epsilon, rays start at p + eps*n"});
 
   visit({"cost", "match_radius", &p.cost.match_radius, pos, {}, "m; gamma, match radius for S"});
   visit({"cost", "safety_weight", &p.cost.safety_weight, nonneg, {}, "zeta, weight of S"});

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 
 namespace graspsynth {
 
@@ -43,6 +44,10 @@ CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, Ha
       cylinder_(cylinder),
       params_(params),
       index_(std::make_unique<Index>()) {
+  if (object_samples_.empty() || unsafe_.size() != object_samples_.size() ||
+      hand_samples_.distal.size() != hand_samples_.points.size()) {
+    throw std::invalid_argument("CostModel: needs object samples, one safety cost per sample, one distal flag per hand sample");
+  }
   const double a = params_.direction_weight;
   for (const DirectedPoint& s : object_samples_) {
     index_->points.data.push_back({s.p.x(), s.p.y(), s.p.z(), a * s.n.x(), a * s.n.y(), a * s.n.z()});
@@ -103,15 +108,12 @@ CostTerms CostModel::Fit(const Hpo& hpo) const {
 }
 
 CostTerms CostModel::Evaluate(const Hpo& hpo, ContactQuery& query) const {
-  // X first: a blocked approach makes the rest irrelevant.
+  // X first: a blocked approach makes the rest irrelevant (F and S are left NaN, not computed).
   if (query.MaxPenetration(*cylinder_shape_, hpo.Pose(), BodyFilter::kObstacles) > 0) {
     CostTerms blocked;
     blocked.approach = 0;
+    blocked.fit = blocked.safety = std::numeric_limits<double>::quiet_NaN();
     blocked.cost = std::numeric_limits<double>::infinity();
-    const CostTerms fit = Fit(hpo);
-    blocked.fit = fit.fit;
-    blocked.safety = fit.safety;
-    blocked.distal_set = fit.distal_set;
     return blocked;
   }
   return Fit(hpo);

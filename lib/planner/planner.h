@@ -29,8 +29,8 @@ struct Hpo {
 
 /// The cost and its parts.
 struct CostTerms {
-  double fit{0};          ///< F, mean 6-D nearest-neighbour distance of the better sample set
-  double safety{0};       ///< S, unsafe matched object samples within γ
+  double fit{0};          ///< F, mean 6-D nearest-neighbour distance of the better sample set (NaN when X = 0)
+  double safety{0};       ///< S, unsafe matched object samples within γ (NaN when X = 0)
   double approach{1};     ///< X, 0 when the fixed part's cylinder meets an obstacle
   double cost{0};         ///< C = (F + ζ·S) / X (+inf when X = 0)
   bool distal_set{false}; ///< F (and S) came from the fingertip samples, not all samples

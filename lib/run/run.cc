@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 namespace graspsynth {
 
@@ -28,7 +29,9 @@ RunResult RunPlanner(const Scene& scene, const RunOptions& options) {
   auto t = Clock::now();
   const std::unique_ptr<World> world = MakeWorld(scene);
   const ObjectSamples samples = SampleSceneObject(scene);
-  result.preshape_q = hand.Configuration(*hand.FindPreshape(scene.preshape));
+  const Preshape* preshape = hand.FindPreshape(scene.preshape);
+  if (preshape == nullptr) throw std::invalid_argument("RunPlanner: the scene's preshape '" + scene.preshape + "' is not the hand's");
+  result.preshape_q = hand.Configuration(*preshape);
   HandSamples hand_samples = SampleHandSurface(hand, result.preshape_q, params.sampling);
   result.object_samples = static_cast<int>(samples.combined.size());
   result.hand_samples = static_cast<int>(hand_samples.points.size());

@@ -214,6 +214,11 @@ RayHit World::CastRay(const Eigen::Vector3d& from, const Eigen::Vector3d& d, dou
       const Eigen::Isometry3d& X_WB = w.bodies[i].X_WB;
       const Eigen::Vector3d o_B = X_WB.inverse() * from, d_B = X_WB.linear().transpose() * d;
       const double t = primitive->RayIntersect(o_B, d_B);
+      if (primitive->Contains(o_B) && t >= 0) {
+        // Starting inside a primitive: reported at once, whatever the reach.
+        best = {true, 0.0, from, -d, static_cast<int>(i), true};
+        break;
+      }
       if (t < 0 || t > best_distance) continue;
       Eigen::Vector3d surface_B, n_B;
       primitive->ProjectToSurface(o_B + t * d_B, &surface_B, &n_B);
@@ -249,18 +254,22 @@ bool World::IsInsideBody(int i, const Eigen::Vector3d& p_W) const {
   if (!w.world_boxes[i].contains(p_W)) return false;
   const Eigen::Vector3d p_B = body.X_WB.inverse() * p_W;
   if (body.geometry->primitive) return body.geometry->primitive->Contains(p_B);
-  // Parity of crossings along three fixed, generic directions; majority vote.
-  static const Eigen::Vector3d kDirections[3] = {Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(),
-                                                 Eigen::Vector3d(-0.7071, 0.0123, 0.7070).normalized(),
-                                                 Eigen::Vector3d(0.1237, -0.9866, -0.1063).normalized()};
-  const double reach = w.world_boxes[i].diagonal().norm() + 1.0;
+  // From inside a closed outward mesh the first surface a ray meets is an exit (the triangle's
+  // outward normal points along the ray). Only the closest hit matters, so a ray through an edge
+  // or a vertex (two or three triangles) still counts once. Majority of three generic directions.
+  static const Eigen::Vector3d kDirections[3] = {Eigen::Vector3d(0.3123, 0.8417, 0.4404).normalized(),
+                                                 Eigen::Vector3d(-0.7301, 0.1937, 0.6553).normalized(),
+                                                 Eigen::Vector3d(0.2287, -0.5789, -0.7827).normalized()};
+  const double reach = w.world_boxes[i].diagonal().norm() + 1e-3;
+  const Mesh& surface = body.geometry->surface;
   int votes = 0;
   for (const Eigen::Vector3d& d : kDirections) {
     const btVector3 from_bt = ToBt(p_W), to_bt = ToBt(p_W + reach * d);
-    btCollisionWorld::AllHitsRayResultCallback callback(from_bt, to_bt);
+    ClosestTriangleCallback callback(from_bt, to_bt);
     btTransform from_t(btMatrix3x3::getIdentity(), from_bt), to_t(btMatrix3x3::getIdentity(), to_bt);
     btCollisionWorld::rayTestSingle(from_t, to_t, w.ray_objects[i].get(), w.ray_shapes[i], w.transforms[i], callback);
-    votes += callback.m_hitFractions.size() % 2;
+    if (!callback.hasHit() || callback.triangle < 0 || callback.triangle >= static_cast<int>(surface.triangles.size())) continue;
+    votes += (body.X_WB.linear() * surface.TriangleNormal(callback.triangle)).dot(d) > 0;
   }
   return votes >= 2;
 }

@@ -47,7 +47,8 @@ struct RayHit {
   Eigen::Vector3d p_W{0, 0, 0};         ///< hit point
   Eigen::Vector3d n_W{0, 0, 0};         ///< surface normal at the hit, facing the ray's origin
   int body{-1};                         ///< index into the world's bodies
-  bool from_inside{false};              ///< the ray left the body here: its origin was inside it
+  bool from_inside{false};              ///< the origin was inside the body: the ray leaves it here (a
+                                        ///< mesh), or it started in a primitive (distance 0, any reach)
 };
 
 /// Tunables of the collision world.
@@ -86,13 +87,15 @@ class World {
   int object_index() const;
   const WorldParams& params() const;
 
-  /// The first hit along the unit direction `d` from `from` within `max_distance`.
+  /// The first hit along the unit direction `d` from `from` within `max_distance`. An origin inside
+  /// a mesh body is seen only if the ray leaves that body within reach (use IsInside for points).
   /// Thread-safe.
   RayHit CastRay(const Eigen::Vector3d& from, const Eigen::Vector3d& d, double max_distance,
                  BodyFilter filter = BodyFilter::kAll) const;
 
-  /// Whether p_W lies inside a body (of the filter): exact for primitives; for meshes by the
-  /// parity of surface crossings along three rays, majority vote. Thread-safe.
+  /// Whether p_W lies inside a body (of the filter): exact for primitives; for (closed, outward)
+  /// meshes, the closest surface along each of three generic rays is an exit, majority vote.
+  /// Thread-safe.
   bool IsInside(const Eigen::Vector3d& p_W, BodyFilter filter = BodyFilter::kAll) const;
   /// Whether p_W lies inside body i.
   bool IsInsideBody(int i, const Eigen::Vector3d& p_W) const;

@@ -114,6 +114,34 @@ TEST(Clearance, AnOriginInsideABodyScoresZero) {
   EXPECT_EQ(maps.cone[0], 0.0);
 }
 
+std::shared_ptr<BodyGeometry> MeshOf(const Primitive& p) {
+  auto g = std::make_shared<BodyGeometry>();
+  g->name = "mesh_" + p.TypeName();
+  g->surface = Tessellate(p, 0.01);
+  return g;
+}
+
+TEST(Clearance, InsideALargeBodyScoresZeroWhateverTheReach) {
+  // A sample deep inside a 2 m box (as a primitive and as a mesh): no ray leaves it within the
+  // caps, yet both maps must be 0.
+  for (bool mesh : {false, true}) {
+    const Primitive big = Primitive::Box({2, 2, 2});
+    std::vector<WorldBody> bodies = Table();
+    bodies.push_back({mesh ? MeshOf(big) : Prim(big), At({0, 0, 0.5}), false});
+    const ClearanceMaps maps = MapsAt(World(std::move(bodies)), kOnTable);
+    EXPECT_EQ(maps.cylinder[0], 0.0) << (mesh ? "mesh" : "primitive");
+    EXPECT_EQ(maps.cone[0], 0.0) << (mesh ? "mesh" : "primitive");
+  }
+}
+
+TEST(Clearance, ABaseDiscPartlyInsideAThickSlabScoresZero) {
+  // The sample looks sideways along a 1 m thick table top; half its base disc lies in the table.
+  std::vector<WorldBody> bodies{{MeshOf(Primitive::Box({1, 1, 1})), At({0, 0, -0.5}), false}};
+  const World world(std::move(bodies));
+  const ClearanceMaps maps = MapsAt(world, {{0, 0, 0.001}, {1, 0, 0}});
+  EXPECT_EQ(maps.cylinder[0], 0.0);
+}
+
 // On the bundled clutter scene the bundles can only miss obstacles, never invent them: each
 // bundle value is at least the exact reference (bisection with contact tests against the
 // surfaces the rays see), up to the reference's own resolution (Bullet's convex-triangle contacts
@@ -138,8 +166,10 @@ TEST(Clearance, BundlesNeverUndercutTheExactReferences) {
   for (size_t i = 0; i < samples.combined.size(); i += 97) subset.push_back(samples.combined[i]);
   const ClearanceMaps maps = ComputeClearanceMaps(*world, subset, kRadius, kLength, kLMax, cp);
   double cyl_gap = 0, cone_gap = 0, cyl_max = 0, cone_max = 0;
+  int close = 0;
   for (size_t i = 0; i < subset.size(); ++i) {
     const double cyl_ref = CylinderClearanceReference(query, subset[i], kRadius, kLMax + kLength, cp.ray_offset);
+    close += maps.cylinder[i] - cyl_ref < 1e-3;
     const double cone_ref = ConeClearanceReference(query, subset[i], cp.cone_half_angle, kLMax, cp.ray_offset);
     const double resolution = 3e-4;
     EXPECT_GE(maps.cylinder[i], cyl_ref - resolution) << "sample " << i;
@@ -149,6 +179,8 @@ TEST(Clearance, BundlesNeverUndercutTheExactReferences) {
     cyl_max = std::max(cyl_max, maps.cylinder[i] - cyl_ref);
     cone_max = std::max(cone_max, maps.cone[i] - cone_ref);
   }
+  // And they do not miss much: most samples agree with the reference within a millimetre.
+  EXPECT_GT(close, static_cast<int>(0.8 * subset.size()));
   std::printf("bundle - reference over %zu samples: CylCM mean %.5f max %.5f m; ConCM mean %.5f max %.5f m\n", subset.size(),
               cyl_gap / subset.size(), cyl_max, cone_gap / subset.size(), cone_max);
   RecordProperty("cylcm_mean_gap_m", std::to_string(cyl_gap / subset.size()));

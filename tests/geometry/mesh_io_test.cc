@@ -163,7 +163,7 @@ TEST(MeshIoTest, OpenMeshLoadsWithAWarning) {
   EXPECT_EQ(diag.items()[0].severity, Severity::kWarning);
   EXPECT_THAT(diag.items()[0].Format(),
               HasSubstr("mesh '" + obj.string() + "': is not watertight (4 boundary, 0 non-manifold, 0 misoriented "
-                        "edges); inside tests and normals may be unreliable"));
+                        "edges); inside tests, normals and clearance maps may be unreliable"));
 }
 
 // A well-formed OBJ with points or lines but no faces is readable; it must be reported as having

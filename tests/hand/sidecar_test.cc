@@ -135,9 +135,14 @@ TEST(Sidecar, CylinderThatDoesNotBoundThePalm) {
 
 TEST(Sidecar, FixedLinkMovedByAClosingJoint) {
   const std::string errors = LoadErrors(Replace(kSidecar, "links: [palm]", "links: [palm, f3_proximal]"), kPreshapes);
-  EXPECT_NE(errors.find("at 'fixed_part.links': fixed link 'f3_proximal' is moved by the closing joint 'f3_prox'"),
+  EXPECT_NE(errors.find("at 'fixed_part.links': fixed link 'f3_proximal' is moved relative to the approach link by joint "
+                        "'f3_prox'"),
             std::string::npos)
       << errors;
+  // A spread joint (not a closing joint) moves the knuckle: not fixed either.
+  const std::string spread = LoadErrors(Replace(kSidecar, "links: [palm]", "links: [palm, f1_knuckle]"), kPreshapes);
+  EXPECT_NE(spread.find("fixed link 'f1_knuckle' is moved relative to the approach link by joint 'f1_spread'"), std::string::npos)
+      << spread;
 }
 
 TEST(Sidecar, ZeroQuaternionIsAnErrorAndNonUnitIsNormalised) {

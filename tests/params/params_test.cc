@@ -163,7 +163,7 @@ Params Unusual() {
   p.clearance.cylinder_ray_spacing = 0.0123;
   p.clearance.cone_rings = 7;
   p.clearance.cone_rays_per_ring = 5;
-  p.clearance.ray_offset = 0;
+  p.clearance.ray_offset = 7e-5;
   p.cost.match_radius = 5e-324;  // the smallest subnormal
   p.cost.safety_weight = 1e300;
   p.cost.direction_weight = 2.0 / 7.0;

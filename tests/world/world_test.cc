@@ -160,6 +160,8 @@ TEST(WorldRays, TwoThreadsGiveExactlyTheSameHitsAsOne) {
     ++hits;
     ASSERT_EQ(serial[i].distance, parallel[i].distance) << i;
     ASSERT_EQ(serial[i].body, parallel[i].body) << i;
+    ASSERT_EQ(serial[i].from_inside, parallel[i].from_inside) << i;
+    ASSERT_EQ(serial[i].n_W, parallel[i].n_W) << i;
   }
   EXPECT_GT(hits, 500);
 }
@@ -173,6 +175,18 @@ TEST(WorldRays, RaysThatStartInsideABodySaySo) {
   ASSERT_TRUE(outside.hit);
   EXPECT_FALSE(outside.from_inside);
   EXPECT_FALSE(world.CastRay({-0.2, 0, 0}, Eigen::Vector3d::UnitX(), 1.0).from_inside);
+}
+
+TEST(WorldInside, LargeMeshBoxesAndPointsNearTheirFaces) {
+  // Rays through edges or vertices of big triangles once flipped a parity count; only the closest
+  // hit counts now.
+  for (double size : {0.1, 0.5, 1.0, 3.0}) {
+    World world({{MeshBody(Primitive::Box({size, size, size}), 0.01, "box"), At(0, 0, 0), false}});
+    EXPECT_TRUE(world.IsInside({0, 0, 0}));
+    EXPECT_TRUE(world.IsInside({0, 0, 0.5 * size - 1e-4})) << size;
+    EXPECT_FALSE(world.IsInside({0, 0, 0.5 * size + 1e-4})) << size;
+    EXPECT_TRUE(world.IsInside({0.5 * size - 1e-4, 0.5 * size - 1e-4, 0})) << size;
+  }
 }
 
 TEST(WorldInside, PrimitivesAndMeshes) {
