@@ -222,7 +222,7 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
   out << "  object samples " << r.object_samples << " (" << r.eligible_samples << " clear the fixed part), hand samples "
       << r.hand_samples << "\n";
   const double clearance_s = r.timings.cylcm_s + r.timings.concm_s;
-  std::snprintf(line, sizeof(line), "  clearance maps: CylCM %.3f s, ConCM %.3f s (%lld rays, %.2f M rays/s, %d thread%s)\n",
+  std::snprintf(line, sizeof(line), "  clearance maps: CylCM %.3f s, ConCM %.3f s (%lld bundle rays, %.2f M/s, %d thread%s)\n",
                 r.timings.cylcm_s, r.timings.concm_s, r.rays, clearance_s > 0 ? r.rays / clearance_s / 1e6 : 0.0,
                 run.threads, run.threads == 1 ? "" : "s");
   out << line;

@@ -49,12 +49,8 @@ double CylinderClearance(const World& world, const DirectedPoint& sample, double
   for (int k = -1; k < 8; ++k) {
     const double a = 2 * M_PI * k / 8;
     const Eigen::Vector3d q = k < 0 ? base : Eigen::Vector3d(base + rim * (std::cos(a) * R.col(0) + std::sin(a) * R.col(1)));
-    if (world.IsInside(q)) {
-      if (rays) *rays += 3 * (k + 2);
-      return 0;
-    }
+    if (world.IsInside(q)) return 0;
   }
-  if (rays) *rays += 27;
   double best = cap;
   int cast = 0;
   for (const Eigen::Vector2d& o : bundle) {
@@ -79,11 +75,7 @@ double ConeClearance(const World& world, const DirectedPoint& sample, double cap
                      const ClearanceParams& params, int* rays) {
   const Eigen::Matrix3d R = RotationZTo(sample.n);
   const Eigen::Vector3d apex = sample.p + params.ray_offset * sample.n;
-  if (world.IsInside(apex)) {
-    if (rays) *rays += 3;
-    return 0;
-  }
-  if (rays) *rays += 3;
+  if (world.IsInside(apex)) return 0;
   double best = cap;
   int cast = 0;
   for (const Eigen::Vector3d& u : bundle) {

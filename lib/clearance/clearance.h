@@ -19,7 +19,7 @@ struct ClearanceMaps {
   std::vector<char> unsafe;      ///< point safety cost: 1 where ConCM < β
   double cylinder_seconds{0};
   double cone_seconds{0};
-  long long rays{0};             ///< rays cast for both maps
+  long long rays{0};             ///< bundle rays cast for both maps (inside tests not counted)
 };
 
 /// The ray bundle of a cylinder of radius r: offsets in the disc (the axis first, then rings at
@@ -32,7 +32,7 @@ std::vector<Eigen::Vector3d> ConeBundle(const ClearanceParams& params);
 /// CylCM of one sample: the smallest hit distance (from p) of the bundle's rays, cast along n
 /// from p + ε·n + offset, capped at `cap`; 0 when the disc's centre or one of 8 points on its rim
 /// lies inside a body (tested exactly), or a ray leaves a body (it started inside). `rays` counts
-/// every ray cast, the inside tests' included.
+/// the bundle's rays (not the inside tests').
 double CylinderClearance(const World& world, const DirectedPoint& sample, double cap, const std::vector<Eigen::Vector2d>& bundle,
                          const ClearanceParams& params, int* rays = nullptr);
 /// ConCM of one sample: min over the cone's rays of t_i·cos θ_i (the tallest cone with no hit),

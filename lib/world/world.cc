@@ -260,10 +260,17 @@ bool World::IsInsideBody(int i, const Eigen::Vector3d& p_W) const {
   static const Eigen::Vector3d kDirections[3] = {Eigen::Vector3d(0.3123, 0.8417, 0.4404).normalized(),
                                                  Eigen::Vector3d(-0.7301, 0.1937, 0.6553).normalized(),
                                                  Eigen::Vector3d(0.2287, -0.5789, -0.7827).normalized()};
-  const double reach = w.world_boxes[i].diagonal().norm() + 1e-3;
+  const Eigen::AlignedBox3d& box = w.world_boxes[i];
   const Mesh& surface = body.geometry->surface;
-  int votes = 0;
+  int votes = 0, cast = 0;
   for (const Eigen::Vector3d& d : kDirections) {
+    // Two agreeing votes decide.
+    if (votes == 2 || cast - votes == 2) break;
+    ++cast;
+    // Only as far as the body's box: the segment's own box, and so the BVH traversal, stays small.
+    double reach = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) reach = std::min(reach, ((d[a] > 0 ? box.max()[a] : box.min()[a]) - p_W[a]) / d[a]);
+    reach += 1e-6;
     const btVector3 from_bt = ToBt(p_W), to_bt = ToBt(p_W + reach * d);
     ClosestTriangleCallback callback(from_bt, to_bt);
     btTransform from_t(btMatrix3x3::getIdentity(), from_bt), to_t(btMatrix3x3::getIdentity(), to_bt);
