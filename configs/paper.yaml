@@ -40,5 +40,5 @@ force_closure:
   rank_tolerance: 0.000000001       # relative singular value threshold of the rank-6 test
 validation:
   penetration_tolerance: 0.001      # m; deepest allowed penetration of a link into an obstacle
-  joint_step: 0.01                  # rad; grasping controller step
+  finger_step: 0.001                # m; the most a closing link's point moves in one controller step
   approach_step: 0.001              # m; refinement back-off / approach step

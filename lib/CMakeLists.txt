@@ -33,3 +33,6 @@ graspsynth_stage(planner
 graspsynth_stage(run
   SOURCES run/run.cc
   DEPS graspsynth::planner graspsynth::scene)
+graspsynth_stage(validate
+  SOURCES validate/controller.cc
+  DEPS graspsynth::hand graspsynth::world)

@@ -35,3 +35,4 @@ graspsynth_test(clearance_test SOURCES clearance/clearance_test.cc DEPS graspsyn
 graspsynth_test(planner_test SOURCES planner/planner_test.cc DEPS graspsynth::planner)
 graspsynth_test(run_test SOURCES run/run_test.cc DEPS graspsynth::run)
 graspsynth_test(forceclosure_backends_test SOURCES forceclosure/backends_test.cc DEPS graspsynth::forceclosure)
+graspsynth_test(validate_controller_test SOURCES validate/controller_test.cc DEPS graspsynth::validate)

@@ -60,7 +60,7 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
 
   visit({"validation", "penetration_tolerance", &p.validation.penetration_tolerance, nonneg, {},
          "m; allowed penetration into obstacles"});
-  visit({"validation", "joint_step", &p.validation.joint_step, pos, {}, "rad; controller joint step"});
+  visit({"validation", "finger_step", &p.validation.finger_step, pos, {}, "m; most a link point moves per controller step"});
   visit({"validation", "approach_step", &p.validation.approach_step, pos, {}, "m; refinement approach step"});
 }
 

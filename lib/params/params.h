@@ -80,7 +80,7 @@ struct ForceClosureParams {
 /// The grasping controller and validity test (SPEC §4).
 struct ValidationParams {
   double penetration_tolerance{0.001};  ///< m; deepest allowed penetration of a link into an obstacle
-  double joint_step{0.01};              ///< rad; controller step of each closing joint
+  double finger_step{0.001};            ///< m; the most any point of a closing link moves in one controller step
   double approach_step{0.001};          ///< m; step when backing off / moving in during refinement
 };
 

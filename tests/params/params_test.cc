@@ -185,7 +185,7 @@ Params Unusual() {
   p.force_closure.interior_margin = 2.2250738585072014e-308;
   p.force_closure.rank_tolerance = 0.5;
   p.validation.penetration_tolerance = 0.0015;
-  p.validation.joint_step = 0.017453292519943295;
+  p.validation.finger_step = 0.0017453292519943295;
   p.validation.approach_step = 4.5;
   return p;
 }

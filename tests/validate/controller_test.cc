@@ -1,0 +1,109 @@
+// The grasping controller closing the Barrett hand on a box of known size between its fingers:
+// each proximal joint stops at the angle computed by hand, within one step; the fingertips then
+// close on alone (breakaway); a 2 mm plate in a finger's path is not stepped through.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "util/test_util.h"
+#include "validate/controller.h"
+
+namespace graspsynth {
+namespace {
+
+std::shared_ptr<BodyGeometry> BoxBody(const Eigen::Vector3d& size) {
+  auto g = std::make_shared<BodyGeometry>();
+  g->primitive = Primitive::Box(size);
+  g->surface = Tessellate(*g->primitive);
+  return g;
+}
+
+Eigen::Isometry3d At(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+// The proximal angle at which the inner face of a proximal link (box 0.020 thick, so its inner
+// face lies 0.010 from the joint axis) reaches the box's top edge at (y_edge, z_edge) relative to
+// the proximal joint: n(θ)·c = 0.010 with n = (-cos θ, -sin θ) and c = (y_edge, z_edge) in the
+// finger's plane (y toward the box). Solved by bisection on the closed form.
+double FaceMeetsEdge(double dy, double dz) {
+  auto f = [&](double t) { return -dy * std::cos(t) - dz * std::sin(t) - 0.010; };
+  double lo = 0, hi = 1.0;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (f(mid) > 0 ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+TEST(Controller, BarrettClosesOnABoxAtTheHandComputedAngle) {
+  Diagnostics d;
+  auto hand = Hand::Load(testing::SourceDir() / "hands/barrett/barrett.yaml", d);
+  ASSERT_TRUE(hand.has_value());
+  // A box 0.10 (x) × 0.06 (y) between the fingers, from just above the palm (z = 0.081) to
+  // z = 0.12, in the root (mount-face) frame.
+  const World world({{BoxBody({0.10, 0.06, 0.039}), At(0, 0, 0.081 + 0.0195), true}});
+  ContactQuery query(world);
+  const HandShapes shapes(*hand);
+  const Params params;
+  const Eigen::VectorXd q0 = hand->Configuration(*hand->FindPreshape("box"));
+  const ControllerResult r = CloseHand(*hand, shapes, world, Eigen::Isometry3d::Identity(), q0, params.validation, query);
+
+  // F1/F2: proximal joint at y = +0.05, z = 0.0754; the box's top edge at y = +0.03, z = 0.12.
+  // In the finger's plane toward the box: dy = -(0.05 - 0.03) mirrored as +0.02 toward the box.
+  const double expected = FaceMeetsEdge(-0.02, 0.12 - 0.0754);
+  EXPECT_NEAR(expected, 0.2154, 2e-3);  // the value derived in the comment of FaceMeetsEdge
+  const KinematicModel& m = hand->model();
+  auto value = [&](const char* joint) { return r.q[m.joints()[m.JointIndex(joint)].dof]; };
+  // Within one step: the step is 1 mm at the link's farthest point (about 0.13 m from the axis).
+  const double step = params.validation.finger_step / 0.12;
+  for (const char* joint : {"f1_prox", "f2_prox", "f3_prox"}) {
+    EXPECT_NEAR(value(joint), expected, step) << joint;
+  }
+  // Breakaway: the fingertips went on closing after their proximal links stopped.
+  for (const char* joint : {"f1_dist", "f2_dist", "f3_dist"}) {
+    EXPECT_GT(value(joint), expected / 3 + 0.733 + 0.05) << joint;
+  }
+  // Every proximal link ends touching the box, and nothing penetrates it by more than a step's bisection.
+  for (const char* link : {"f1_proximal", "f2_proximal", "f3_proximal"}) {
+    const int l = m.LinkIndex(link);
+    EXPECT_NE(std::find(r.touching_links.begin(), r.touching_links.end(), l), r.touching_links.end()) << link;
+  }
+  EXPECT_EQ(r.max_obstacle_penetration, 0.0);  // no obstacles in this world
+}
+
+TEST(Controller, AThinPlateInAFingersPathIsNotSteppedThrough) {
+  Diagnostics d;
+  auto hand = Hand::Load(testing::SourceDir() / "hands/barrett/barrett.yaml", d);
+  ASSERT_TRUE(hand.has_value());
+  // A 2 mm plate (y from 0.004 to 0.006, |x| < 0.008, z from 0.09 to 0.16) across F3's sweep:
+  // F3 closes toward +y from y = -0.05 and its fingertip swings through there.
+  const World world({{BoxBody({0.016, 0.002, 0.07}), At(0, 0.005, 0.125), false}});
+  ContactQuery query(world);
+  const HandShapes shapes(*hand);
+  const Params params;
+  const Eigen::VectorXd q0 = hand->Configuration(*hand->FindPreshape("box"));
+  const ControllerResult r = CloseHand(*hand, shapes, world, Eigen::Isometry3d::Identity(), q0, params.validation, query);
+  // F3 stops on the plate's near face: no point of it in the plate's x–z window beyond y = 0.004.
+  const KinematicModel& m = hand->model();
+  const std::vector<Eigen::Isometry3d> X = m.LinkPoses(r.q);
+  for (const char* link : {"f3_proximal", "f3_distal"}) {
+    const int l = m.LinkIndex(link);
+    for (const PosedPrimitive& p : m.links()[l].collision.primitives) {
+      Mesh mesh = Tessellate(p.shape, 0.002);
+      mesh.Transform(X[l] * p.X_BP);
+      for (const Eigen::Vector3d& v : mesh.vertices) {
+        if (std::abs(v.x()) < 0.008 && v.z() > 0.09 && v.z() < 0.16) EXPECT_LT(v.y(), 0.004 + 5e-4) << link;
+      }
+    }
+  }
+  // It touched the plate and stopped there: the plate is an obstacle, penetrated by no more than the bisection's reach.
+  EXPECT_LT(r.max_obstacle_penetration, 1e-4);
+  const int tip = m.LinkIndex("f3_distal");
+  EXPECT_NE(std::find(r.touching_links.begin(), r.touching_links.end(), tip), r.touching_links.end());
+}
+
+}  // namespace
+}  // namespace graspsynth
