@@ -97,14 +97,17 @@ std::vector<ContactPoint> RandomContacts(Rng& rng, int k, V* centre, double* rad
   return contacts;
 }
 
-TEST(ForceClosureBackends, IpoptGlpkAndTheHullAgreeOnTenThousandRandomSets) {
-  Rng rng(testing::TestSeed(2008));
+// 10,000 sets in four shards of 2,500 (so that CTest can run them side by side).
+class ForceClosureBackends : public ::testing::TestWithParam<int> {};
+
+TEST_P(ForceClosureBackends, IpoptGlpkAndTheHullAgree) {
+  Rng rng = Rng(testing::TestSeed(2008)).Child(static_cast<uint64_t>(GetParam()));
   ForceClosureOptions ipopt, glpk;
   glpk.solver = LpSolver::kGlpk;
   int compared = 0, borderline = 0, closures = 0, disagreements = 0;
   double ipopt_s = 0, glpk_s = 0, hull_s = 0;
   using Clock = std::chrono::steady_clock;
-  const int trials = std::getenv("GRASPSYNTH_FC_TRIALS") ? std::atoi(std::getenv("GRASPSYNTH_FC_TRIALS")) : 10000;
+  const int trials = std::getenv("GRASPSYNTH_FC_TRIALS") ? std::atoi(std::getenv("GRASPSYNTH_FC_TRIALS")) : 2500;
   for (int trial = 0; trial < trials; ++trial) {
     V centre;
     double radius;
@@ -146,6 +149,8 @@ TEST(ForceClosureBackends, IpoptGlpkAndTheHullAgreeOnTenThousandRandomSets) {
   EXPECT_GT(compared, 0.99 * trials);
   EXPECT_GT(closures, trials / 10);
 }
+
+INSTANTIATE_TEST_SUITE_P(TenThousandRandomSets, ForceClosureBackends, ::testing::Range(0, 4));
 
 }  // namespace
 }  // namespace graspsynth
