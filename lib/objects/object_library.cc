@@ -412,12 +412,4 @@ std::vector<std::pair<std::string, std::string>> ObjectLibraryFiles(const std::v
   return files;
 }
 
-std::string ObjectNameForLabel(const std::string& label) {
-  if (label == "A") return "t_shape";
-  if (label == "B") return "mug_small";
-  if (label == "C") return "mug_large";
-  if (label == "D") return "dog_statue";
-  return "";
-}
-
 }  // namespace graspsynth

@@ -35,7 +35,4 @@ std::vector<ObjectDesign> BuildObjectLibrary();
 /// decomposition) of every object. Deterministic: the same bytes on every run.
 std::vector<std::pair<std::string, std::string>> ObjectLibraryFiles(const std::vector<ObjectDesign>& library);
 
-/// The library object name for a paper letter ("A" → "t_shape"); empty when unknown.
-std::string ObjectNameForLabel(const std::string& label);
-
 }  // namespace graspsynth

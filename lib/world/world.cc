@@ -415,11 +415,4 @@ std::vector<Contact> ContactQuery::PairContacts(const CollisionShape& a, const E
   return collector.contacts;
 }
 
-std::vector<Contact> ContactQuery::BodyContacts(int a, int b, double max_distance) {
-  Impl& q = *impl_;
-  Collector collector(q.objects.at(a).get(), q.world, BodyFilter::kAll, b, max_distance);
-  q.collision_world.contactPairTest(q.objects.at(a).get(), q.objects.at(b).get(), collector);
-  return collector.contacts;
-}
-
 }  // namespace graspsynth

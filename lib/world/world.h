@@ -134,8 +134,6 @@ class ContactQuery {
   /// Contacts between two shapes at the given poses (neither needs to be in the world).
   std::vector<Contact> PairContacts(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const CollisionShape& b,
                                     const Eigen::Isometry3d& X_WB, double max_distance = 0.0);
-  /// Contacts between two world bodies closer than max_distance.
-  std::vector<Contact> BodyContacts(int a, int b, double max_distance = 0.0);
 
  private:
   struct Impl;
