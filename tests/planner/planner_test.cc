@@ -128,6 +128,33 @@ TEST(CostModel, SafetyCountsExactlyTheUnsafeMatchesWithinGamma) {
   EXPECT_NEAR(t.fit, (0.001 + 0.005 + 0.019 + 0.021 + 0.010) / 5, 1e-15);
 }
 
+TEST(CostModel, SafetyIsCountedOverTheSetThatGaveTheFit) {
+  // Three fingertip samples sit on unsafe object samples; five other samples sit 1.5 cm above
+  // safe ones (within γ, so they would count if their set were chosen) — the distal set fits
+  // better, so S counts the three unsafe matches only.
+  DirectedPoints hand, object;
+  std::vector<char> unsafe;
+  std::vector<bool> distal;
+  for (int i = 0; i < 3; ++i) {
+    hand.push_back(Dp({0.05 * i, 0, 0}, {0, 0, -1}));
+    distal.push_back(true);
+    object.push_back(Dp({0.05 * i, 0, 0}, {0, 0, 1}));
+    unsafe.push_back(1);
+  }
+  for (int i = 0; i < 5; ++i) {
+    hand.push_back(Dp({0.05 * i, 0.5, 0.015}, {0, 0, -1}));
+    distal.push_back(false);
+    object.push_back(Dp({0.05 * i, 0.5, 0}, {0, 0, 1}));
+    unsafe.push_back(i < 4);  // would add 4 if all samples were used
+  }
+  const CostModel model(object, unsafe, MakeHand(hand, distal), kCylinder, CostParams{});
+  const CostTerms t = model.Fit(Hpo{});
+  ASSERT_TRUE(t.distal_set);
+  EXPECT_EQ(t.fit, 0.0);
+  EXPECT_EQ(t.safety, 3.0);
+  EXPECT_NEAR(t.cost, 0.02 * 3, 1e-15);
+}
+
 TEST(CostModel, ApproachIsBlockedByObstaclesButNotByTheObject) {
   auto box = [](const Eigen::Vector3d& centre, bool is_object) {
     auto g = std::make_shared<BodyGeometry>();
