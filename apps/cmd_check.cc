@@ -82,7 +82,7 @@ int Check(const std::vector<std::string>& args, std::ostream& out, std::ostream&
   if (options.Has("params")) {
     Diagnostics d;
     LoadParamsFile(options.values.at("params"), &params, d);
-    for (const Diagnostic& item : d.items()) err << item.Format() << "\n";
+    err << d.FormatAll();
     if (d.HasErrors()) return 2;
   }
 
@@ -140,7 +140,7 @@ int Check(const std::vector<std::string>& args, std::ostream& out, std::ostream&
       case FileKind::kUnknown:
         break;
     }
-    for (const Diagnostic& d : diagnostics.items()) err << d.Format() << "\n";
+    err << diagnostics.FormatAll();
     if (diagnostics.HasErrors()) {
       ++failed;
       out << name << ": " << diagnostics.error_count() << " error(s)\n";

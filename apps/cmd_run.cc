@@ -211,7 +211,7 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
       diagnostics.Error({}, "", "preshape '" + scene->preshape + "' is not admissible: " + a.explanation);
     }
   }
-  for (const Diagnostic& d : diagnostics.items()) err << d.Format() << "\n";
+  err << diagnostics.FormatAll();
   if (diagnostics.HasErrors() || !scene || !scene->hand) return 2;
 
   const RunResult r = RunPlanner(*scene, run);

@@ -13,13 +13,10 @@
 namespace graspsynth {
 namespace {
 
-// Everything a scene needs, prepared once.
+// A scene and its models, prepared once.
 struct Prepared {
   Scene scene;
-  std::unique_ptr<World> world;
-  ObjectSamples samples;
-  ClearanceMaps maps;
-  std::unique_ptr<CostModel> model;
+  SceneModels m;
 };
 
 std::filesystem::path Source() { return GRASPSYNTH_SOURCE_DIR; }
@@ -49,16 +46,8 @@ const Prepared& Get(int which) {
   if (!scene) throw std::runtime_error("cannot load " + path.string());
   slot = std::make_unique<Prepared>();
   slot->scene = std::move(*scene);
-  Prepared& p = *slot;
-  p.world = MakeWorld(p.scene);
-  p.samples = SampleSceneObject(p.scene);
-  const HandSidecar& sc = p.scene.hand->sidecar();
-  p.maps = ComputeClearanceMaps(*p.world, p.samples.combined, sc.cylinder.radius, sc.cylinder.length, sc.l_max,
-                                p.scene.params.clearance);
-  const Eigen::VectorXd q = p.scene.hand->Configuration(*p.scene.hand->FindPreshape(p.scene.preshape));
-  p.model = std::make_unique<CostModel>(p.samples.combined, p.maps.unsafe, SampleHandSurface(*p.scene.hand, q, p.scene.params.sampling),
-                                        sc.cylinder, p.scene.params.cost);
-  return p;
+  slot->m = PrepareScene(slot->scene, 1);
+  return *slot;
 }
 
 const char* const kNames[] = {"bundled_4B_seed7", "random_B_seed21", "random_D_seed22"};
@@ -70,16 +59,16 @@ void BM_CylCM(benchmark::State& state) {
   long long rays = 0;
   for (auto _ : state) {
     int cast = 0;
-    for (const DirectedPoint& s : p.samples.combined) {
-      benchmark::DoNotOptimize(CylinderClearance(*p.world, s, sc.l_max + sc.cylinder.length, bundle,
+    for (const DirectedPoint& s : p.m.samples.combined) {
+      benchmark::DoNotOptimize(CylinderClearance(*p.m.world, s, sc.l_max + sc.cylinder.length, bundle,
                                                  p.scene.params.clearance, &cast));
     }
     rays += cast;
   }
   state.SetLabel(kNames[state.range(0)]);
-  state.counters["samples"] = static_cast<double>(p.samples.combined.size());
+  state.counters["samples"] = static_cast<double>(p.m.samples.combined.size());
   state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
-  state.counters["rays_per_sample"] = static_cast<double>(rays) / state.iterations() / p.samples.combined.size();
+  state.counters["rays_per_sample"] = static_cast<double>(rays) / state.iterations() / p.m.samples.combined.size();
 }
 
 void BM_ConCM(benchmark::State& state) {
@@ -89,8 +78,8 @@ void BM_ConCM(benchmark::State& state) {
   long long rays = 0;
   for (auto _ : state) {
     int cast = 0;
-    for (const DirectedPoint& s : p.samples.combined) {
-      benchmark::DoNotOptimize(ConeClearance(*p.world, s, cap, bundle, p.scene.params.clearance, &cast));
+    for (const DirectedPoint& s : p.m.samples.combined) {
+      benchmark::DoNotOptimize(ConeClearance(*p.m.world, s, cap, bundle, p.scene.params.clearance, &cast));
     }
     rays += cast;
   }
@@ -100,40 +89,37 @@ void BM_ConCM(benchmark::State& state) {
 
 void BM_CostEvaluation(benchmark::State& state) {
   const Prepared& p = Get(static_cast<int>(state.range(0)));
-  const HandSidecar& sc = p.scene.hand->sidecar();
   Rng rng(1);
-  const std::vector<Hpo> seeds = DrawSeeds(p.samples.combined, p.maps.cylinder, sc.cylinder.length, sc.l_max, 1000, rng);
-  ContactQuery query(*p.world);
+  const std::vector<Hpo> seeds = SceneSeeds(p.scene, p.m, 1000, rng);
+  ContactQuery query(*p.m.world);
   size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(p.model->Evaluate(seeds[i++ % seeds.size()], query));
+    benchmark::DoNotOptimize(p.m.cost->Evaluate(seeds[i++ % seeds.size()], query));
   }
   state.SetLabel(kNames[state.range(0)]);
-  state.counters["hand_samples"] = static_cast<double>(p.model->hand_samples().points.size());
+  state.counters["hand_samples"] = static_cast<double>(p.m.cost->hand_samples().points.size());
 }
 
 void BM_FitOnly(benchmark::State& state) {
   const Prepared& p = Get(static_cast<int>(state.range(0)));
-  const HandSidecar& sc = p.scene.hand->sidecar();
   Rng rng(1);
-  const std::vector<Hpo> seeds = DrawSeeds(p.samples.combined, p.maps.cylinder, sc.cylinder.length, sc.l_max, 1000, rng);
+  const std::vector<Hpo> seeds = SceneSeeds(p.scene, p.m, 1000, rng);
   size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(p.model->Fit(seeds[i++ % seeds.size()]));
+  for (auto _ : state) benchmark::DoNotOptimize(p.m.cost->Fit(seeds[i++ % seeds.size()]));
   state.SetLabel(kNames[state.range(0)]);
 }
 
 void BM_GaRun(benchmark::State& state) {
   const Prepared& p = Get(static_cast<int>(state.range(0)));
-  const HandSidecar& sc = p.scene.hand->sidecar();
-  ContactQuery query(*p.world);
+  ContactQuery query(*p.m.world);
   long long evaluations = 0;
   uint64_t seed = 0;
   for (auto _ : state) {
     Rng master(++seed);
     Rng seeds_rng = master.Child(1), search_rng = master.Child(2);
-    const auto seeds = DrawSeeds(p.samples.combined, p.maps.cylinder, sc.cylinder.length, sc.l_max, 160, seeds_rng);
-    const GaResult ga = RunGa(*p.model, seeds, p.scene.params.ga, search_rng, query);
-    for (int k = 0; k < 16 && k < static_cast<int>(ga.population.size()); ++k) benchmark::DoNotOptimize(Snap(*p.model, ga.population[k]));
+    const auto seeds = SceneSeeds(p.scene, p.m, 160, seeds_rng);
+    const GaResult ga = RunGa(*p.m.cost, seeds, p.scene.params.ga, search_rng, query);
+    for (int k = 0; k < 16 && k < static_cast<int>(ga.population.size()); ++k) benchmark::DoNotOptimize(Snap(*p.m.cost, ga.population[k]));
     evaluations += ga.evaluations;
   }
   state.SetLabel(kNames[state.range(0)]);
@@ -142,13 +128,12 @@ void BM_GaRun(benchmark::State& state) {
 
 void BM_RandomSampling(benchmark::State& state) {
   const Prepared& p = Get(static_cast<int>(state.range(0)));
-  const HandSidecar& sc = p.scene.hand->sidecar();
-  ContactQuery query(*p.world);
+  ContactQuery query(*p.m.world);
   uint64_t seed = 0;
   for (auto _ : state) {
     Rng rng(++seed);
-    const auto seeds = DrawSeeds(p.samples.combined, p.maps.cylinder, sc.cylinder.length, sc.l_max, 10080, rng);
-    benchmark::DoNotOptimize(RankSeeds(*p.model, seeds, query));
+    const auto seeds = SceneSeeds(p.scene, p.m, 10080, rng);
+    benchmark::DoNotOptimize(RankSeeds(*p.m.cost, seeds, query));
   }
   state.SetLabel(kNames[state.range(0)]);
 }

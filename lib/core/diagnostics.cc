@@ -24,6 +24,12 @@ std::vector<Diagnostic> ErrorsOnly(const std::vector<Diagnostic>& items) {
 
 }  // namespace
 
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out;
+}
+
 std::string Diagnostic::Format() const {
   std::ostringstream out;
   if (!where.file.empty()) {
@@ -56,6 +62,12 @@ void Diagnostics::Warning(SourceLocation where, std::string key_path, std::strin
 void Diagnostics::Append(const Diagnostics& other) {
   for (const Diagnostic& d : other.items_) items_.push_back(d);
   error_count_ += other.error_count_;
+}
+
+std::string Diagnostics::FormatAll() const {
+  std::ostringstream out;
+  for (const Diagnostic& d : items_) out << d.Format() << '\n';
+  return out.str();
 }
 
 std::string Diagnostics::FormatWarnings() const {

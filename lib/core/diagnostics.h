@@ -45,6 +45,9 @@ class InputError : public std::runtime_error {
   std::vector<Diagnostic> diagnostics_;
 };
 
+/// "a, b, c": the names listed in messages ("expected one of: ...").
+std::string JoinNames(const std::vector<std::string>& names);
+
 /// A collector of diagnostics. Not thread-safe: one per loading pass.
 class Diagnostics {
  public:
@@ -56,6 +59,8 @@ class Diagnostics {
   bool HasErrors() const { return error_count_ > 0; }
   int error_count() const { return error_count_; }
   const std::vector<Diagnostic>& items() const { return items_; }
+  /// Every item, errors and warnings, formatted one per line.
+  std::string FormatAll() const;
   /// The warnings only, formatted one per line.
   std::string FormatWarnings() const;
 

@@ -21,12 +21,6 @@ std::string Shown(const YAML::Node& node) {
   return "nothing";
 }
 
-std::string Join(const std::vector<std::string>& items) {
-  std::string out;
-  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
-  return out;
-}
-
 }  // namespace
 
 bool Range::Contains(double x) const {
@@ -220,7 +214,7 @@ bool YamlValue::AsEnum(std::string* out, const std::vector<std::string>& allowed
       return true;
     }
   }
-  Error("expected one of: " + Join(allowed) + "; got '" + text + "'");
+  Error("expected one of: " + JoinNames(allowed) + "; got '" + text + "'");
   return false;
 }
 
@@ -285,7 +279,7 @@ void YamlMap::Finish() const {
     }
     if (used_.count(key)) continue;
     value_.Child(item.first, path)
-        .Error("unknown key '" + key + "' (expected one of: " + Join(allowed) + ")");
+        .Error("unknown key '" + key + "' (expected one of: " + JoinNames(allowed) + ")");
   }
 }
 

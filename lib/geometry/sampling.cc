@@ -9,6 +9,12 @@
 namespace graspsynth {
 namespace {
 
+// The hash of a grid cell (21 bits per axis), shared by the grids below.
+uint64_t Key(const Eigen::Vector3i& c) {
+  return (static_cast<uint64_t>(c.x() & 0x1fffff) << 42) | (static_cast<uint64_t>(c.y() & 0x1fffff) << 21) |
+         static_cast<uint64_t>(c.z() & 0x1fffff);
+}
+
 // A hash grid of accepted samples with cell size = spacing.
 class SampleGrid {
  public:
@@ -35,10 +41,6 @@ class SampleGrid {
   Eigen::Vector3i Cell(const Eigen::Vector3d& p) const {
     return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_)),
                            static_cast<int>(std::floor(p.z() / cell_)));
-  }
-  static uint64_t Key(const Eigen::Vector3i& c) {
-    return (static_cast<uint64_t>(c.x() & 0x1fffff) << 42) | (static_cast<uint64_t>(c.y() & 0x1fffff) << 21) |
-           static_cast<uint64_t>(c.z() & 0x1fffff);
   }
   double cell_;
   std::unordered_map<uint64_t, std::vector<DirectedPoint>> cells_;
@@ -78,10 +80,6 @@ class TriangleGrid {
 
  private:
   Eigen::Vector3i Cell(const Eigen::Vector3d& p) const { return (p / cell_).array().floor().cast<int>(); }
-  static uint64_t Key(const Eigen::Vector3i& c) {
-    return (static_cast<uint64_t>(c.x() & 0x1fffff) << 42) | (static_cast<uint64_t>(c.y() & 0x1fffff) << 21) |
-           static_cast<uint64_t>(c.z() & 0x1fffff);
-  }
   const Mesh& mesh_;
   double cell_;
   std::unordered_map<uint64_t, std::vector<int>> cells_;

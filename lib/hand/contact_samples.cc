@@ -65,16 +65,11 @@ HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const 
   };
   std::vector<std::vector<Twist>> closing(m.links().size());
   const HandSidecar& sc = hand.sidecar();
-  auto closing_sign = [&](const std::string& joint) {
-    for (const auto& [name, sign] : sc.closing)
-      if (name == joint) return sign;
-    return 0;
-  };
   for (const auto& [name, sign] : sc.closing) {
     const int j = m.JointIndex(name);
     const JointInfo& joint = m.joints()[j];
     double rate = sign;
-    if (const Coupling* c = hand.CouplingOf(name); c && closing_sign(c->leader) != 0) {
+    if (const Coupling* c = hand.CouplingOf(name); c && hand.ClosingSign(c->leader) != 0) {
       rate = sign * std::abs(c->ratio);
     }
     const Eigen::Isometry3d& X_HC = X_HL[joint.child_link];

@@ -11,12 +11,6 @@
 namespace graspsynth {
 namespace {
 
-std::string Join(const std::vector<std::string>& items) {
-  std::string out;
-  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
-  return out;
-}
-
 std::vector<std::string> LinkNames(const KinematicModel& model) {
   std::vector<std::string> names;
   for (const LinkInfo& l : model.links()) names.push_back(l.name);
@@ -27,11 +21,11 @@ std::vector<std::string> LinkNames(const KinematicModel& model) {
 bool CheckDofJoint(const KinematicModel& model, const std::string& name, const YamlValue& where) {
   const int j = model.JointIndex(name);
   if (j < 0) {
-    where.Error("joint '" + name + "' does not exist in the URDF (it has: " + Join(model.DofNames()) + ")");
+    where.Error("joint '" + name + "' does not exist in the URDF (it has: " + JoinNames(model.DofNames()) + ")");
     return false;
   }
   if (model.joints()[j].dof < 0) {
-    where.Error("joint '" + name + "' is a fixed joint (expected one of: " + Join(model.DofNames()) + ")");
+    where.Error("joint '" + name + "' is a fixed joint (expected one of: " + JoinNames(model.DofNames()) + ")");
     return false;
   }
   return true;
@@ -39,7 +33,7 @@ bool CheckDofJoint(const KinematicModel& model, const std::string& name, const Y
 
 bool CheckLink(const KinematicModel& model, const std::string& name, const YamlValue& where) {
   if (model.LinkIndex(name) >= 0) return true;
-  where.Error("link '" + name + "' does not exist in the URDF (it has: " + Join(LinkNames(model)) + ")");
+  where.Error("link '" + name + "' does not exist in the URDF (it has: " + JoinNames(LinkNames(model)) + ")");
   return false;
 }
 
@@ -211,9 +205,7 @@ std::optional<Hand> Hand::Load(const std::filesystem::path& path, Diagnostics& d
     if (joint.dof < 0) continue;
     const std::vector<int> below = m.LinksBelow(m.JointIndex(joint.name));
     const bool moves_approach = std::find(below.begin(), below.end(), approach) != below.end();
-    bool closes = false;
-    for (const auto& [name, sign] : sc.closing) closes = closes || name == joint.name;
-    if (moves_approach && closes) {
+    if (moves_approach && hand.ClosingSign(joint.name) != 0) {
       approach_link_value->Error("the approach link '" + sc.approach_link + "' is moved by the closing joint '" + joint.name +
                                  "' (expected a link of the fixed part)");
       continue;
@@ -252,6 +244,12 @@ const Preshape* Hand::FindPreshape(const std::string& name) const {
   for (const Preshape& p : preshapes_)
     if (p.name == name) return &p;
   return nullptr;
+}
+
+int Hand::ClosingSign(const std::string& joint) const {
+  for (const auto& [name, sign] : sidecar_.closing)
+    if (name == joint) return sign;
+  return 0;
 }
 
 const Coupling* Hand::CouplingOf(const std::string& joint) const {
@@ -371,7 +369,7 @@ std::vector<Preshape> LoadPreshapes(const std::filesystem::path& path, const Han
         const int j = m.JointIndex(joint);
         if (j < 0 || m.joints()[j].dof < 0) {
           v->Error("preshape '" + name + "' sets joint '" + joint + "', which the URDF does not have (it has: " +
-                   Join(actuated) + ")");
+                   JoinNames(actuated) + ")");
           ok = false;
           continue;
         }
@@ -393,7 +391,7 @@ std::vector<Preshape> LoadPreshapes(const std::filesystem::path& path, const Han
       for (const std::string& a : actuated)
         if (!entry->Has(a)) missing.push_back(a);
       if (!missing.empty()) {
-        entry->value().Error("preshape '" + name + "' does not set " + Join(missing) +
+        entry->value().Error("preshape '" + name + "' does not set " + JoinNames(missing) +
                              " (a preshape gives every actuated joint)");
         ok = false;
       }
@@ -487,13 +485,13 @@ std::string SuggestSidecar(const Hand& hand) {
       << "], orientation: [1, 0, 0, 0]}   # guess: the top of the fixed part along the root's +z\n";
   const BoundingCylinder guess = CylinderAbout(fixed_points, X_RH, nullptr);
   out << "fixed_part:   # links no closing joint moves; the cylinder bounds them about the approach axis\n"
-      << "  links: [" << Join(fixed) << "]\n"
+      << "  links: [" << JoinNames(fixed) << "]\n"
       << "  cylinder: {radius: " << Number(guess.radius) << ", length: " << Number(guess.length)
       << "}   # computed for the approach frame above\n";
   out << "fingers:   # CHECK: joint chains from the root to each leaf link\n";
   double l_max = 0;
   for (size_t i = 0; i < chains.size(); ++i) {
-    out << "  - {name: finger_" << i + 1 << ", joints: [" << Join(chains[i].joints) << "], distal_links: ["
+    out << "  - {name: finger_" << i + 1 << ", joints: [" << JoinNames(chains[i].joints) << "], distal_links: ["
         << chains[i].distal << "]}\n";
     l_max = std::max(l_max, chains[i].length);
   }
@@ -509,7 +507,7 @@ std::string SuggestSidecar(const Hand& hand) {
   }
   out << "l_max: " << Number(l_max) << "   # CHECK: the longest finger fully extended\n";
   out << "preshapes: preshapes.yaml   # a preshape set: every actuated joint per preshape\n";
-  out << "# actuated joints: " << Join(hand.ActuatedJoints()) << "\n";
+  out << "# actuated joints: " << JoinNames(hand.ActuatedJoints()) << "\n";
   return out.str();
 }
 

@@ -86,6 +86,8 @@ class Hand {
 
   /// Joints with a value of their own (every non-fixed joint that follows no coupling).
   std::vector<std::string> ActuatedJoints() const;
+  /// The sidecar's closing direction of `joint` (+1 or -1), 0 when it does not close.
+  int ClosingSign(const std::string& joint) const;
   /// The coupling whose follower is `joint`, or nullptr.
   const Coupling* CouplingOf(const std::string& joint) const;
 

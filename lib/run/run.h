@@ -51,6 +51,23 @@ struct RunResult {
   } timings;
 };
 
+/// The per-scene models a run needs, built once and shared by any number of runs of the scene.
+struct SceneModels {
+  std::unique_ptr<World> world;
+  ObjectSamples samples;            ///< O_dp in world coordinates
+  Eigen::VectorXd preshape_q;       ///< every URDF dof at the scene's preshape
+  ClearanceMaps maps;               ///< over samples.combined
+  std::unique_ptr<CostModel> cost;  ///< over samples.combined with the hand samples at the preshape
+  double sampling_seconds{0};       ///< world, object and hand samples (the maps time themselves)
+};
+
+/// Builds the models of a loaded scene (clearance maps on `threads` threads; the results do not
+/// depend on the count). Throws std::invalid_argument if the preshape is not the hand's.
+SceneModels PrepareScene(const Scene& scene, int threads);
+
+/// `count` seeds (paper Eq. 1) from the scene's samples and CylCM.
+std::vector<Hpo> SceneSeeds(const Scene& scene, const SceneModels& models, int count, Rng& rng);
+
 /// Plans grasps in a loaded scene with its hand and preshape.
 RunResult RunPlanner(const Scene& scene, const RunOptions& options);
 

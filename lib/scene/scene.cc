@@ -11,12 +11,6 @@
 namespace graspsynth {
 namespace {
 
-std::string Join(const std::vector<std::string>& items) {
-  std::string out;
-  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
-  return out;
-}
-
 // Body geometries loaded in this pass, shared by bodies that use the same files.
 struct GeometryCache {
   std::map<std::string, std::shared_ptr<const BodyGeometry>> entries;
@@ -239,7 +233,7 @@ std::optional<Scene> LoadScene(const std::filesystem::path& path, const Params& 
       std::vector<std::string> names;
       for (const Preshape& p : scene.hand->preshapes()) names.push_back(p.name);
       preshape_value->Error("preshape '" + scene.preshape + "' is not in '" + scene.hand->sidecar().preshapes.string() +
-                            "' (it has: " + Join(names) + ")");
+                            "' (it has: " + JoinNames(names) + ")");
     } else {
       const Admissibility a = CheckAdmissible(*scene.hand, *preshape, scene.params);
       if (!a.admissible) preshape_value->Error("preshape '" + scene.preshape + "' is not admissible: " + a.explanation);

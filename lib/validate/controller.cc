@@ -32,7 +32,7 @@ struct Finger {
   bool done{false};
 };
 
-// The largest distance of any collision point of `links` from the joint's axis, at q.
+// A bound on the distance of any collision point of `links` from the joint's axis, at q.
 double LeverArm(const KinematicModel& m, const std::vector<Eigen::Isometry3d>& X_RL, const JointInfo& joint,
                 const std::vector<int>& links) {
   const Eigen::Isometry3d& X_RC = X_RL[joint.child_link];
@@ -45,8 +45,8 @@ double LeverArm(const KinematicModel& m, const std::vector<Eigen::Isometry3d>& X
       lever = std::max(lever, (r - r.dot(axis) * axis).norm());
     };
     for (const PosedPrimitive& p : g.primitives) {
-      extend(X_RL[l] * p.X_BP.translation());
-      lever = std::max(lever, (X_RL[l] * p.X_BP.translation() - origin).norm() + p.shape.BoundingRadius());
+      const Eigen::Vector3d r = X_RL[l] * p.X_BP.translation() - origin;
+      lever = std::max(lever, (r - r.dot(axis) * axis).norm() + p.shape.BoundingRadius());
     }
     for (const auto& [X_LM, mesh] : g.convex_meshes)
       for (const Eigen::Vector3d& v : mesh.vertices) extend(X_RL[l] * X_LM * v);
@@ -65,21 +65,16 @@ ControllerResult CloseHand(const Hand& hand, const HandShapes& shapes, const Wor
 
   // The fingers' closing joints, proximal to distal, with their followers and step sizes.
   const std::vector<Eigen::Isometry3d> X_RL0 = m.LinkPoses(q0);
-  auto closing_sign = [&](const std::string& joint) {
-    for (const auto& [name, sign] : sc.closing)
-      if (name == joint) return sign;
-    return 0;
-  };
   std::vector<Finger> fingers;
   for (const FingerSpec& spec : sc.fingers) {
     Finger finger;
     for (const std::string& name : spec.distal_links) finger.distal_links.push_back(m.LinkIndex(name));
     for (const std::string& name : spec.joints) {
-      const int sign = closing_sign(name);
+      const int sign = hand.ClosingSign(name);
       if (sign == 0) continue;
       const Coupling* own = hand.CouplingOf(name);
       // A rigid follower of a closing joint moves with its leader, not on its own.
-      if (own && !own->breakaway && closing_sign(own->leader) != 0) continue;
+      if (own && !own->breakaway && hand.ClosingSign(own->leader) != 0) continue;
       Closer c;
       c.joint = m.JointIndex(name);
       c.dof = m.joints()[c.joint].dof;

@@ -15,19 +15,12 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// The formatted diagnostics, one per line.
-std::string AllText(const Diagnostics& diag) {
-  std::string out;
-  for (const Diagnostic& d : diag.items()) out += d.Format() + "\n";
-  return out;
-}
-
 // Parses text as "t.yaml" and returns its root (the test fails when either step fails).
 YamlMap ParseRoot(const std::string& text, Diagnostics& diag, const std::string& path = "t.yaml") {
   auto file = YamlFile::Parse(text, path, diag);
-  EXPECT_TRUE(file.has_value()) << AllText(diag);
+  EXPECT_TRUE(file.has_value()) << diag.FormatAll();
   auto root = file->Root();
-  EXPECT_TRUE(root.has_value()) << AllText(diag);
+  EXPECT_TRUE(root.has_value()) << diag.FormatAll();
   return *root;
 }
 
@@ -62,7 +55,7 @@ TEST(YamlReaderTest, UnknownKeyNamesLocationPathAndAllowedKeys) {
   root.Finish();
   EXPECT_EQ(b, 1.0);
   EXPECT_EQ(c, 2.0);
-  ASSERT_EQ(diag.items().size(), 1u) << AllText(diag);
+  ASSERT_EQ(diag.items().size(), 1u) << diag.FormatAll();
   // 'x' is on line 4, column 3 (after two spaces of indentation).
   EXPECT_EQ(diag.items()[0].Format(), "t.yaml:4:3: error: at 'a.x': unknown key 'x' (expected one of: b, c)");
   EXPECT_EQ(diag.error_count(), 1);
@@ -76,7 +69,7 @@ TEST(YamlReaderTest, UnknownTopLevelKey) {
   root.Optional("scale", &scale, Range::Positive());
   root.Optional("mesh", &mesh);
   root.Finish();
-  ASSERT_EQ(diag.items().size(), 1u) << AllText(diag);
+  ASSERT_EQ(diag.items().size(), 1u) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(),
             "t.yaml:3:1: error: at 'scael': unknown key 'scael' (expected one of: mesh, scale)");
 }
@@ -101,7 +94,7 @@ TEST(YamlReaderTest, WrongTypeIsReported) {
   EXPECT_TRUE(flag);
   EXPECT_EQ(v, Eigen::Vector3d(9, 9, 9));
   EXPECT_EQ(name, "keep");
-  ASSERT_EQ(diag.error_count(), 5) << AllText(diag);
+  ASSERT_EQ(diag.error_count(), 5) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(), "t.yaml:1:8: error: at 'scale': expected a number, got 'abc'");
   EXPECT_EQ(diag.items()[1].Format(), "t.yaml:2:8: error: at 'count': expected an integer, got '1.5'");
   EXPECT_EQ(diag.items()[2].Format(), "t.yaml:3:7: error: at 'flag': expected true or false, got 'maybe'");
@@ -122,7 +115,7 @@ TEST(YamlReaderTest, OutOfRangeNamesTheRange) {
   EXPECT_FALSE(root.Optional("u", &u));
   EXPECT_FALSE(root.Optional("v", &v, Range::Closed(0, 10)));
   root.Finish();
-  ASSERT_EQ(diag.error_count(), 5) << AllText(diag);
+  ASSERT_EQ(diag.error_count(), 5) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(), "t.yaml:1:4: error: at 'p': expected a number in [0, 1], got 1.5");
   EXPECT_EQ(diag.items()[1].Format(), "t.yaml:2:4: error: at 'q': expected a number in (0, 0.5], got 0");
   EXPECT_EQ(diag.items()[2].Format(), "t.yaml:3:4: error: at 'n': expected an integer in [1, 10], got 11");
@@ -153,7 +146,7 @@ TEST(YamlReaderTest, NanAndInfinityAreRejected) {
   EXPECT_EQ(a, 1);
   EXPECT_EQ(b, 1);
   EXPECT_EQ(c, 1);
-  ASSERT_EQ(diag.error_count(), 4) << AllText(diag);
+  ASSERT_EQ(diag.error_count(), 4) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(), "t.yaml:1:4: error: at 'a': expected a finite number, got '.nan'");
   EXPECT_EQ(diag.items()[1].Format(), "t.yaml:2:4: error: at 'b': expected a finite number, got '.inf'");
   EXPECT_EQ(diag.items()[2].Format(), "t.yaml:3:4: error: at 'c': expected a finite number, got '-.inf'");
@@ -170,7 +163,7 @@ TEST(YamlReaderTest, MissingRequiredKey) {
   double scale = 0;
   EXPECT_FALSE(root.Required("scale", &scale));
   root.Finish();
-  ASSERT_EQ(diag.error_count(), 2) << AllText(diag);
+  ASSERT_EQ(diag.error_count(), 2) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(), "t.yaml:2:3: error: at 'pose': missing required key 'position'");
   EXPECT_EQ(diag.items()[1].Format(), "t.yaml:1:1: error: missing required key 'scale'");
 }
@@ -183,7 +176,7 @@ TEST(YamlReaderTest, DuplicateKeyIsReported) {
   root.Optional("scale", &scale);
   root.Optional("mesh", &mesh);
   root.Finish();
-  ASSERT_EQ(diag.error_count(), 1) << AllText(diag);
+  ASSERT_EQ(diag.error_count(), 1) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(), "t.yaml:3:1: error: at 'scale': duplicate key 'scale' (each key may appear once)");
 }
 
@@ -244,7 +237,7 @@ TEST(YamlReaderTest, UnitQuaternionNeedsNoWarning) {
   YamlMap root = ParseRoot("q: [0.7071067811865476, 0, 0.7071067811865476, 0]\n", diag);
   Eigen::Quaterniond q;
   ASSERT_TRUE(root.Get("q")->AsQuaternion(&q));
-  EXPECT_TRUE(diag.items().empty()) << AllText(diag);
+  EXPECT_TRUE(diag.items().empty()) << diag.FormatAll();
   EXPECT_NEAR(q.norm(), 1.0, 1e-15);
 }
 
@@ -254,7 +247,7 @@ TEST(YamlReaderTest, ZeroQuaternionAndWrongCountAreErrors) {
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
   EXPECT_FALSE(root.Get("zero")->AsQuaternion(&q));
   EXPECT_FALSE(root.Get("three")->AsQuaternion(&q));
-  ASSERT_EQ(diag.error_count(), 2) << AllText(diag);
+  ASSERT_EQ(diag.error_count(), 2) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(),
             "t.yaml:1:7: error: at 'zero': expected a unit quaternion [w, x, y, z], got the zero quaternion");
   EXPECT_EQ(diag.items()[1].Format(),
@@ -265,8 +258,8 @@ TEST(YamlReaderTest, PoseReadsPositionAndOrientation) {
   Diagnostics diag;
   YamlMap root = ParseRoot("pose: {position: [1, 2, 3], orientation: [0, 0, 0, 1]}\n", diag);
   Eigen::Isometry3d X;
-  ASSERT_TRUE(root.Get("pose")->AsPose(&X)) << AllText(diag);
-  EXPECT_TRUE(diag.items().empty()) << AllText(diag);
+  ASSERT_TRUE(root.Get("pose")->AsPose(&X)) << diag.FormatAll();
+  EXPECT_TRUE(diag.items().empty()) << diag.FormatAll();
   // A half turn about z: (1, 0, 0) goes to (-1, 0, 0), then the translation.
   EXPECT_TRUE((X * Eigen::Vector3d(1, 0, 0)).isApprox(Eigen::Vector3d(0, 2, 3), 1e-12));
 }
@@ -281,7 +274,7 @@ TEST(YamlReaderTest, ExistingPathIsRelativeToTheYamlFolder) {
   auto root = file->Root();
   ASSERT_TRUE(root);
   std::filesystem::path mesh, other;
-  EXPECT_TRUE(root->Get("mesh")->AsExistingPath(&mesh)) << AllText(diag);
+  EXPECT_TRUE(root->Get("mesh")->AsExistingPath(&mesh)) << diag.FormatAll();
   EXPECT_TRUE(std::filesystem::equivalent(mesh, dir / "meshes" / "cup.obj"));
   EXPECT_EQ(mesh, (dir / "meshes" / "cup.obj").lexically_normal());
   EXPECT_FALSE(root->Get("other")->AsExistingPath(&other));
@@ -331,14 +324,14 @@ TEST(YamlReaderTest, EveryErrorInAFileIsReported) {
   root.Get("pose")->AsPose(&X);
   root.Required("needed", &needed);
   root.Finish();
-  EXPECT_EQ(diag.error_count(), 6) << AllText(diag);
-  EXPECT_THAT(AllText(diag), HasSubstr("t.yaml:1:8: error: at 'scale': expected a number, got 'big'"));
-  EXPECT_THAT(AllText(diag), HasSubstr("t.yaml:2:11: error: at 'fraction': expected a number in [0, 1], got 2"));
-  EXPECT_THAT(AllText(diag), HasSubstr("t.yaml:4:17: error: at 'pose.position[1]': expected a finite number"));
-  EXPECT_THAT(AllText(diag), HasSubstr("t.yaml:5:3: error: at 'pose.colour': unknown key 'colour' (expected one of: "
+  EXPECT_EQ(diag.error_count(), 6) << diag.FormatAll();
+  EXPECT_THAT(diag.FormatAll(), HasSubstr("t.yaml:1:8: error: at 'scale': expected a number, got 'big'"));
+  EXPECT_THAT(diag.FormatAll(), HasSubstr("t.yaml:2:11: error: at 'fraction': expected a number in [0, 1], got 2"));
+  EXPECT_THAT(diag.FormatAll(), HasSubstr("t.yaml:4:17: error: at 'pose.position[1]': expected a finite number"));
+  EXPECT_THAT(diag.FormatAll(), HasSubstr("t.yaml:5:3: error: at 'pose.colour': unknown key 'colour' (expected one of: "
                                        "orientation, position)"));
-  EXPECT_THAT(AllText(diag), HasSubstr("t.yaml:1:1: error: missing required key 'needed'"));
-  EXPECT_THAT(AllText(diag), HasSubstr("t.yaml:6:1: error: at 'extra': unknown key 'extra'"));
+  EXPECT_THAT(diag.FormatAll(), HasSubstr("t.yaml:1:1: error: missing required key 'needed'"));
+  EXPECT_THAT(diag.FormatAll(), HasSubstr("t.yaml:6:1: error: at 'extra': unknown key 'extra'"));
   // ThrowIfErrors carries every error, one per line.
   try {
     diag.ThrowIfErrors();

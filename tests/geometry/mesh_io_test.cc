@@ -18,12 +18,6 @@ namespace {
 using ::testing::HasSubstr;
 using V = Eigen::Vector3d;
 
-std::string AllText(const Diagnostics& diag) {
-  std::string out;
-  for (const Diagnostic& d : diag.items()) out += d.Format() + "\n";
-  return out;
-}
-
 // The unit cube [0, 1]^3 with outward (counter-clockwise from outside) triangles, 1-based as in OBJ.
 const char* const kCubeObj =
     "# unit cube\n"
@@ -72,8 +66,8 @@ const MeshSource kSource{{"scene.yaml", 3, 9}, "object.mesh"};
 void ExpectCube(const std::filesystem::path& path, double scale) {
   Diagnostics diag;
   auto mesh = LoadMesh(path, scale, kSource, diag);
-  ASSERT_TRUE(mesh) << AllText(diag);
-  EXPECT_TRUE(diag.items().empty()) << path << ": " << AllText(diag);
+  ASSERT_TRUE(mesh) << diag.FormatAll();
+  EXPECT_TRUE(diag.items().empty()) << path << ": " << diag.FormatAll();
   EXPECT_EQ(mesh->triangles.size(), 12u) << path;
   EXPECT_EQ(mesh->vertices.size(), 8u) << path;
   EXPECT_NEAR(mesh->SignedVolume(), scale * scale * scale, 1e-12) << path;
@@ -140,9 +134,9 @@ TEST(MeshIoTest, DegenerateTriangleIsDroppedWithAWarning) {
   const auto obj = testing::WriteText(dir / "cube.obj", std::string(kCubeObj) + "v 2 0 0\nf 1 2 9\n");
   Diagnostics diag;
   auto mesh = LoadMesh(obj, 1.0, kSource, diag);
-  ASSERT_TRUE(mesh) << AllText(diag);
+  ASSERT_TRUE(mesh) << diag.FormatAll();
   EXPECT_FALSE(diag.HasErrors());
-  ASSERT_EQ(diag.items().size(), 1u) << AllText(diag);
+  ASSERT_EQ(diag.items().size(), 1u) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(), "scene.yaml:3:9: warning: at 'object.mesh': mesh '" + obj.string() +
                                           "': dropped 1 degenerate triangle(s)");
   EXPECT_EQ(mesh->triangles.size(), 12u);
@@ -157,9 +151,9 @@ TEST(MeshIoTest, OpenMeshLoadsWithAWarning) {
   const auto obj = testing::WriteText(dir / "open.obj", text);
   Diagnostics diag;
   auto mesh = LoadMesh(obj, 1.0, kSource, diag);
-  ASSERT_TRUE(mesh) << AllText(diag);
+  ASSERT_TRUE(mesh) << diag.FormatAll();
   EXPECT_EQ(mesh->triangles.size(), 10u);
-  ASSERT_EQ(diag.items().size(), 1u) << AllText(diag);
+  ASSERT_EQ(diag.items().size(), 1u) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].severity, Severity::kWarning);
   EXPECT_THAT(diag.items()[0].Format(),
               HasSubstr("mesh '" + obj.string() + "': is not watertight (4 boundary, 0 non-manifold, 0 misoriented "
@@ -175,7 +169,7 @@ TEST(MeshIoTest, FileWithoutFacesIsAnError) {
     const auto obj = testing::WriteText(dir / "nofaces.obj", text);
     Diagnostics diag;
     EXPECT_FALSE(LoadMesh(obj, 1.0, kSource, diag).has_value());
-    ASSERT_EQ(diag.error_count(), 1) << AllText(diag);
+    ASSERT_EQ(diag.error_count(), 1) << diag.FormatAll();
     EXPECT_EQ(diag.items()[0].Format(), "scene.yaml:3:9: error: at 'object.mesh': mesh '" + obj.string() +
                                             "': has no triangles (expected a mesh with at least one triangle)")
         << text;
@@ -187,8 +181,8 @@ TEST(MeshIoTest, OnlyDegenerateFacesIsAnError) {
   const auto obj = testing::WriteText(dir / "flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
   Diagnostics diag;
   EXPECT_FALSE(LoadMesh(obj, 1.0, kSource, diag).has_value());
-  ASSERT_EQ(diag.error_count(), 1) << AllText(diag);
-  EXPECT_THAT(AllText(diag), HasSubstr("has no triangles with non-zero area"));
+  ASSERT_EQ(diag.error_count(), 1) << diag.FormatAll();
+  EXPECT_THAT(diag.FormatAll(), HasSubstr("has no triangles with non-zero area"));
 }
 
 TEST(MeshIoTest, MissingFileIsAnError) {
@@ -217,7 +211,7 @@ TEST(MeshIoTest, NanCoordinatesInObjAreAnError) {
   const auto obj = testing::WriteText(dir / "nan.obj", text);
   Diagnostics diag;
   EXPECT_FALSE(LoadMesh(obj, 1.0, kSource, diag).has_value());
-  ASSERT_EQ(diag.error_count(), 1) << AllText(diag);
+  ASSERT_EQ(diag.error_count(), 1) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(), "scene.yaml:3:9: error: at 'object.mesh': mesh '" + obj.string() +
                                           "': has vertex coordinates that are NaN or infinite (expected finite numbers)");
 }
@@ -229,7 +223,7 @@ TEST(MeshIoTest, NanCoordinatesInPlyAreAnError) {
   const auto ply = testing::WriteText(dir / "nan.ply", text);
   Diagnostics diag;
   EXPECT_FALSE(LoadMesh(ply, 1.0, kSource, diag).has_value());
-  ASSERT_EQ(diag.error_count(), 1) << AllText(diag);
+  ASSERT_EQ(diag.error_count(), 1) << diag.FormatAll();
   EXPECT_THAT(diag.items()[0].Format(), HasSubstr("NaN or infinite"));
 }
 
@@ -240,8 +234,8 @@ TEST(MeshIoTest, ObjGroupsAreParts) {
                                       "o second\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\nf 4 5 6\nf 5 7 6\n");
   Diagnostics diag;
   auto parts = LoadMeshParts(obj, 2.0, kSource, diag);
-  ASSERT_TRUE(parts) << AllText(diag);
-  EXPECT_TRUE(diag.items().empty()) << AllText(diag);
+  ASSERT_TRUE(parts) << diag.FormatAll();
+  EXPECT_TRUE(diag.items().empty()) << diag.FormatAll();
   ASSERT_EQ(parts->size(), 2u);
   EXPECT_EQ((*parts)[0].triangles.size(), 1u);
   EXPECT_EQ((*parts)[1].triangles.size(), 2u);
@@ -274,7 +268,7 @@ TEST(ObjTextTest, ReloadsToTheSameGeometry) {
   const auto path = testing::WriteText(dir / "out.obj", ObjText({{"a", a}, {"b", b}}, "test"));
   Diagnostics diag;
   auto parts = LoadMeshParts(path, 1.0, kSource, diag);
-  ASSERT_TRUE(parts) << AllText(diag);
+  ASSERT_TRUE(parts) << diag.FormatAll();
   ASSERT_EQ(parts->size(), 2u);
   const std::vector<const Mesh*> originals{&a, &b};
   for (size_t k = 0; k < 2; ++k) {

@@ -60,9 +60,7 @@ std::string LoadErrors(const std::string& sidecar, const std::string& preshapes,
   Diagnostics d;
   auto hand = Hand::Load(dir / "barrett.yaml", d);
   EXPECT_EQ(hand.has_value(), !d.HasErrors());
-  std::string all;
-  for (const Diagnostic& item : d.items()) all += item.Format() + "\n";
-  return all;
+  return d.FormatAll();
 }
 
 TEST(Sidecar, TheMinimalSidecarIsValid) { EXPECT_EQ(LoadErrors(kSidecar, kPreshapes), ""); }

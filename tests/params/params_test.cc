@@ -14,18 +14,12 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string AllText(const Diagnostics& diag) {
-  std::string out;
-  for (const Diagnostic& d : diag.items()) out += d.Format() + "\n";
-  return out;
-}
-
 // Reads inline YAML over *params the way a params file is read (root Finish included).
 void ReadText(const std::string& text, Params* params, Diagnostics& diag) {
   auto file = YamlFile::Parse(text, "p.yaml", diag);
-  ASSERT_TRUE(file) << AllText(diag);
+  ASSERT_TRUE(file) << diag.FormatAll();
   auto root = file->Root();
-  ASSERT_TRUE(root) << AllText(diag);
+  ASSERT_TRUE(root) << diag.FormatAll();
   ReadParams(*root, params);
   root->Finish();
 }
@@ -62,7 +56,7 @@ TEST(ParamsTest, OverridesAreApplied) {
       "sampling:\n"
       "  sampling_seed: 18446744073709551615\n",
       &p, diag);
-  EXPECT_TRUE(diag.items().empty()) << AllText(diag);
+  EXPECT_TRUE(diag.items().empty()) << diag.FormatAll();
   EXPECT_EQ(p.ga.population, 50);
   EXPECT_EQ(p.ga.mutation_probability, 0.5);
   EXPECT_EQ(p.force_closure.solver, "glpk");
@@ -77,7 +71,7 @@ TEST(ParamsTest, UnknownSectionNamesTheSections) {
   Params p;
   Diagnostics diag;
   ReadText("genetic:\n  population: 10\n", &p, diag);
-  ASSERT_EQ(diag.error_count(), 1) << AllText(diag);
+  ASSERT_EQ(diag.error_count(), 1) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(),
             "p.yaml:1:1: error: at 'genetic': unknown key 'genetic' (expected one of: clearance, cost, "
             "force_closure, ga, random, sampling, validation)");
@@ -88,7 +82,7 @@ TEST(ParamsTest, UnknownKeyNamesTheSectionsKeys) {
   Params p;
   Diagnostics diag;
   ReadText("force_closure:\n  friction: 0.5\n  mu: 0.5\n", &p, diag);
-  ASSERT_EQ(diag.error_count(), 1) << AllText(diag);
+  ASSERT_EQ(diag.error_count(), 1) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(),
             "p.yaml:3:3: error: at 'force_closure.mu': unknown key 'mu' (expected one of: friction, "
             "interior_margin, pyramid_edges, rank_tolerance, solver)");
@@ -111,8 +105,8 @@ TEST(ParamsTest, OutOfRangeValuesAreRejected) {
       "  object_spacing: -0.001\n"
       "  sampling_seed: -1\n",
       &p, diag);
-  ASSERT_EQ(diag.error_count(), 7) << AllText(diag);
-  const std::string text = AllText(diag);
+  ASSERT_EQ(diag.error_count(), 7) << diag.FormatAll();
+  const std::string text = diag.FormatAll();
   EXPECT_THAT(text, HasSubstr("p.yaml:2:25: error: at 'ga.mutation_probability': expected a number in [0, 1], got 1.5"));
   EXPECT_THAT(text, HasSubstr("p.yaml:3:15: error: at 'ga.population': expected an integer in [2, 1000000], got 0"));
   EXPECT_THAT(text, HasSubstr("p.yaml:4:20: error: at 'ga.parent_fraction': expected a number in (0, 1], got 0"));
@@ -133,7 +127,7 @@ TEST(ParamsTest, WrongSolverNamesTheChoices) {
   Params p;
   Diagnostics diag;
   ReadText("force_closure:\n  solver: cplex\n", &p, diag);
-  ASSERT_EQ(diag.error_count(), 1) << AllText(diag);
+  ASSERT_EQ(diag.error_count(), 1) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(),
             "p.yaml:2:11: error: at 'force_closure.solver': expected one of: ipopt, glpk; got 'cplex'");
   EXPECT_EQ(p.force_closure.solver, "ipopt");
@@ -143,8 +137,8 @@ TEST(ParamsTest, WrongTypesAreRejected) {
   Params p;
   Diagnostics diag;
   ReadText("ga: 5\ncost:\n  match_radius: far\n  safety_weight: .nan\n", &p, diag);
-  ASSERT_EQ(diag.error_count(), 3) << AllText(diag);
-  const std::string text = AllText(diag);
+  ASSERT_EQ(diag.error_count(), 3) << diag.FormatAll();
+  const std::string text = diag.FormatAll();
   EXPECT_THAT(text, HasSubstr("p.yaml:1:5: error: at 'ga': expected a mapping, got '5'"));
   EXPECT_THAT(text, HasSubstr("p.yaml:3:17: error: at 'cost.match_radius': expected a number, got 'far'"));
   EXPECT_THAT(text, HasSubstr("p.yaml:4:18: error: at 'cost.safety_weight': expected a finite number, got '.nan'"));
@@ -203,7 +197,7 @@ TEST(ParamsTest, YamlRoundTripIsExact) {
     Params read_back;
     Diagnostics diag;
     ReadText(yaml, &read_back, diag);
-    EXPECT_TRUE(diag.items().empty()) << AllText(diag) << yaml;
+    EXPECT_TRUE(diag.items().empty()) << diag.FormatAll() << yaml;
     EXPECT_EQ(FlattenParams(read_back), FlattenParams(original)) << yaml;
     EXPECT_EQ(ParamsToYaml(read_back), yaml);
   }
@@ -222,7 +216,7 @@ TEST(ParamsTest, LoadParamsFileReadsAFileAndReportsAMissingOne) {
   Params p;
   Diagnostics diag;
   LoadParamsFile(path, &p, diag);
-  EXPECT_TRUE(diag.items().empty()) << AllText(diag);
+  EXPECT_TRUE(diag.items().empty()) << diag.FormatAll();
   EXPECT_EQ(p.cost.match_radius, 0.03);
   LoadParamsFile(dir / "absent.yaml", &p, diag);
   ASSERT_EQ(diag.error_count(), 1);
@@ -235,7 +229,7 @@ TEST(PaperConfig, HoldsEveryParameterWithThePapersValue) {
   Params from_file = Unusual();  // every field differs from the default before loading
   Diagnostics diag;
   LoadParamsFile(path, &from_file, diag);
-  ASSERT_FALSE(diag.HasErrors()) << AllText(diag);
+  ASSERT_FALSE(diag.HasErrors()) << diag.FormatAll();
   EXPECT_EQ(FlattenParams(from_file), FlattenParams(Params{}));
   // The paper's numbers, spelled out.
   EXPECT_DOUBLE_EQ(from_file.clearance.cone_half_angle, M_PI / 4);

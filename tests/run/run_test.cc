@@ -48,14 +48,9 @@ TEST(GaVersusRandom, PaperBudgets) {
     auto scene = Load(path);
     ASSERT_TRUE(scene.has_value());
     const Params& p = scene->params;
-    const HandSidecar& sc = scene->hand->sidecar();
-    const std::unique_ptr<World> world = MakeWorld(*scene);
-    const ObjectSamples samples = SampleSceneObject(*scene);
-    const Eigen::VectorXd q = scene->hand->Configuration(*scene->hand->FindPreshape(scene->preshape));
-    const ClearanceMaps maps =
-        ComputeClearanceMaps(*world, samples.combined, sc.cylinder.radius, sc.cylinder.length, sc.l_max, p.clearance, 2);
-    const CostModel model(samples.combined, maps.unsafe, SampleHandSurface(*scene->hand, q, p.sampling), sc.cylinder, p.cost);
-    ContactQuery query(*world);
+    const SceneModels models = PrepareScene(*scene, 2);
+    const CostModel& model = *models.cost;
+    ContactQuery query(*models.world);
     GaParams top16 = p.ga;
     top16.convergence_top = 16;
     double paper_rule = 0, top_rule = 0, own_seeds = 0, random = 0;
@@ -63,7 +58,7 @@ TEST(GaVersusRandom, PaperBudgets) {
     for (uint64_t seed = 1; seed <= 10; ++seed) {
       Rng master(seed);
       Rng seeds_rng = master.Child(1);
-      const auto ga_seeds = DrawSeeds(samples.combined, maps.cylinder, sc.cylinder.length, sc.l_max, p.ga.population, seeds_rng);
+      const auto ga_seeds = SceneSeeds(*scene, models, p.ga.population, seeds_rng);
       Rng a = master.Child(2), b = master.Child(2);
       const GaResult with_paper_rule = RunGa(model, ga_seeds, p.ga, a, query);
       const GaResult with_top_rule = RunGa(model, ga_seeds, top16, b, query);
@@ -73,8 +68,7 @@ TEST(GaVersusRandom, PaperBudgets) {
       top_generations += with_top_rule.generations;
       own_seeds += MeanTopCost(RankSeeds(model, ga_seeds, query), 16);
       Rng random_rng = master.Child(3);
-      random += MeanTopCost(RankSeeds(model, DrawSeeds(samples.combined, maps.cylinder, sc.cylinder.length, sc.l_max,
-                                                       p.random.seed_multiplier * p.ga.population, random_rng),
+      random += MeanTopCost(RankSeeds(model, SceneSeeds(*scene, models, p.random.seed_multiplier * p.ga.population, random_rng),
                                       query),
                             16);
     }

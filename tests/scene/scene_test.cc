@@ -27,7 +27,7 @@ Loaded LoadText(const std::string& text) {
   out.path = path;
   Diagnostics d;
   out.scene = LoadScene(path, Params{}, d);
-  for (const Diagnostic& item : d.items()) out.messages += item.Format() + "\n";
+  out.messages = d.FormatAll();
   return out;
 }
 

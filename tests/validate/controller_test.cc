@@ -57,8 +57,10 @@ TEST(Controller, BarrettClosesOnABoxAtTheHandComputedAngle) {
   EXPECT_NEAR(expected, 0.2154, 2e-3);  // the value derived in the comment of FaceMeetsEdge
   const KinematicModel& m = hand->model();
   auto value = [&](const char* joint) { return r.q[m.joints()[m.JointIndex(joint)].dof]; };
-  // Within one step: the step is 1 mm at the link's farthest point (about 0.13 m from the axis).
-  const double step = params.validation.finger_step / 0.12;
+  // Within one step: the step is 1 mm at the finger's farthest point from the proximal axis, at
+  // most the inner link + the fingertip + its radius away (so this bounds the controller's step).
+  const double lever = 0.070 + 0.050 + 0.0095;
+  const double step = params.validation.finger_step / lever;
   for (const char* joint : {"f1_prox", "f2_prox", "f3_prox"}) {
     EXPECT_NEAR(value(joint), expected, step) << joint;
   }
