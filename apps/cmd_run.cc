@@ -1,4 +1,5 @@
 // graspsynth run: plans grasps in one scene and writes the grasp file (SPEC §8).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,18 +15,22 @@ namespace {
 
 const char kHelp[] =
     "usage: graspsynth run SCENE.yaml [--hand FILE] [--preshape NAME] [--method ga|random] [--seed N]\n"
-    "                      [--threads N] [--params FILE] [--out FILE.json|FILE.csv]\n"
+    "                      [--threads N] [--validate N] [--params FILE] [--out FILE.json|FILE.csv]\n"
     "\n"
     "Plans grasps in one scene (paper section IV): clearance maps, seeds, the GA (or random\n"
-    "sampling), and snap of the candidates to validate; prints a summary and writes every\n"
-    "candidate (pose, joints, cost and its parts, timings) as JSON or CSV by the file's extension.\n"
-    "Validation fields are written as not yet validated.\n"
+    "sampling), snap of the top candidates, and their validation (section V: refinement, the\n"
+    "grasping controller, contacts, force closure); prints a summary and writes every validated\n"
+    "grasp (final pose, joints, contacts, valid, reason, epsilon, cost and its parts, timings) as\n"
+    "JSON or CSV by the file's extension.\n"
     "\n"
     "  --hand FILE       a hand sidecar to use instead of the scene's\n"
     "  --preshape NAME   a preshape to use instead of the scene's\n"
     "  --method M        ga (default) or random\n"
     "  --seed N          the run's random seed (default 1)\n"
-    "  --threads N       threads for the clearance maps (default 1; results do not depend on it)\n"
+    "  --threads N       threads for the clearance maps and validation (default 1; results do\n"
+    "                    not depend on it)\n"
+    "  --validate N      validate the top N candidates (default: the method's 10 %: 16 for the GA,\n"
+    "                    1008 for random sampling); 0 plans only and writes them not validated\n"
     "  --params FILE     parameters (default: built-in, = configs/paper.yaml); the scene's\n"
     "                    params: block applies on top\n"
     "  --out FILE        the grasp file (.json or .csv); nothing is written on bad input\n";
@@ -76,9 +81,8 @@ std::string GraspJson(const Context& c, const RunResult& r) {
   const Scene& scene = *c.scene;
   const Hand& hand = *scene.hand;
   std::ostringstream out;
-  // Validation is not built yet: every grasp says so (validated: false), with SPEC §8's keys all
-  // present so that readers of the fixed shape can load the file.
-  out << "{\n  \"schema\": \"graspsynth.grasps/1\", \"validated\": false,\n";
+  // Every SPEC §8 key on every grasp, so that readers of the fixed shape can load any file.
+  out << "{\n  \"schema\": \"graspsynth.grasps/1\", \"validated\": " << (r.validated ? "true" : "false") << ",\n";
   out << "  \"scene\": " << Quoted(c.scene_path) << ", \"hand\": " << Quoted(hand.name())
       << ", \"urdf\": " << Quoted(hand.sidecar().urdf.string()) << ",\n";
   out << "  \"preshape\": " << Quoted(scene.preshape) << ", \"method\": " << Quoted(MethodName(c.options->method))
@@ -100,34 +104,57 @@ std::string GraspJson(const Context& c, const RunResult& r) {
   out << "  \"timings\": {\"sampling_s\": " << Num(r.timings.sampling_s) << ", \"cylcm_s\": " << Num(r.timings.cylcm_s)
       << ", \"concm_s\": " << Num(r.timings.concm_s) << ", \"cost_s\": " << Num(r.timings.cost_s)
       << ", \"snap_s\": " << Num(r.timings.snap_s) << ", \"total_s\": " << Num(r.timings.total_s)
-      << ", \"validation_s\": 0},\n";
+      << ", \"validation_s\": " << Num(r.timings.validation_s) << "},\n";
   out << "  \"grasps\": [";
-  // Joints: every URDF joint with a value, at the preshape (the controller comes with validation).
-  std::string joints = "{";
-  for (int d = 0; d < hand.model().num_dofs(); ++d) {
-    joints += (d ? ", " : "") + Quoted(hand.model().dof_joint(d).name) + ": " + Num(r.preshape_q[d]);
-  }
-  joints += "}";
+  const KinematicModel& m = hand.model();
+  auto joints_json = [&](const Eigen::VectorXd& q) {
+    std::string text = "{";
+    for (int d = 0; d < m.num_dofs(); ++d) text += (d ? ", " : "") + Quoted(m.dof_joint(d).name) + ": " + Num(q[d]);
+    return text + "}";
+  };
   const Eigen::Isometry3d X_HR = hand.ApproachFrame(r.preshape_q).inverse();
   for (int k = 0; k < r.to_validate; ++k) {
     out << (k ? ",\n" : "\n");
     if (k >= static_cast<int>(r.grasps.size())) {
       out << "    {\"rank\": " << k + 1 << ", \"cost\": null, \"cost_terms\": null, \"planner_hpo\": null, \"hpo\": null, "
-          << "\"root_pose\": null, \"joints\": " << joints << ", \"validated\": false, \"valid\": false, "
-          << "\"reason\": \"no_candidate\", \"epsilon\": 0, \"contacts\": []}";
+          << "\"root_pose\": null, \"joints\": " << joints_json(r.preshape_q) << ", \"validated\": " << (r.validated ? "true" : "false")
+          << ", \"valid\": false, \"reason\": \"no_candidate\", \"epsilon\": 0, \"contacts\": []}";
       continue;
     }
     const PlannedGrasp& g = r.grasps[k];
     const CostTerms& t = g.candidate.terms;
-    const Eigen::Isometry3d X_WH = g.snapped.Pose();
     out << "    {\"rank\": " << g.rank << ", \"cost\": " << Num(t.cost) << ", \"cost_terms\": {\"F\": " << Num(t.fit)
         << ", \"S\": " << Num(t.safety) << ", \"X\": " << Num(t.approach) << ", \"set\": \""
         << (t.distal_set ? "distal" : "all") << "\"},\n"
         << "     \"planner_hpo\": " << PoseJson(g.candidate.hpo.Pose()) << ",\n"
-        << "     \"hpo\": " << PoseJson(X_WH) << ",\n"
-        << "     \"root_pose\": " << PoseJson(X_WH * X_HR) << ",\n"
-        << "     \"joints\": " << joints << ",\n"
-        << "     \"validated\": false, \"valid\": false, \"reason\": \"not_validated\", \"epsilon\": 0, \"contacts\": []}";
+        << "     \"snapped_hpo\": " << PoseJson(g.snapped.Pose()) << ",\n";
+    if (!g.validated) {
+      const Eigen::Isometry3d X_WH = g.snapped.Pose();
+      out << "     \"hpo\": " << PoseJson(X_WH) << ",\n"
+          << "     \"root_pose\": " << PoseJson(X_WH * X_HR) << ",\n"
+          << "     \"joints\": " << joints_json(r.preshape_q) << ",\n"
+          << "     \"validated\": false, \"valid\": false, \"reason\": \"not_validated\", \"epsilon\": 0, \"contacts\": []}";
+      continue;
+    }
+    const Validation& v = g.validation;
+    out << "     \"hpo\": " << PoseJson(v.X_WH) << ",\n"
+        << "     \"root_pose\": " << PoseJson(v.X_WR) << ",\n"
+        << "     \"joints\": " << joints_json(v.q) << ",\n"
+        << "     \"validated\": true, \"valid\": " << (v.valid ? "true" : "false") << ", \"reason\": " << Quoted(v.reason)
+        << ", \"epsilon\": " << Num(v.epsilon) << ", \"backoff\": " << Num(v.backoff)
+        << ", \"controller_steps\": " << v.controller_steps << ", \"validation_s\": " << Num(v.timings.total_s) << ",\n"
+        << "     \"obstacle_touches\": [";
+    for (size_t i = 0; i < v.obstacle_touches.size(); ++i) {
+      out << (i ? ", " : "") << "{\"link\": " << Quoted(m.links()[v.obstacle_touches[i].link].name)
+          << ", \"body\": " << Quoted(r.body_names[v.obstacle_touches[i].body]) << "}";
+    }
+    out << "],\n     \"contacts\": [";
+    for (size_t i = 0; i < v.contacts.size(); ++i) {
+      const GraspContact& c = v.contacts[i];
+      out << (i ? ",\n                  " : "") << "{\"position\": " << Vec(c.position) << ", \"normal\": " << Vec(c.normal)
+          << ", \"link\": " << Quoted(m.links()[c.link].name) << "}";
+    }
+    out << "]}";
   }
   out << "\n  ]\n}\n";
   return out.str();
@@ -136,10 +163,10 @@ std::string GraspJson(const Context& c, const RunResult& r) {
 std::string GraspCsv(const RunResult& r) {
   std::ostringstream out;
   out << "rank,cost,F,S,X,set,px,py,pz,qw,qx,qy,qz,planner_px,planner_py,planner_pz,planner_qw,planner_qx,planner_qy,"
-         "planner_qz,valid,reason\n";
+         "planner_qz,valid,reason,epsilon,contacts\n";
   for (int k = 0; k < r.to_validate; ++k) {
     if (k >= static_cast<int>(r.grasps.size())) {
-      out << k + 1 << ",,,,,,,,,,,,,,,,,,,,false,no_candidate\n";
+      out << k + 1 << ",,,,,,,,,,,,,,,,,,,,false,no_candidate,0,0\n";
       continue;
     }
     const PlannedGrasp& g = r.grasps[k];
@@ -150,8 +177,14 @@ std::string GraspCsv(const RunResult& r) {
              Num(q.y()) + "," + Num(q.z());
     };
     out << g.rank << "," << Num(t.cost) << "," << Num(t.fit) << "," << Num(t.safety) << "," << Num(t.approach) << ","
-        << (t.distal_set ? "distal" : "all") << "," << pose(g.snapped) << "," << pose(g.candidate.hpo)
-        << ",,not_validated\n";
+        << (t.distal_set ? "distal" : "all") << ","
+        << pose(g.validated ? Hpo::FromPose(g.validation.X_WH) : g.snapped) << "," << pose(g.candidate.hpo);
+    if (g.validated) {
+      out << "," << (g.validation.valid ? "true" : "false") << "," << g.validation.reason << ","
+          << Num(g.validation.epsilon) << "," << g.validation.contacts.size() << "\n";
+    } else {
+      out << ",false,not_validated,0,0\n";
+    }
   }
   return out.str();
 }
@@ -160,7 +193,8 @@ std::string GraspCsv(const RunResult& r) {
 
 int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const ParsedOptions options = ParseOptions(args, {{"help", false}, {"hand", true}, {"preshape", true}, {"method", true},
-                                                    {"seed", true}, {"threads", true}, {"params", true}, {"out", true}});
+                                                    {"seed", true}, {"threads", true}, {"validate", true},
+                                                    {"params", true}, {"out", true}});
   auto usage_error = [&](const std::string& message) {
     err << "graspsynth run: " << message << "\n\n" << kHelp;
     return 2;
@@ -184,6 +218,13 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
       return usage_error("--threads '" + options.values.at("threads") + "' is not an integer in [1, 256]");
     }
     run.threads = static_cast<int>(threads);
+  }
+  if (options.Has("validate")) {
+    uint64_t count = 0;
+    if (!ParseUnsigned(options.values.at("validate"), &count) || count > 1000000) {
+      return usage_error("--validate '" + options.values.at("validate") + "' is not an integer in [0, 1000000]");
+    }
+    run.validate = static_cast<int>(count);
   }
   std::filesystem::path out_path;
   if (options.Has("out")) {
@@ -234,6 +275,27 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
                 r.best_cost, r.median_cost, r.to_validate, static_cast<int>(r.grasps.size()), r.timings.snap_s,
                 r.timings.total_s);
   out << line;
+  if (r.validated) {
+    int valid = 0;
+    std::vector<double> per_grasp;
+    double controller = 0, lp = 0, hull = 0;
+    for (const PlannedGrasp& g : r.grasps) {
+      valid += g.validation.valid;
+      per_grasp.push_back(g.validation.timings.total_s);
+      controller += g.validation.timings.controller_s;
+      lp += g.validation.timings.lp_s;
+      hull += g.validation.timings.hull_s;
+    }
+    std::sort(per_grasp.begin(), per_grasp.end());
+    const double median = per_grasp.empty() ? 0.0 : per_grasp[per_grasp.size() / 2];
+    std::snprintf(line, sizeof(line),
+                  "  validation: %d of %d valid (%.1f %%), %.3f s (median %.2f ms per grasp; controller %.3f s, LP %.3f s, hull %.3f s)\n",
+                  valid, r.to_validate, r.to_validate ? 100.0 * valid / r.to_validate : 0.0, r.timings.validation_s,
+                  1e3 * median, controller, lp, hull);
+    out << line << "  reasons:";
+    for (const auto& [reason, n] : ReasonCounts(r)) out << " " << reason << " " << n;
+    out << "\n";
+  }
   if (!out_path.empty()) {
     const Context context{options.positional[0], &*scene, &run};
     try {

@@ -1,8 +1,10 @@
-// Planner benchmarks (issue: planner): clearance maps, one cost evaluation, one GA run (with snap
-// of the top 16) and one random-sampling run, on the bundled scene and on random scenes of
-// objects B and D. Run by scripts/bench.sh; report medians of the repetitions.
+// Planner and validation benchmarks: clearance maps, one cost evaluation, one GA run (with snap
+// of the top 16), one random-sampling run and the validation of one grasp (GLPK and Ipopt), on
+// the bundled scene and on random scenes of objects B and D. Run by scripts/bench.sh; report
+// medians of the repetitions.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -138,12 +140,46 @@ void BM_RandomSampling(benchmark::State& state) {
   state.SetLabel(kNames[state.range(0)]);
 }
 
+// Validation of one grasp (refinement, controller, contacts, LP, ε) over the 64 best-ranked
+// snapped random-sampling candidates of the scene, cycling; range(1): 0 GLPK, 1 Ipopt.
+void BM_ValidateGrasp(benchmark::State& state) {
+  const Prepared& p = Get(static_cast<int>(state.range(0)));
+  ContactQuery query(*p.m.world);
+  Rng rng(99);
+  const auto ranked = RankSeeds(*p.m.cost, SceneSeeds(p.scene, p.m, 10080, rng), query);
+  std::vector<Eigen::Isometry3d> poses;
+  for (const Candidate& c : ranked) {
+    if (poses.size() >= 64 || !std::isfinite(c.terms.cost)) break;
+    poses.push_back(Snap(*p.m.cost, c).Pose());
+  }
+  Params params = p.scene.params;
+  params.force_closure.solver = state.range(1) == 0 ? "glpk" : "ipopt";
+  const Validator validator(*p.scene.hand, *p.m.world, params, p.m.object_centroid, p.m.object_max_radius);
+  size_t k = 0;
+  double controller = 0, lp = 0, hull = 0;
+  int valid = 0;
+  for (auto _ : state) {
+    const Validation v = validator.Validate(poses[k++ % poses.size()], p.m.preshape_q, true, query);
+    controller += v.timings.controller_s;
+    lp += v.timings.lp_s;
+    hull += v.timings.hull_s;
+    valid += v.valid;
+  }
+  state.SetLabel(std::string(kNames[state.range(0)]) + (state.range(1) == 0 ? " glpk" : " ipopt"));
+  const double n = static_cast<double>(state.iterations());
+  state.counters["controller_ms"] = 1e3 * controller / n;
+  state.counters["lp_ms"] = 1e3 * lp / n;
+  state.counters["hull_ms"] = 1e3 * hull / n;
+  state.counters["valid_fraction"] = valid / n;
+}
+
 BENCHMARK(BM_CylCM)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ConCM)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CostEvaluation)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FitOnly)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_GaRun)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RandomSampling)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ValidateGrasp)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace graspsynth

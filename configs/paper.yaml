@@ -39,6 +39,7 @@ force_closure:
   interior_margin: 0.000001         # normalised LP value m t must exceed this
   rank_tolerance: 0.000000001       # relative singular value threshold of the rank-6 test
 validation:
-  penetration_tolerance: 0.001      # m; deepest allowed penetration of a link into an obstacle
+  penetration_tolerance: 0.001      # m; deepest a refined hand may sit in the object (any obstacle touch is a collision)
   finger_step: 0.001                # m; the most a closing link's point moves in one controller step
   approach_step: 0.001              # m; refinement back-off / approach step
+  contact_merge_distance: 0.002     # m; contacts of one link closer than this are one contact

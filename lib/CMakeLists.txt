@@ -4,7 +4,7 @@ graspsynth_stage(core
   DEPS Eigen3::Eigen yaml-cpp)
 graspsynth_stage(geometry
   SOURCES geometry/mesh.cc geometry/primitive.cc geometry/mesh_io.cc geometry/sampling.cc
-          geometry/convex_hull.cc geometry/surface_nets.cc
+          geometry/convex_hull.cc geometry/surface_nets.cc geometry/mesh_index.cc
   DEPS graspsynth::core assimp::assimp Qhull::qhull_r)
 graspsynth_stage(forceclosure
   SOURCES forceclosure/force_closure.cc forceclosure/lp_ipopt.cc forceclosure/epsilon.cc
@@ -30,9 +30,9 @@ graspsynth_stage(clearance
 graspsynth_stage(planner
   SOURCES planner/planner.cc
   DEPS graspsynth::clearance graspsynth::hand nanoflann::nanoflann)
+graspsynth_stage(validate
+  SOURCES validate/controller.cc validate/validate.cc
+  DEPS graspsynth::hand graspsynth::world graspsynth::forceclosure)
 graspsynth_stage(run
   SOURCES run/run.cc
-  DEPS graspsynth::planner graspsynth::scene)
-graspsynth_stage(validate
-  SOURCES validate/controller.cc
-  DEPS graspsynth::hand graspsynth::world)
+  DEPS graspsynth::planner graspsynth::scene graspsynth::validate Threads::Threads)

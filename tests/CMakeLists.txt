@@ -21,6 +21,7 @@ graspsynth_test(geometry_mesh_io_test SOURCES geometry/mesh_io_test.cc DEPS gras
 graspsynth_test(geometry_sampling_test SOURCES geometry/sampling_test.cc DEPS graspsynth::geometry)
 graspsynth_test(geometry_surface_nets_test SOURCES geometry/surface_nets_test.cc DEPS graspsynth::geometry)
 graspsynth_test(geometry_convex_hull_test SOURCES geometry/convex_hull_test.cc DEPS graspsynth::geometry)
+graspsynth_test(geometry_mesh_index_test SOURCES geometry/mesh_index_test.cc DEPS graspsynth::geometry)
 # forceclosure
 graspsynth_test(forceclosure_force_closure_test SOURCES forceclosure/force_closure_test.cc DEPS graspsynth::forceclosure Qhull::qhull_r)
 
@@ -36,3 +37,17 @@ graspsynth_test(planner_test SOURCES planner/planner_test.cc DEPS graspsynth::pl
 graspsynth_test(run_test SOURCES run/run_test.cc DEPS graspsynth::run)
 graspsynth_test(forceclosure_backends_test SOURCES forceclosure/backends_test.cc DEPS graspsynth::forceclosure)
 graspsynth_test(validate_controller_test SOURCES validate/controller_test.cc DEPS graspsynth::validate)
+
+# The independent re-checker of grasp files (its own URDF kinematics, no lib/hand or
+# lib/validate), a library so that the end-to-end tests can link it too.
+add_library(graspsynth_independent_check STATIC validate/independent_check.cc)
+target_include_directories(graspsynth_independent_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(graspsynth_independent_check
+  PUBLIC graspsynth::geometry
+  PRIVATE graspsynth::scene graspsynth::world graspsynth::forceclosure graspsynth::params urdfdom::urdfdom_model yaml-cpp)
+target_compile_definitions(graspsynth_independent_check PRIVATE ${GRASPSYNTH_SOURCE_DIR_DEFINE})
+target_compile_options(graspsynth_independent_check PRIVATE -Wall -Wextra -Wpedantic)
+graspsynth_test(validate_independent_check_test SOURCES validate/independent_check_test.cc
+  DEPS graspsynth_independent_check graspsynth::scene graspsynth::world graspsynth::forceclosure graspsynth::hand yaml-cpp)
+graspsynth_test(validate_test SOURCES validate/validate_test.cc DEPS graspsynth::validate)
+graspsynth_test(validate_end_to_end_test SOURCES validate/end_to_end_test.cc DEPS graspsynth_cli graspsynth_independent_check)

@@ -3,6 +3,7 @@
 #include <IpTNLP.hpp>
 
 #include <cmath>
+#include <mutex>
 
 #include "forceclosure/force_closure.h"
 
@@ -138,6 +139,11 @@ Ipopt::IpoptApplication& Application() {
 
 InteriorLp InteriorLpIpopt(const Eigen::MatrixXd& W) {
   Ipopt::SmartPtr<InteriorLpNlp> nlp = new InteriorLpNlp(W);
+  // Debian's Ipopt solves with sequential MUMPS, whose Fortran state is global: two solves at
+  // once abort ("PB allocation in DMUMPS_LOAD_INIT", measured with `run --threads 2`). One solve
+  // at a time, whatever the thread; GLPK has no such limit.
+  static std::mutex mumps;
+  const std::lock_guard<std::mutex> lock(mumps);
   const Ipopt::ApplicationReturnStatus code = Application().OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   InteriorLp result;
   if (code == Ipopt::Solve_Succeeded || code == Ipopt::Solved_To_Acceptable_Level) {

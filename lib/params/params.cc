@@ -59,9 +59,11 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
          "relative singular value threshold for rank 6"});
 
   visit({"validation", "penetration_tolerance", &p.validation.penetration_tolerance, nonneg, {},
-         "m; allowed penetration into obstacles"});
+         "m; deepest a refined hand may sit in the object"});
   visit({"validation", "finger_step", &p.validation.finger_step, pos, {}, "m; most a link point moves per controller step"});
   visit({"validation", "approach_step", &p.validation.approach_step, pos, {}, "m; refinement approach step"});
+  visit({"validation", "contact_merge_distance", &p.validation.contact_merge_distance, nonneg, {},
+         "m; one link's contacts closer than this merge"});
 }
 
 void ReadParams(YamlMap& map, Params* params) {

@@ -79,9 +79,10 @@ struct ForceClosureParams {
 
 /// The grasping controller and validity test (SPEC §4).
 struct ValidationParams {
-  double penetration_tolerance{0.001};  ///< m; deepest allowed penetration of a link into an obstacle
+  double penetration_tolerance{0.001};  ///< m; the deepest a refined hand may sit in the object (touching an obstacle at all is a collision)
   double finger_step{0.001};            ///< m; the most any point of a closing link moves in one controller step
   double approach_step{0.001};          ///< m; step when backing off / moving in during refinement
+  double contact_merge_distance{0.002}; ///< m; contacts of one link closer than this are one contact
 };
 
 /// Everything in force for one run.

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 namespace graspsynth {
 
@@ -32,6 +33,12 @@ SceneModels PrepareScene(const Scene& scene, int threads) {
   m.maps = ComputeClearanceMaps(*m.world, m.samples.combined, sc.cylinder.radius, sc.cylinder.length, sc.l_max,
                                 params.clearance, threads);
   m.cost = std::make_unique<CostModel>(m.samples.combined, m.maps.unsafe, std::move(hand_samples), sc.cylinder, params.cost);
+  for (const DirectedPoint& s : m.samples.surface) m.object_centroid += s.p;
+  m.object_centroid /= static_cast<double>(std::max<size_t>(1, m.samples.surface.size()));
+  for (const Eigen::Vector3d& v : scene.object.geometry->surface.vertices) {
+    m.object_max_radius = std::max(m.object_max_radius, (scene.object.X_WB * v - m.object_centroid).norm());
+  }
+  m.validator = std::make_unique<Validator>(hand, *m.world, params, m.object_centroid, m.object_max_radius);
   return m;
 }
 
@@ -56,11 +63,9 @@ RunResult RunPlanner(const Scene& scene, const RunOptions& options) {
   result.preshape_q = models.preshape_q;
   result.object_samples = static_cast<int>(samples.combined.size());
   result.hand_samples = static_cast<int>(model.hand_samples().points.size());
-  for (const DirectedPoint& s : samples.surface) result.object_centroid += s.p;
-  result.object_centroid /= std::max<size_t>(1, samples.surface.size());
-  for (const Eigen::Vector3d& v : scene.object.geometry->surface.vertices) {
-    result.object_max_radius = std::max(result.object_max_radius, (scene.object.X_WB * v - result.object_centroid).norm());
-  }
+  for (int b = 0; b < models.world->num_bodies(); ++b) result.body_names.push_back(models.world->body(b).geometry->name);
+  result.object_centroid = models.object_centroid;
+  result.object_max_radius = models.object_max_radius;
   result.timings.sampling_s = models.sampling_seconds;
   result.timings.cylcm_s = maps.cylinder_seconds;
   result.timings.concm_s = maps.cone_seconds;
@@ -84,6 +89,7 @@ RunResult RunPlanner(const Scene& scene, const RunOptions& options) {
     result.evaluations = ga.evaluations;
     ranked = std::move(ga.population);
     result.to_validate = static_cast<int>(std::round(params.ga.validate_fraction * population));
+    if (options.validate > 0) result.to_validate = options.validate;
   } else {
     const int count = params.random.seed_multiplier * population;
     const std::vector<Hpo> seeds = SceneSeeds(scene, models, count, seed_rng);
@@ -91,6 +97,7 @@ RunResult RunPlanner(const Scene& scene, const RunOptions& options) {
     ranked = RankSeeds(model, seeds, query);
     result.evaluations = static_cast<long long>(seeds.size());
     result.to_validate = static_cast<int>(std::round(params.random.validate_fraction * count));
+    if (options.validate > 0) result.to_validate = options.validate;
   }
   result.timings.cost_s = seconds(t);
 
@@ -111,8 +118,57 @@ RunResult RunPlanner(const Scene& scene, const RunOptions& options) {
     result.grasps.push_back({static_cast<int>(result.grasps.size()) + 1, c, Snap(model, c)});
   }
   result.timings.snap_s = seconds(t);
+
+  // Validation of the snapped candidates, with refinement (SPEC §4).
+  if (options.validate != 0) {
+    t = Clock::now();
+    std::vector<Eigen::Isometry3d> poses;
+    for (const PlannedGrasp& g : result.grasps) poses.push_back(g.snapped.Pose());
+    std::vector<Validation> checked = ValidateAll(models, poses, /*refine=*/true, options.threads);
+    for (size_t k = 0; k < checked.size(); ++k) {
+      result.grasps[k].validated = true;
+      result.grasps[k].validation = std::move(checked[k]);
+    }
+    result.validated = true;
+    result.timings.validation_s = seconds(t);
+  }
   result.timings.total_s = seconds(start);
   return result;
+}
+
+std::vector<Validation> ValidateAll(const SceneModels& models, const std::vector<Eigen::Isometry3d>& X_WH, bool refine,
+                                    int threads) {
+  std::vector<Validation> out(X_WH.size());
+  const int n = static_cast<int>(X_WH.size());
+  const int workers = std::max(1, std::min(threads, n));
+  auto work = [&](int w) {
+    ContactQuery query(*models.world);
+    for (int k = w; k < n; k += workers) out[k] = models.validator->Validate(X_WH[k], models.preshape_q, refine, query);
+  };
+  if (workers == 1) {
+    work(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (int w = 0; w < workers; ++w) pool.emplace_back(work, w);
+    for (std::thread& th : pool) th.join();
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, int>> ReasonCounts(const RunResult& result) {
+  std::vector<std::pair<std::string, int>> counts;
+  for (const char* reason : {"ok", "obstacle_collision", "not_force_closure", "too_few_contacts", "start_in_collision",
+                             "no_candidate"}) {
+    counts.emplace_back(reason, 0);
+  }
+  auto bump = [&](const std::string& reason) {
+    for (auto& [name, n] : counts)
+      if (name == reason) ++n;
+  };
+  for (const PlannedGrasp& g : result.grasps)
+    if (g.validated) bump(g.validation.reason);
+  for (int k = static_cast<int>(result.grasps.size()); k < result.to_validate; ++k) bump("no_candidate");
+  return counts;
 }
 
 }  // namespace graspsynth

@@ -1,6 +1,6 @@
-// One planning run on a scene (SPEC §1 `graspsynth run`): object samples, clearance maps, hand
-// samples, the cost model, GA or random sampling, and snap of the candidates to validate.
-// Validation (the grasping controller and force closure) is a later stage.
+// One run on a scene (SPEC §1 `graspsynth run`): object samples, clearance maps, hand samples,
+// the cost model, GA or random sampling, snap of the candidates to validate, and their validation
+// (refinement, the grasping controller, contacts, force closure).
 #pragma once
 
 #include <string>
@@ -8,6 +8,7 @@
 
 #include "planner/planner.h"
 #include "scene/scene.h"
+#include "validate/validate.h"
 
 namespace graspsynth {
 
@@ -20,7 +21,8 @@ std::string MethodName(Method method);
 struct RunOptions {
   Method method{Method::kGa};
   uint64_t seed{1};
-  int threads{1};  ///< for the clearance maps; results do not depend on it
+  int threads{1};  ///< for the clearance maps and validation; results do not depend on it
+  int validate{-1};  ///< how many of the top candidates to validate; -1: the method's share (SPEC §3), 0: none
 };
 
 /// A candidate handed to validation: the planner's pose and cost, and the snapped pose.
@@ -28,11 +30,14 @@ struct PlannedGrasp {
   int rank{0};
   Candidate candidate;  ///< as the planner ranked it
   Hpo snapped;          ///< after snap: what validation receives
+  bool validated{false};
+  Validation validation;  ///< when validated
 };
 
 struct RunResult {
   std::vector<PlannedGrasp> grasps;  ///< the top candidates with finite cost, ranked
-  int to_validate{0};                ///< how many the method must validate (16 for the GA)
+  int to_validate{0};                ///< how many the run validates (16 for the GA); missing ones are no_candidate
+  bool validated{false};             ///< whether the grasps were validated (not with validate = 0)
   int seeds{0};
   int eligible_samples{0};  ///< object samples whose CylCM exceeds the fixed cylinder's length
   int generations{0};
@@ -46,8 +51,9 @@ struct RunResult {
   Eigen::Vector3d object_centroid{0, 0, 0};
   double object_max_radius{0};
   Eigen::VectorXd preshape_q;
+  std::vector<std::string> body_names;  ///< of the world's bodies, for reports
   struct Timings {
-    double sampling_s{0}, cylcm_s{0}, concm_s{0}, cost_s{0}, snap_s{0}, total_s{0};
+    double sampling_s{0}, cylcm_s{0}, concm_s{0}, cost_s{0}, snap_s{0}, validation_s{0}, total_s{0};
   } timings;
 };
 
@@ -58,6 +64,9 @@ struct SceneModels {
   Eigen::VectorXd preshape_q;       ///< every URDF dof at the scene's preshape
   ClearanceMaps maps;               ///< over samples.combined
   std::unique_ptr<CostModel> cost;  ///< over samples.combined with the hand samples at the preshape
+  Eigen::Vector3d object_centroid{0, 0, 0};  ///< mean of the object's surface samples (area-uniform)
+  double object_max_radius{0};               ///< farthest surface vertex from the centroid
+  std::unique_ptr<Validator> validator;      ///< refinement, controller, contacts, force closure
   double sampling_seconds{0};       ///< world, object and hand samples (the maps time themselves)
 };
 
@@ -68,7 +77,16 @@ SceneModels PrepareScene(const Scene& scene, int threads);
 /// `count` seeds (paper Eq. 1) from the scene's samples and CylCM.
 std::vector<Hpo> SceneSeeds(const Scene& scene, const SceneModels& models, int count, Rng& rng);
 
-/// Plans grasps in a loaded scene with its hand and preshape.
+/// Validates grasps (refined or not) on `threads` threads, each with its own contact query; the
+/// results are in the order given and do not depend on the thread count.
+std::vector<Validation> ValidateAll(const SceneModels& models, const std::vector<Eigen::Isometry3d>& X_WH,
+                                    bool refine, int threads);
+
+/// Plans grasps in a loaded scene with its hand and preshape, and validates the top candidates.
 RunResult RunPlanner(const Scene& scene, const RunOptions& options);
+
+/// How many validated grasps had each reason, in SPEC §8's order (no_candidate counts the
+/// missing candidates).
+std::vector<std::pair<std::string, int>> ReasonCounts(const RunResult& result);
 
 }  // namespace graspsynth

@@ -181,6 +181,7 @@ Params Unusual() {
   p.validation.penetration_tolerance = 0.0015;
   p.validation.finger_step = 0.0017453292519943295;
   p.validation.approach_step = 4.5;
+  p.validation.contact_merge_distance = 0.0035;
   return p;
 }
 

@@ -1,0 +1,207 @@
+#include "validate/validate.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace graspsynth {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+constexpr double kResolution = 1e-5;  // m; bisection of the back-off stops at this motion
+
+// The deepest penetration of any link into the bodies of the filter, and whether any link
+// touches one (signed distance <= 0); the touching pairs when `touches` is given.
+struct HandContact {
+  bool touching{false};
+  double depth{0};
+};
+HandContact HandAgainst(const KinematicModel& m, const HandShapes& shapes, const Eigen::Isometry3d& X_WR,
+                        const Eigen::VectorXd& q, BodyFilter filter, ContactQuery& query, int* queries,
+                        std::vector<LinkTouch>* touches = nullptr) {
+  HandContact result;
+  const std::vector<Eigen::Isometry3d> X_RL = m.LinkPoses(q);
+  for (int l = 0; l < shapes.size(); ++l) {
+    const CollisionShape* shape = shapes.link(l);
+    if (!shape) continue;
+    ++*queries;
+    for (const Contact& c : query.Contacts(*shape, X_WR * X_RL[l], filter, 0.0)) {
+      if (c.distance > 0) continue;
+      result.touching = true;
+      result.depth = std::max(result.depth, -c.distance);
+      if (touches && std::find(touches->begin(), touches->end(), LinkTouch{l, c.body}) == touches->end()) {
+        touches->push_back({l, c.body});
+      }
+    }
+  }
+  return result;
+}
+
+Eigen::Isometry3d Shifted(const Eigen::Isometry3d& X, const Eigen::Vector3d& offset) {
+  Eigen::Isometry3d out = X;
+  out.translation() += offset;
+  return out;
+}
+
+}  // namespace
+
+Validator::Validator(const Hand& hand, const World& world, const Params& params, const Eigen::Vector3d& centroid,
+                     double max_radius)
+    : hand_(hand), world_(world), params_(params), shapes_(hand), object_(world.object_index()),
+      centroid_(centroid), max_radius_(max_radius) {
+  if (object_ < 0) throw std::invalid_argument("Validator: the world has no object");
+  if (!(max_radius > 0)) throw std::invalid_argument("Validator: the object's max radius must be positive");
+  const BodyGeometry& g = *world.body(object_).geometry;
+  if (!g.primitive) surface_ = std::make_unique<MeshIndex>(g.surface);
+}
+
+ForceClosureOptions Validator::force_closure_options() const {
+  ForceClosureOptions o;
+  o.solver = params_.force_closure.solver == "glpk" ? LpSolver::kGlpk : LpSolver::kIpopt;
+  o.friction = params_.force_closure.friction;
+  o.pyramid_edges = params_.force_closure.pyramid_edges;
+  o.interior_margin = params_.force_closure.interior_margin;
+  o.rank_tolerance = params_.force_closure.rank_tolerance;
+  return o;
+}
+
+GraspContact Validator::ProjectToObject(const Eigen::Vector3d& p_W) const {
+  const WorldBody& body = world_.body(object_);
+  const Eigen::Vector3d p_B = body.X_WB.inverse() * p_W;
+  GraspContact c;
+  Eigen::Vector3d point_B, normal_B;
+  if (body.geometry->primitive) {
+    body.geometry->primitive->ProjectToSurface(p_B, &point_B, &normal_B);
+  } else {
+    const MeshIndex::Closest closest = surface_->ClosestPoint(p_B);
+    point_B = closest.point;
+    normal_B = surface_->mesh().TriangleNormal(closest.triangle);
+  }
+  c.position = body.X_WB * point_B;
+  c.normal = (body.X_WB.linear() * normal_B).normalized();
+  return c;
+}
+
+std::vector<GraspContact> Validator::ObjectContacts(const Eigen::Isometry3d& X_WR, const Eigen::VectorXd& q,
+                                                    const std::vector<int>& links, ContactQuery& query) const {
+  const std::vector<Eigen::Isometry3d> X_RL = hand_.model().LinkPoses(q);
+  std::vector<GraspContact> contacts;
+  for (int l : links) {
+    const CollisionShape* shape = shapes_.link(l);
+    if (!shape) continue;
+    const size_t first = contacts.size();
+    for (const Contact& c : query.Contacts(*shape, X_WR * X_RL[l], BodyFilter::kObject, 0.0)) {
+      if (c.distance > 0) continue;
+      // The point of the link that touches, taken to the object's true surface (the collision
+      // pieces are convex hulls, slightly outside a concave surface).
+      GraspContact contact = ProjectToObject(c.p_shape_W);
+      contact.link = l;
+      bool duplicate = false;
+      for (size_t k = first; k < contacts.size(); ++k) {
+        duplicate |= (contacts[k].position - contact.position).norm() < params_.validation.contact_merge_distance;
+      }
+      if (!duplicate) contacts.push_back(contact);
+    }
+  }
+  return contacts;
+}
+
+Validation Validator::Validate(const Eigen::Isometry3d& X_WH, const Eigen::VectorXd& q0, bool refine,
+                               ContactQuery& query) const {
+  const auto start = Clock::now();
+  const KinematicModel& m = hand_.model();
+  const ValidationParams& vp = params_.validation;
+  Validation v;
+  v.X_WH = X_WH;
+  const Eigen::Isometry3d X_HR = hand_.ApproachFrame(q0).inverse();
+  v.X_WR = X_WH * X_HR;
+  v.q = q0;
+
+  if (refine) {
+    // (b) The fingers uncurled to their first touch (or limit) and set halfway back.
+    v.q = OpenFingersHalfway(hand_, shapes_, world_, v.X_WR, q0, vp, query, &v.queries);
+    // (c) If the hand is in the object, back along -approach until free, then forward to the
+    // first touch again: barely touching, which keeps palm contact.
+    const Eigen::Vector3d back = -X_WH.linear().col(2);
+    HandContact in_object = HandAgainst(m, shapes_, v.X_WR, v.q, BodyFilter::kObject, query, &v.queries);
+    if (in_object.touching) {
+      const double max_backoff = hand_.sidecar().l_max + hand_.sidecar().cylinder.length;
+      double inside = 0, offset = 0;
+      bool free = false;
+      while (offset <= max_backoff) {
+        inside = offset;
+        offset += std::max(in_object.depth, vp.approach_step);
+        in_object = HandAgainst(m, shapes_, Shifted(v.X_WR, offset * back), v.q, BodyFilter::kObject, query, &v.queries);
+        if (!in_object.touching) {
+          free = true;
+          break;
+        }
+      }
+      if (!free) {
+        v.reason = "start_in_collision";
+        v.timings.refine_s = v.timings.total_s = Since(start);
+        return v;
+      }
+      double lo = inside, hi = offset;  // lo touches, hi is free
+      while (hi - lo > kResolution) {
+        const double mid = 0.5 * (lo + hi);
+        (HandAgainst(m, shapes_, Shifted(v.X_WR, mid * back), v.q, BodyFilter::kObject, query, &v.queries).touching ? lo
+                                                                                                                   : hi) = mid;
+      }
+      v.backoff = lo;
+      v.X_WR = Shifted(v.X_WR, lo * back);
+      v.X_WH = Shifted(v.X_WH, lo * back);
+    }
+  }
+  v.timings.refine_s = Since(start);
+
+  // The refined hand must not touch clutter.
+  if (HandAgainst(m, shapes_, v.X_WR, v.q, BodyFilter::kObstacles, query, &v.queries, &v.obstacle_touches).touching) {
+    v.reason = "start_in_collision";
+    v.timings.total_s = Since(start);
+    return v;
+  }
+
+  // (d) The controller.
+  auto t = Clock::now();
+  const ControllerResult closed = CloseHand(hand_, shapes_, world_, v.X_WR, v.q, vp, query);
+  v.q = closed.q;
+  v.controller_steps = closed.steps;
+  v.queries += closed.queries;
+  v.timings.controller_s = Since(t);
+  if (!closed.obstacle_touches.empty() || closed.max_obstacle_penetration > 0) {
+    v.obstacle_touches = closed.obstacle_touches;
+    v.reason = "obstacle_collision";
+    v.timings.total_s = Since(start);
+    return v;
+  }
+
+  // Contacts on the object, then force closure and its quality.
+  t = Clock::now();
+  v.contacts = ObjectContacts(v.X_WR, v.q, closed.touching_links, query);
+  v.timings.contacts_s = Since(t);
+  std::vector<ContactPoint> points;
+  for (const GraspContact& c : v.contacts) points.push_back({c.position, -c.normal});
+  t = Clock::now();
+  const ForceClosureOptions options = force_closure_options();
+  const ForceClosureResult fc = TestForceClosure(points, centroid_, max_radius_, options);
+  v.timings.lp_s = Since(t);
+  if (fc.reason == "too_few_contacts") {
+    v.reason = "too_few_contacts";
+  } else if (!fc.in_force_closure) {
+    v.reason = "not_force_closure";
+  } else {
+    t = Clock::now();
+    v.epsilon = WrenchHullTest(WrenchMatrix(points, centroid_, max_radius_, options)).epsilon;
+    v.timings.hull_s = Since(t);
+    v.valid = true;
+    v.reason = "ok";
+  }
+  v.timings.total_s = Since(start);
+  return v;
+}
+
+}  // namespace graspsynth

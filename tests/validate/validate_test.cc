@@ -1,0 +1,170 @@
+// Validation of single grasps with known answers: the Barrett hand closing on a box and on a
+// cylinder centred between its fingers, an obstacle in a finger's path, and refinement pulling
+// an interpenetrating hand out of the object while keeping palm contact.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "util/test_util.h"
+#include "validate/validate.h"
+
+namespace graspsynth {
+namespace {
+
+std::shared_ptr<BodyGeometry> Body(const Primitive& p) {
+  auto g = std::make_shared<BodyGeometry>();
+  g->name = p.TypeName();
+  g->primitive = p;
+  g->surface = Tessellate(p);
+  return g;
+}
+
+Eigen::Isometry3d At(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+class BarrettValidation : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Diagnostics d;
+    hand_ = Hand::Load(testing::SourceDir() / "hands/barrett/barrett.yaml", d);
+    ASSERT_TRUE(hand_.has_value());
+    params_.force_closure.solver = "glpk";
+    q0_ = hand_->Configuration(*hand_->FindPreshape("box"));
+    X_WH_ = hand_->ApproachFrame(q0_);  // the URDF root at the world origin
+  }
+  double Joint(const Eigen::VectorXd& q, const char* name) const {
+    const KinematicModel& m = hand_->model();
+    return q[m.joints()[m.JointIndex(name)].dof];
+  }
+  int Link(const char* name) const { return hand_->model().LinkIndex(name); }
+
+  std::optional<Hand> hand_;
+  Params params_;
+  Eigen::VectorXd q0_;
+  Eigen::Isometry3d X_WH_;
+};
+
+// The box of the controller test (0.10 × 0.06, from z = 0.081 to 0.12 in the root frame).
+constexpr double kBoxBottom = 0.081, kBoxHeight = 0.039;
+
+TEST_F(BarrettValidation, ABoxBetweenTheFingersIsValidWithContactsOnItsFaces) {
+  const Primitive box = Primitive::Box({0.10, 0.06, kBoxHeight});
+  const Eigen::Isometry3d X_WB = At(0, 0, kBoxBottom + kBoxHeight / 2);
+  const World world({{Body(box), X_WB, true}});
+  ContactQuery query(world);
+  const Validator validator(*hand_, world, params_, X_WB.translation(), 0.06);
+  const Validation v = validator.Validate(X_WH_, q0_, /*refine=*/true, query);
+  EXPECT_TRUE(v.valid);
+  EXPECT_EQ(v.reason, "ok");
+  EXPECT_GT(v.epsilon, 0.0);
+  // Every contact lies on the box's surface with the box's outward face normal there.
+  ASSERT_GE(v.contacts.size(), 3u);
+  for (const GraspContact& c : v.contacts) {
+    Eigen::Vector3d on, n;
+    box.ProjectToSurface(X_WB.inverse() * c.position, &on, &n);
+    EXPECT_LT((X_WB * on - c.position).norm(), 1e-9);
+    EXPECT_NEAR(c.normal.norm(), 1.0, 1e-12);
+    EXPECT_GT(c.normal.dot(X_WB.linear() * n), 1 - 1e-9);
+  }
+  // The three proximal links hold the box's side faces (y = ±0.03): F1 and F2 on +y, F3 on −y.
+  for (const char* link : {"f1_proximal", "f2_proximal", "f3_proximal"}) {
+    bool found = false;
+    for (const GraspContact& c : v.contacts) {
+      if (c.link != Link(link)) continue;
+      found = true;
+      EXPECT_NEAR(std::abs(c.position.y()), 0.03, 1e-9) << link;
+      EXPECT_NEAR(std::abs(c.normal.y()), 1.0, 1e-9) << link;
+    }
+    EXPECT_TRUE(found) << link;
+  }
+  // The same grasp through the other LP backend gives the same answer.
+  Params ipopt = params_;
+  ipopt.force_closure.solver = "ipopt";
+  const Validator other(*hand_, world, ipopt, X_WB.translation(), 0.06);
+  const Validation w = other.Validate(X_WH_, q0_, true, query);
+  EXPECT_EQ(w.reason, v.reason);
+  EXPECT_NEAR(w.epsilon, v.epsilon, 1e-12);
+}
+
+// The proximal angle at which the inner face of a proximal link (0.010 from the joint's axis)
+// becomes tangent to a circle of radius r whose centre is at (dy, dz) from the joint in the
+// finger's plane: n(θ)·c = 0.010 + r with n = (−cos θ, −sin θ).
+double FaceTangentToCircle(double dy, double dz, double r) {
+  const double R = std::hypot(dy, dz), phi = std::atan2(dz, -dy);
+  return std::acos((0.010 + r) / R) - phi;
+}
+
+TEST_F(BarrettValidation, TheControllerClosesOnACylinderAtTheHandComputedAngle) {
+  // A cylinder of radius 0.02 along x, centred at z = 0.11 between the fingers.
+  const double r = 0.02, zc = 0.11;
+  Eigen::Isometry3d X_WB = At(0, 0, zc);
+  X_WB.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const World world({{Body(Primitive::Cylinder(r, 0.10)), X_WB, true}});
+  ContactQuery query(world);
+  const HandShapes shapes(*hand_);
+  const ControllerResult result = CloseHand(*hand_, shapes, world, Eigen::Isometry3d::Identity(), q0_,
+                                            params_.validation, query);
+  // Every proximal joint sits at y = ±0.05, z = 0.0754 in the root frame (hands/NOTES.md).
+  const double expected = FaceTangentToCircle(-0.05, zc - 0.0754, r);
+  EXPECT_NEAR(expected, 0.4489, 1e-3);  // worked out by hand: 0.05 cos θ − 0.0346 sin θ = 0.030
+  // Within one step: 1 mm at the finger's farthest point (inner link + fingertip + its radius).
+  const double step = params_.validation.finger_step / (0.070 + 0.050 + 0.0095);
+  for (const char* joint : {"f1_prox", "f2_prox", "f3_prox"}) EXPECT_NEAR(Joint(result.q, joint), expected, step) << joint;
+  for (const char* link : {"f1_proximal", "f2_proximal", "f3_proximal"}) {
+    EXPECT_NE(std::find(result.touching_links.begin(), result.touching_links.end(), Link(link)),
+              result.touching_links.end()) << link;
+  }
+  EXPECT_TRUE(result.obstacle_touches.empty());
+}
+
+TEST_F(BarrettValidation, AnObstacleInAFingersPathIsAnObstacleCollision) {
+  const Primitive box = Primitive::Box({0.10, 0.06, kBoxHeight});
+  const Eigen::Isometry3d X_WB = At(0, 0, kBoxBottom + kBoxHeight / 2);
+  // A 4 mm plate between F3's inner face (y = −0.040 when open) and the box's face (y = −0.030).
+  const World world({{Body(box), X_WB, true}, {Body(Primitive::Box({0.02, 0.004, 0.02})), At(0, -0.035, 0.11), false}});
+  ContactQuery query(world);
+  const Validator validator(*hand_, world, params_, X_WB.translation(), 0.06);
+  const Validation v = validator.Validate(X_WH_, q0_, true, query);
+  EXPECT_FALSE(v.valid);
+  EXPECT_EQ(v.reason, "obstacle_collision");
+  ASSERT_FALSE(v.obstacle_touches.empty());
+  EXPECT_EQ(v.obstacle_touches.front().body, 1);
+  const int link = v.obstacle_touches.front().link;
+  EXPECT_TRUE(link == Link("f3_proximal") || link == Link("f3_distal")) << hand_->model().links()[link].name;
+  // Without the plate the same grasp is valid (the test above): the plate alone made it fail.
+}
+
+TEST_F(BarrettValidation, RefinementMovesAnInterpenetratingHandOutAndKeepsPalmContact) {
+  const Primitive box = Primitive::Box({0.10, 0.06, kBoxHeight});
+  const Eigen::Isometry3d X_WB = At(0, 0, kBoxBottom + kBoxHeight / 2);
+  const World world({{Body(box), X_WB, true}});
+  ContactQuery query(world);
+  const Validator validator(*hand_, world, params_, X_WB.translation(), 0.06);
+  // The hand pushed 12 mm into the box along its approach.
+  Eigen::Isometry3d X_in = X_WH_;
+  X_in.translation() += 0.012 * X_WH_.linear().col(2);
+  const Validation v = validator.Validate(X_in, q0_, /*refine=*/true, query);
+  // Backed out by the 12 mm it was in (the knuckles, 0.0044 above the palm's face, meet the box first).
+  EXPECT_NEAR(v.backoff, 0.012 + 0.0044, 1e-4);
+  EXPECT_EQ(v.reason, "ok");
+  // Nothing of the refined and closed hand is deeper in the object than the tolerance...
+  const HandShapes& shapes = validator.shapes();
+  const std::vector<Eigen::Isometry3d> X_RL = hand_->model().LinkPoses(v.q);
+  for (int l = 0; l < shapes.size(); ++l) {
+    if (shapes.link(l)) EXPECT_LE(query.MaxPenetration(*shapes.link(l), v.X_WR * X_RL[l], BodyFilter::kObject),
+                                  params_.validation.penetration_tolerance) << hand_->model().links()[l].name;
+  }
+  // ... and the hand's fixed side still touches it: contacts on the knuckles (moved by no closing joint).
+  int knuckle_contacts = 0;
+  for (const GraspContact& c : v.contacts) knuckle_contacts += c.link == Link("f1_knuckle") || c.link == Link("f2_knuckle");
+  EXPECT_GE(knuckle_contacts, 1);
+  // Without refinement (the baselines' replay) nothing moves the hand back.
+  const Validation raw = validator.Validate(X_in, q0_, /*refine=*/false, query);
+  EXPECT_EQ(raw.backoff, 0.0);
+}
+
+}  // namespace
+}  // namespace graspsynth
