@@ -12,6 +12,7 @@ using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 constexpr double kResolution = 1e-5;  // m; bisection of the back-off stops at this motion
+constexpr double kNormalProbe = 1e-3;  // m; how far out the edge-normal probe looks
 
 // The deepest penetration of any link into the bodies of the filter, and whether any link
 // touches one (signed distance <= 0); the touching pairs when `touches` is given.
@@ -99,6 +100,14 @@ std::vector<GraspContact> Validator::ObjectContacts(const Eigen::Isometry3d& X_W
       // pieces are convex hulls, slightly outside a concave surface).
       GraspContact contact = ProjectToObject(c.p_shape_W);
       contact.link = l;
+      // The normal: inside a face, the face's; at an edge or a vertex, where the faces' normals
+      // span a cone, the direction of that cone toward the link — the gradient of the distance
+      // to the surface at a point 1 mm out along the contact direction. (Taking one adjacent
+      // face's normal there would make a fingertip on a box's edge push along the wrong face.)
+      const Eigen::Vector3d out = contact.position + kNormalProbe * c.n_W;
+      const GraspContact beyond = ProjectToObject(out);
+      const Eigen::Vector3d gradient = out - beyond.position;
+      if (gradient.norm() > 0.5 * kNormalProbe && gradient.dot(beyond.normal) > 0) contact.normal = gradient.normalized();
       bool duplicate = false;
       for (size_t k = first; k < contacts.size(); ++k) {
         duplicate |= (contacts[k].position - contact.position).norm() < params_.validation.contact_merge_distance;

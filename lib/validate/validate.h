@@ -29,7 +29,8 @@
 namespace graspsynth {
 
 /// A contact on the object: a point of its surface (world), the outward unit surface normal
-/// there (from the object's mesh or primitive), and the hand link that made it.
+/// there (from the object's mesh or primitive: a face's normal, or at an edge or vertex the
+/// direction of its normal cone toward the link), and the hand link that made it.
 struct GraspContact {
   Eigen::Vector3d position{0, 0, 0};
   Eigen::Vector3d normal{0, 0, 1};

@@ -304,12 +304,34 @@ void CheckGrasp(const FileContext& c, const YAML::Node& g, const std::string& la
                 Mm(c.options->contact_distance) + ")");
       }
     }
-    // (5) Unit, and the object's outward normal there.
+    // (5) Unit, and the object's outward normal there (a face's, or at an edge or vertex a
+    // direction of the cone of its faces' normals).
     const double norm = w.n_W.norm();
     if (std::abs(norm - 1) > c.options->unit_tolerance) problem(name + " has a normal of length " + Num(norm) + ", not unit");
     if (norm > 0 && !surface.normals.empty()) {
       double best = -kInf;
       for (const Eigen::Vector3d& n : surface.normals) best = std::max(best, n.dot(w.n_W) / norm);
+      // At an edge or a vertex the outward normal is any direction of the cone its faces'
+      // normals span: a non-negative combination of two or three of them.
+      const std::vector<Eigen::Vector3d>& f = surface.normals;
+      auto in_cone = [&](const Eigen::MatrixXd& A) {
+        const Eigen::VectorXd x = A.colPivHouseholderQr().solve(w.n_W / norm);
+        if (x.minCoeff() < -1e-9) return false;
+        const Eigen::Vector3d combination = A * x;
+        return combination.norm() > 0 && combination.normalized().dot(w.n_W / norm) >= std::cos(c.options->normal_angle);
+      };
+      for (size_t i = 0; i < f.size() && best < std::cos(c.options->normal_angle); ++i) {
+        for (size_t j = i + 1; j < f.size(); ++j) {
+          Eigen::MatrixXd A(3, 2);
+          A << f[i], f[j];
+          if (f[i].dot(f[j]) < 1 - 1e-9 && in_cone(A)) best = 1;
+          for (size_t k = j + 1; k < f.size() && best < 1; ++k) {
+            Eigen::Matrix3d B;
+            B << f[i], f[j], f[k];
+            if (std::abs(B.determinant()) > 1e-9 && in_cone(B)) best = 1;
+          }
+        }
+      }
       if (best < std::cos(c.options->normal_angle)) {
         const double angle_deg = std::acos(std::clamp(best, -1.0, 1.0)) * 180 / M_PI;
         problem(name + " has a normal " + Num(angle_deg) + " deg from the object's outward normal there" +

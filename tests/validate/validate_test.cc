@@ -60,23 +60,37 @@ TEST_F(BarrettValidation, ABoxBetweenTheFingersIsValidWithContactsOnItsFaces) {
   EXPECT_TRUE(v.valid);
   EXPECT_EQ(v.reason, "ok");
   EXPECT_GT(v.epsilon, 0.0);
-  // Every contact lies on the box's surface with the box's outward face normal there.
+  // Every contact lies on the box's surface with an outward normal of the box there: the face's
+  // inside a face, a direction of the edge's normal cone at an edge — within 0.1 mm of one, as
+  // the witness point of a link face meeting an edge is (no component along an axis whose faces
+  // the point is not near, none pointing inward).
   ASSERT_GE(v.contacts.size(), 3u);
+  const Eigen::Vector3d half(0.05, 0.03, kBoxHeight / 2);
   for (const GraspContact& c : v.contacts) {
     Eigen::Vector3d on, n;
-    box.ProjectToSurface(X_WB.inverse() * c.position, &on, &n);
-    EXPECT_LT((X_WB * on - c.position).norm(), 1e-9);
+    const Eigen::Vector3d p_B = X_WB.inverse() * c.position;
+    box.ProjectToSurface(p_B, &on, &n);
+    EXPECT_LT((on - p_B).norm(), 1e-9);
     EXPECT_NEAR(c.normal.norm(), 1.0, 1e-12);
-    EXPECT_GT(c.normal.dot(X_WB.linear() * n), 1 - 1e-9);
+    const Eigen::Vector3d n_B = X_WB.linear().transpose() * c.normal;
+    int faces = 0;
+    for (int i = 0; i < 3; ++i) {
+      const bool on_face = std::abs(std::abs(p_B[i]) - half[i]) < 1e-4;
+      faces += on_face;
+      if (on_face) EXPECT_GE(n_B[i] * (p_B[i] > 0 ? 1 : -1), -1e-12) << c.position.transpose();
+      else EXPECT_NEAR(n_B[i], 0.0, 1e-9) << c.position.transpose();
+    }
+    EXPECT_GE(faces, 1);
   }
-  // The three proximal links hold the box's side faces (y = ±0.03): F1 and F2 on +y, F3 on −y.
+  // The three proximal links meet the box's top edges on its side faces (y = ±0.03, the edge
+  // FaceMeetsEdge of the controller test): F1 and F2 on +y, F3 on −y, pushing mostly along y.
   for (const char* link : {"f1_proximal", "f2_proximal", "f3_proximal"}) {
     bool found = false;
     for (const GraspContact& c : v.contacts) {
       if (c.link != Link(link)) continue;
       found = true;
       EXPECT_NEAR(std::abs(c.position.y()), 0.03, 1e-9) << link;
-      EXPECT_NEAR(std::abs(c.normal.y()), 1.0, 1e-9) << link;
+      EXPECT_GT(std::abs(c.normal.y()), 0.9) << link;
     }
     EXPECT_TRUE(found) << link;
   }
