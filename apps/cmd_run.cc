@@ -14,8 +14,9 @@ namespace graspsynth::cli {
 namespace {
 
 const char kHelp[] =
-    "usage: graspsynth run SCENE.yaml [--hand FILE] [--preshape NAME] [--method ga|random] [--seed N]\n"
-    "                      [--threads N] [--validate N] [--params FILE] [--out FILE.json|FILE.csv]\n"
+    "usage: graspsynth run SCENE.yaml [--hand FILE] [--preshape NAME] [--method ga|random|table|primitives]\n"
+    "                      [--seed N] [--threads N] [--validate N] [--params FILE] [--table-cache DIR]\n"
+    "                      [--out FILE.json|FILE.csv]\n"
     "\n"
     "Plans grasps in one scene (paper section IV): clearance maps, seeds, the GA (or random\n"
     "sampling), snap of the top candidates, and their validation (section V: refinement, the\n"
@@ -25,12 +26,17 @@ const char kHelp[] =
     "\n"
     "  --hand FILE       a hand sidecar to use instead of the scene's\n"
     "  --preshape NAME   a preshape to use instead of the scene's\n"
-    "  --method M        ga (default) or random\n"
+    "  --method M        ga (default), random (random sampling), table (grasp tables: built once\n"
+    "                    per object and hand, cached, the best 16 by CylCM replayed) or primitives\n"
+    "                    (shape-primitive rule grasps, all tested); the baselines use no snap and\n"
+    "                    no refinement\n"
     "  --seed N          the run's random seed (default 1)\n"
     "  --threads N       threads for the clearance maps and validation (default 1; results do\n"
     "                    not depend on it)\n"
     "  --validate N      validate the top N candidates (default: the method's 10 %: 16 for the GA,\n"
     "                    1008 for random sampling); 0 plans only and writes them not validated\n"
+    "  --table-cache DIR where grasp tables are kept (default $GRASPSYNTH_CACHE, else\n"
+    "                    $XDG_CACHE_HOME/graspsynth, else ~/.cache/graspsynth)\n"
     "  --params FILE     parameters (default: built-in, = configs/paper.yaml); the scene's\n"
     "                    params: block applies on top\n"
     "  --out FILE        the grasp file (.json or .csv); nothing is written on bad input\n";
@@ -127,7 +133,9 @@ std::string GraspJson(const Context& c, const RunResult& r) {
         << ", \"S\": " << Num(t.safety) << ", \"X\": " << Num(t.approach) << ", \"set\": \""
         << (t.distal_set ? "distal" : "all") << "\"},\n"
         << "     \"planner_hpo\": " << PoseJson(g.candidate.hpo.Pose()) << ",\n"
-        << "     \"snapped_hpo\": " << PoseJson(g.snapped.Pose()) << ",\n";
+        << "     \"snapped_hpo\": " << PoseJson(g.snapped.Pose()) << ",\n"
+        << "     \"preshape\": " << Quoted(g.preshape) << (g.rule.empty() ? "" : ", \"rule\": " + Quoted(g.rule))
+        << (c.options->method == Method::kTable ? ", \"cylcm_score\": " + Num(g.score) : std::string()) << ",\n";
     if (!g.validated) {
       const Eigen::Isometry3d X_WH = g.snapped.Pose();
       out << "     \"hpo\": " << PoseJson(X_WH) << ",\n"
@@ -194,7 +202,7 @@ std::string GraspCsv(const RunResult& r) {
 int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const ParsedOptions options = ParseOptions(args, {{"help", false}, {"hand", true}, {"preshape", true}, {"method", true},
                                                     {"seed", true}, {"threads", true}, {"validate", true},
-                                                    {"params", true}, {"out", true}});
+                                                    {"params", true}, {"table-cache", true}, {"out", true}});
   auto usage_error = [&](const std::string& message) {
     err << "graspsynth run: " << message << "\n\n" << kHelp;
     return 2;
@@ -207,7 +215,7 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
   if (options.positional.size() != 1) return usage_error("expected exactly one SCENE.yaml");
   RunOptions run;
   if (options.Has("method") && !ParseMethod(options.values.at("method"), &run.method)) {
-    return usage_error("unknown --method '" + options.values.at("method") + "' (expected ga or random)");
+    return usage_error("unknown --method '" + options.values.at("method") + "' (expected ga, random, table or primitives)");
   }
   if (options.Has("seed") && !ParseUnsigned(options.values.at("seed"), &run.seed)) {
     return usage_error("--seed '" + options.values.at("seed") + "' is not a non-negative integer");
@@ -226,6 +234,7 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
     }
     run.validate = static_cast<int>(count);
   }
+  if (options.Has("table-cache")) run.table_cache = options.values.at("table-cache");
   std::filesystem::path out_path;
   if (options.Has("out")) {
     out_path = options.values.at("out");
@@ -252,6 +261,10 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
       diagnostics.Error({}, "", "preshape '" + scene->preshape + "' is not admissible: " + a.explanation);
     }
   }
+  if (scene && scene->hand && run.method == Method::kPrimitives && scene->object.decomposition.empty()) {
+    diagnostics.Error({}, "", "method primitives needs the object's primitive decomposition ('decomposition:' in " +
+                                  options.positional[0] + ")");
+  }
   err << diagnostics.FormatAll();
   if (diagnostics.HasErrors() || !scene || !scene->hand) return 2;
 
@@ -267,6 +280,7 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
                 r.timings.cylcm_s, r.timings.concm_s, r.rays, clearance_s > 0 ? r.rays / clearance_s / 1e6 : 0.0,
                 run.threads, run.threads == 1 ? "" : "s");
   out << line;
+  if (!r.baseline_summary.empty()) out << "  " << r.baseline_summary << "\n";
   std::snprintf(line, sizeof(line), "  search: %d seeds, %d generations%s, %lld cost evaluations, %.3f s (%.1f us each)\n",
                 r.seeds, r.generations, r.hit_generation_cap ? " (hit the cap)" : "", r.evaluations, r.timings.cost_s,
                 r.evaluations ? 1e6 * r.timings.cost_s / r.evaluations : 0.0);

@@ -43,3 +43,14 @@ validation:
   finger_step: 0.001                # m; the most a closing link's point moves in one controller step
   approach_step: 0.001              # m; refinement back-off / approach step
   contact_merge_distance: 0.002     # m; contacts of one link closer than this are one contact
+baselines:                          # SPEC section 5, the paper's Table III methods
+  table_ray_spacing: 0.02           # m; grasp tables: approach rays on a grid over the bounding box's faces
+  table_rolls: 8                    # rolls per direction (pi/4 steps)
+  table_standoffs: 2                # standoffs 0, 2.5 cm, backed off from first contact
+  table_standoff_step: 0.025        # m
+  table_replay: 16                  # best CylCM-scored table grasps replayed in a scene
+  primitive_side_angles: 16         # shape primitives: approaches around an axis
+  primitive_heights: 5              # heights along a cylinder's side
+  primitive_cap_rolls: 8            # rolls onto a cap / base / end
+  primitive_standoffs: 2            # standoffs 0, 2.5 cm
+  primitive_standoff_step: 0.025    # m

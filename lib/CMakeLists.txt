@@ -33,6 +33,9 @@ graspsynth_stage(planner
 graspsynth_stage(validate
   SOURCES validate/controller.cc validate/validate.cc
   DEPS graspsynth::hand graspsynth::world graspsynth::forceclosure)
+graspsynth_stage(baselines
+  SOURCES baselines/baselines.cc
+  DEPS graspsynth::validate graspsynth::scene Threads::Threads)
 graspsynth_stage(run
   SOURCES run/run.cc
-  DEPS graspsynth::planner graspsynth::scene graspsynth::validate Threads::Threads)
+  DEPS graspsynth::planner graspsynth::scene graspsynth::validate graspsynth::baselines Threads::Threads)

@@ -51,3 +51,4 @@ graspsynth_test(validate_independent_check_test SOURCES validate/independent_che
   DEPS graspsynth_independent_check graspsynth::scene graspsynth::world graspsynth::forceclosure graspsynth::hand yaml-cpp)
 graspsynth_test(validate_test SOURCES validate/validate_test.cc DEPS graspsynth::validate)
 graspsynth_test(validate_end_to_end_test SOURCES validate/end_to_end_test.cc DEPS graspsynth_cli graspsynth_independent_check)
+graspsynth_test(baselines_test SOURCES baselines/baselines_test.cc DEPS graspsynth::baselines graspsynth::run)

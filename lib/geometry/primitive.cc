@@ -98,24 +98,28 @@ void Primitive::ProjectToSurface(const Eigen::Vector3d& p, Eigen::Vector3d* surf
   switch (type) {
     case PrimitiveType::kBox: {
       const Eigen::Vector3d half = 0.5 * size;
-      if (Contains(p)) {
-        // Inside: push to the nearest face.
+      const Eigen::Vector3d clamped = p.cwiseMax(-half).cwiseMin(half);
+      // A point inside, on the surface, or outside by no more than rounding (a tessellated or
+      // sampled face point) goes to its nearest face with that face's normal; a normal from
+      // p − clamped would be zero there.
+      if (Contains(p) || (p - clamped).norm() <= 1e-12) {
+        // Push to the nearest face.
         int axis = 0;
         double best = std::numeric_limits<double>::infinity();
         for (int k = 0; k < 3; ++k) {
-          const double gap = half[k] - std::abs(p[k]);
+          const double gap = std::abs(half[k] - std::abs(p[k]));
           if (gap < best) {
             best = gap;
             axis = k;
           }
         }
-        *surface = p;
+        *surface = clamped;
         (*surface)[axis] = std::copysign(half[axis], p[axis]);
         *normal = Eigen::Vector3d::Zero();
         (*normal)[axis] = std::copysign(1.0, p[axis]);
       } else {
-        *surface = p.cwiseMax(-half).cwiseMin(half);
-        *normal = (p - *surface).normalized();
+        *surface = clamped;
+        *normal = (p - clamped).normalized();
       }
       return;
     }

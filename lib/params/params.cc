@@ -64,6 +64,17 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
   visit({"validation", "approach_step", &p.validation.approach_step, pos, {}, "m; refinement approach step"});
   visit({"validation", "contact_merge_distance", &p.validation.contact_merge_distance, nonneg, {},
          "m; one link's contacts closer than this merge"});
+
+  visit({"baselines", "table_ray_spacing", &p.baselines.table_ray_spacing, pos, {}, "m; grasp-table approach-ray grid spacing"});
+  visit({"baselines", "table_rolls", &p.baselines.table_rolls, Range{1, 360}, {}, "grasp-table rolls per direction"});
+  visit({"baselines", "table_standoffs", &p.baselines.table_standoffs, Range{1, 100}, {}, "grasp-table standoffs"});
+  visit({"baselines", "table_standoff_step", &p.baselines.table_standoff_step, nonneg, {}, "m; grasp-table standoff step"});
+  visit({"baselines", "table_replay", &p.baselines.table_replay, Range{1, 1000000}, {}, "table grasps replayed in a scene"});
+  visit({"baselines", "primitive_side_angles", &p.baselines.primitive_side_angles, Range{1, 360}, {}, "side approaches around an axis"});
+  visit({"baselines", "primitive_heights", &p.baselines.primitive_heights, Range{1, 100}, {}, "heights along a side"});
+  visit({"baselines", "primitive_cap_rolls", &p.baselines.primitive_cap_rolls, Range{1, 360}, {}, "rolls onto a cap or end"});
+  visit({"baselines", "primitive_standoffs", &p.baselines.primitive_standoffs, Range{1, 100}, {}, "primitive-grasp standoffs"});
+  visit({"baselines", "primitive_standoff_step", &p.baselines.primitive_standoff_step, nonneg, {}, "m; primitive-grasp standoff step"});
 }
 
 void ReadParams(YamlMap& map, Params* params) {

@@ -85,6 +85,20 @@ struct ValidationParams {
   double contact_merge_distance{0.002}; ///< m; contacts of one link closer than this are one contact
 };
 
+/// The two earlier methods of the paper's Table III (SPEC §5).
+struct BaselineParams {
+  double table_ray_spacing{0.02};    ///< m; grid of approach rays on each face of the object's bounding box
+  int table_rolls{8};                ///< rolls about each approach, steps of 2π / rolls (π/4)
+  int table_standoffs{2};            ///< standoffs 0, step, 2·step, ... backed off from first contact
+  double table_standoff_step{0.025}; ///< m
+  int table_replay{16};              ///< best-scoring table grasps replayed in the scene
+  int primitive_side_angles{16};     ///< approaches around a cylinder's / cone's / capsule's axis
+  int primitive_heights{5};          ///< heights along a cylinder's / capsule's side
+  int primitive_cap_rolls{8};        ///< rolls of an approach onto a cap, a cone's base, a capsule's end
+  int primitive_standoffs{2};        ///< standoffs 0, step, ...
+  double primitive_standoff_step{0.025};  ///< m
+};
+
 /// Everything in force for one run.
 struct Params {
   SamplingParams sampling;
@@ -94,6 +108,7 @@ struct Params {
   RandomSamplingParams random;
   ForceClosureParams force_closure;
   ValidationParams validation;
+  BaselineParams baselines;
 };
 
 /// One field of Params as the YAML reader and writer see it.

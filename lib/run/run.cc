@@ -1,8 +1,11 @@
 #include "run/run.h"
 
+#include "baselines/baselines.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <thread>
 
@@ -11,11 +14,28 @@ namespace graspsynth {
 bool ParseMethod(const std::string& text, Method* method) {
   if (text == "ga") *method = Method::kGa;
   else if (text == "random") *method = Method::kRandom;
+  else if (text == "table") *method = Method::kTable;
+  else if (text == "primitives") *method = Method::kPrimitives;
   else return false;
   return true;
 }
 
-std::string MethodName(Method method) { return method == Method::kGa ? "ga" : "random"; }
+std::string MethodName(Method method) {
+  switch (method) {
+    case Method::kGa: return "ga";
+    case Method::kRandom: return "random";
+    case Method::kTable: return "table";
+    case Method::kPrimitives: return "primitives";
+  }
+  return "?";
+}
+
+std::filesystem::path DefaultTableCache() {
+  if (const char* dir = std::getenv("GRASPSYNTH_CACHE"); dir && *dir) return dir;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "graspsynth";
+  if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "graspsynth";
+  return std::filesystem::temp_directory_path() / "graspsynth-cache";
+}
 
 SceneModels PrepareScene(const Scene& scene, int threads) {
   const auto start = std::chrono::steady_clock::now();
@@ -72,9 +92,84 @@ RunResult RunPlanner(const Scene& scene, const RunOptions& options) {
   result.rays = maps.rays;
   for (double c : maps.cylinder) result.eligible_samples += c > sc.cylinder.length;
 
-  // Seeds and the search.
   auto t = Clock::now();
   ContactQuery query(*models.world);
+  if (options.method == Method::kTable || options.method == Method::kPrimitives) {
+    // The baselines (SPEC §5): placed grasps, each closed from its own preshape, no snap and no
+    // refinement.
+    std::vector<BaselineGrasp> placed;
+    std::vector<double> scores;
+    const Hand& hand = *scene.hand;
+    if (options.method == Method::kTable) {
+      bool rebuilt = false;
+      const auto build = Clock::now();
+      const GraspTable table = CachedGraspTable(scene, params, options.table_cache.empty() ? DefaultTableCache() : options.table_cache,
+                                                options.threads, &rebuilt);
+      const double build_s = seconds(build);
+      const auto ranked = RankTable(table, *models.world, scene.object.X_WB, samples.combined, maps.cylinder);
+      result.to_validate = options.validate > 0 ? options.validate : params.baselines.table_replay;
+      for (const auto& [index, score] : ranked) {
+        if (static_cast<int>(placed.size()) >= result.to_validate) break;
+        placed.push_back(table.grasps[index]);
+        scores.push_back(score);
+      }
+      char line[256];
+      std::snprintf(line, sizeof(line), "grasp table %s: %zu force-closure grasps of %d tried (%s, %.2f s)", table.key.c_str(),
+                    table.grasps.size(), table.tried, rebuilt ? "built" : "from the cache", build_s);
+      result.baseline_summary = line;
+    } else {
+      if (scene.object.decomposition.empty()) {
+        throw std::invalid_argument("the object has no primitive decomposition (give 'decomposition:' in the scene)");
+      }
+      const std::vector<PrimitiveRule> rules = PrimitiveRules(scene.object.decomposition, params.baselines);
+      int dropped = 0;
+      placed = PlaceRules(rules, hand, *models.validator, scene.object.X_WB, scene.preshape, query, &dropped);
+      scores.assign(placed.size(), 0.0);
+      result.to_validate = static_cast<int>(placed.size());
+      if (options.validate > 0) result.to_validate = std::min(result.to_validate, options.validate);
+      placed.resize(result.to_validate);
+      result.baseline_summary = std::to_string(rules.size()) + " primitive rule grasps of " +
+                                std::to_string(scene.object.decomposition.size()) + " primitives, " +
+                                std::to_string(rules.size() - dropped) + " placed (" + std::to_string(dropped) +
+                                " never met the object)";
+    }
+    result.timings.cost_s = seconds(t);
+    for (size_t k = 0; k < placed.size(); ++k) {
+      PlannedGrasp g;
+      g.rank = static_cast<int>(k) + 1;
+      g.candidate.hpo = Hpo::FromPose(scene.object.X_WB * placed[k].X_OH);
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      g.candidate.terms = {nan, nan, 1, nan, false};
+      g.snapped = g.candidate.hpo;
+      g.preshape = placed[k].preshape;
+      g.q0 = hand.Configuration(*hand.FindPreshape(g.preshape));
+      g.rule = placed[k].rule;
+      g.score = scores[k];
+      result.grasps.push_back(std::move(g));
+    }
+    result.seeds = static_cast<int>(placed.size());
+    result.best_cost = result.median_cost = std::numeric_limits<double>::quiet_NaN();
+    if (options.validate != 0) {
+      t = Clock::now();
+      std::vector<Eigen::Isometry3d> poses;
+      std::vector<Eigen::VectorXd> q0;
+      for (const PlannedGrasp& g : result.grasps) {
+        poses.push_back(g.snapped.Pose());
+        q0.push_back(g.q0);
+      }
+      std::vector<Validation> checked = ValidateAll(models, poses, q0, /*refine=*/false, options.threads);
+      for (size_t k = 0; k < checked.size(); ++k) {
+        result.grasps[k].validated = true;
+        result.grasps[k].validation = std::move(checked[k]);
+      }
+      result.validated = true;
+      result.timings.validation_s = seconds(t);
+    }
+    result.timings.total_s = seconds(start);
+    return result;
+  }
+
+  // Seeds and the search.
   Rng master(options.seed);
   Rng seed_rng = master.Child(1);
   Rng search_rng = master.Child(2);
@@ -115,7 +210,13 @@ RunResult RunPlanner(const Scene& scene, const RunOptions& options) {
   t = Clock::now();
   for (const Candidate& c : ranked) {
     if (static_cast<int>(result.grasps.size()) >= result.to_validate || !std::isfinite(c.terms.cost)) break;
-    result.grasps.push_back({static_cast<int>(result.grasps.size()) + 1, c, Snap(model, c)});
+    PlannedGrasp g;
+    g.rank = static_cast<int>(result.grasps.size()) + 1;
+    g.candidate = c;
+    g.snapped = Snap(model, c);
+    g.preshape = scene.preshape;
+    g.q0 = models.preshape_q;
+    result.grasps.push_back(std::move(g));
   }
   result.timings.snap_s = seconds(t);
 
@@ -124,7 +225,7 @@ RunResult RunPlanner(const Scene& scene, const RunOptions& options) {
     t = Clock::now();
     std::vector<Eigen::Isometry3d> poses;
     for (const PlannedGrasp& g : result.grasps) poses.push_back(g.snapped.Pose());
-    std::vector<Validation> checked = ValidateAll(models, poses, /*refine=*/true, options.threads);
+    std::vector<Validation> checked = ValidateAll(models, poses, {}, /*refine=*/true, options.threads);
     for (size_t k = 0; k < checked.size(); ++k) {
       result.grasps[k].validated = true;
       result.grasps[k].validation = std::move(checked[k]);
@@ -136,14 +237,16 @@ RunResult RunPlanner(const Scene& scene, const RunOptions& options) {
   return result;
 }
 
-std::vector<Validation> ValidateAll(const SceneModels& models, const std::vector<Eigen::Isometry3d>& X_WH, bool refine,
-                                    int threads) {
+std::vector<Validation> ValidateAll(const SceneModels& models, const std::vector<Eigen::Isometry3d>& X_WH,
+                                    const std::vector<Eigen::VectorXd>& q0, bool refine, int threads) {
   std::vector<Validation> out(X_WH.size());
   const int n = static_cast<int>(X_WH.size());
   const int workers = std::max(1, std::min(threads, n));
   auto work = [&](int w) {
     ContactQuery query(*models.world);
-    for (int k = w; k < n; k += workers) out[k] = models.validator->Validate(X_WH[k], models.preshape_q, refine, query);
+    for (int k = w; k < n; k += workers) {
+      out[k] = models.validator->Validate(X_WH[k], q0.empty() ? models.preshape_q : q0[k], refine, query);
+    }
   };
   if (workers == 1) {
     work(0);

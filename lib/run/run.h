@@ -3,6 +3,7 @@
 // (refinement, the grasping controller, contacts, force closure).
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -12,9 +13,9 @@
 
 namespace graspsynth {
 
-enum class Method { kGa, kRandom };
+enum class Method { kGa, kRandom, kTable, kPrimitives };
 
-/// Parses "ga" / "random"; false otherwise.
+/// Parses "ga" / "random" / "table" / "primitives"; false otherwise.
 bool ParseMethod(const std::string& text, Method* method);
 std::string MethodName(Method method);
 
@@ -23,13 +24,22 @@ struct RunOptions {
   uint64_t seed{1};
   int threads{1};  ///< for the clearance maps and validation; results do not depend on it
   int validate{-1};  ///< how many of the top candidates to validate; -1: the method's share (SPEC §3), 0: none
+  std::filesystem::path table_cache;  ///< where grasp tables are kept (method table)
 };
+
+/// The default grasp-table cache: $GRASPSYNTH_CACHE, else $XDG_CACHE_HOME/graspsynth, else
+/// ~/.cache/graspsynth.
+std::filesystem::path DefaultTableCache();
 
 /// A candidate handed to validation: the planner's pose and cost, and the snapped pose.
 struct PlannedGrasp {
   int rank{0};
   Candidate candidate;  ///< as the planner ranked it
-  Hpo snapped;          ///< after snap: what validation receives
+  Hpo snapped;          ///< after snap: what validation receives (baselines: the placed pose)
+  std::string preshape;  ///< the preshape it closes from (the scene's for the GA and random sampling)
+  Eigen::VectorXd q0;    ///< that preshape's configuration
+  std::string rule;      ///< baselines: the rule or table entry that made it
+  double score{0};       ///< table: its CylCM score
   bool validated{false};
   Validation validation;  ///< when validated
 };
@@ -52,6 +62,7 @@ struct RunResult {
   double object_max_radius{0};
   Eigen::VectorXd preshape_q;
   std::vector<std::string> body_names;  ///< of the world's bodies, for reports
+  std::string baseline_summary;         ///< table / primitives: what was built or generated
   struct Timings {
     double sampling_s{0}, cylcm_s{0}, concm_s{0}, cost_s{0}, snap_s{0}, validation_s{0}, total_s{0};
   } timings;
@@ -80,7 +91,7 @@ std::vector<Hpo> SceneSeeds(const Scene& scene, const SceneModels& models, int c
 /// Validates grasps (refined or not) on `threads` threads, each with its own contact query; the
 /// results are in the order given and do not depend on the thread count.
 std::vector<Validation> ValidateAll(const SceneModels& models, const std::vector<Eigen::Isometry3d>& X_WH,
-                                    bool refine, int threads);
+                                    const std::vector<Eigen::VectorXd>& q0, bool refine, int threads);
 
 /// Plans grasps in a loaded scene with its hand and preshape, and validates the top candidates.
 RunResult RunPlanner(const Scene& scene, const RunOptions& options);

@@ -118,6 +118,45 @@ std::vector<GraspContact> Validator::ObjectContacts(const Eigen::Isometry3d& X_W
   return contacts;
 }
 
+std::optional<double> Validator::ApproachDistance(const Eigen::Isometry3d& X_WH, const Eigen::VectorXd& q,
+                                                 double max_travel, ContactQuery& query) const {
+  const KinematicModel& m = hand_.model();
+  const Eigen::Isometry3d X_WR = X_WH * hand_.ApproachFrame(q).inverse();
+  const Eigen::Vector3d forward = X_WH.linear().col(2);
+  const std::vector<Eigen::Isometry3d> X_RL = m.LinkPoses(q);
+  constexpr double kReach = 0.05;
+  // The distance of the hand to the object (capped at the reach), or <= 0 when touching.
+  auto gap = [&](double travel) {
+    double nearest = kReach;
+    const Eigen::Isometry3d X = Shifted(X_WR, travel * forward);
+    for (int l = 0; l < shapes_.size(); ++l) {
+      if (!shapes_.link(l)) continue;
+      for (const Contact& c : query.Contacts(*shapes_.link(l), X * X_RL[l], BodyFilter::kObject, kReach))
+        nearest = std::min(nearest, c.distance);
+    }
+    return nearest;
+  };
+  // A pure translation moves every point of the hand by the travel: steps of the gap are safe.
+  double at = 0, g = gap(0);
+  if (g <= 0) return std::nullopt;
+  while (at < max_travel) {
+    const double next = std::min(max_travel, at + std::max(g, params_.validation.approach_step));
+    const double ahead = gap(next);
+    if (ahead > 0) {
+      at = next;
+      g = ahead;
+      continue;
+    }
+    double lo = at, hi = next;
+    while (hi - lo > kResolution) {
+      const double mid = 0.5 * (lo + hi);
+      (gap(mid) > 0 ? lo : hi) = mid;
+    }
+    return hi;
+  }
+  return std::nullopt;
+}
+
 Validation Validator::Validate(const Eigen::Isometry3d& X_WH, const Eigen::VectorXd& q0, bool refine,
                                ContactQuery& query) const {
   const auto start = Clock::now();

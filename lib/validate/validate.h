@@ -16,6 +16,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,12 @@ class Validator {
   /// preshape). With `refine` (GA, random sampling) the paper's steps (b)–(c) come first; without
   /// (grasp tables, primitives) the pose and preshape are used as they are.
   Validation Validate(const Eigen::Isometry3d& X_WH, const Eigen::VectorXd& q0, bool refine, ContactQuery& query) const;
+
+  /// How far the hand at X_WH (configuration q) moves along its approach (+z of H) until it
+  /// first touches the object, obstacles ignored (conservative advancement, then bisection to
+  /// 10 µm); nullopt if it touches the object at the start or not within max_travel.
+  std::optional<double> ApproachDistance(const Eigen::Isometry3d& X_WH, const Eigen::VectorXd& q, double max_travel,
+                                         ContactQuery& query) const;
 
   /// The contacts on the object of the hand at (X_WR, q), one per touching piece of each link,
   /// merged within `validation.contact_merge_distance` per link.

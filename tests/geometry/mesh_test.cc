@@ -184,6 +184,7 @@ TEST(TessellateTest, ClosedOutwardAndVolumeWithinOnePercent) {
       V s, n;
       p.ProjectToSurface(v, &s, &n);
       ASSERT_LT((s - v).norm(), 1e-12) << p.TypeName() << " " << v.transpose();
+      ASSERT_NEAR(n.norm(), 1.0, 1e-12) << p.TypeName() << " " << v.transpose();
     }
     // The bounding radius bounds every vertex and is attained.
     double far = 0;

@@ -109,6 +109,17 @@ TEST(SampleObjectTest, CubeHasAlmostNoHullSamples) {
       << " surface samples)";
 }
 
+TEST(SampleObjectTest, ProjectedSamplesOfEveryPrimitiveHaveUnitNormals) {
+  // Face points a rounding error outside a box once got a zero normal (p minus its clamp).
+  for (const Primitive& shape : {Primitive::Box(V(0.05, 0.05, 0.05)), Primitive::Box(V(0.1, 0.03, 0.07)),
+                                 Primitive::Cylinder(0.03, 0.1), Primitive::Cone(0.04, 0.1), Primitive::Sphere(0.03),
+                                 Primitive::Capsule(0.02, 0.06)}) {
+    Rng rng(3);
+    const ObjectSamples samples = SampleObject(Tessellate(shape), 0.005, rng, Projector(shape));
+    for (const DirectedPoint& dp : samples.surface) ASSERT_NEAR(dp.n.norm(), 1.0, 1e-12) << shape.TypeName() << " " << dp.p.transpose();
+  }
+}
+
 // A U-shaped solid, extruded along y: the polygon (in x, z, units of `u`) runs counter-clockwise
 // around a notch x in [1, 2], z in [1, 3]; the caps are triangulated by hand without T-junctions.
 Mesh UShape(double u, double depth) {

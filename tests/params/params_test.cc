@@ -73,7 +73,7 @@ TEST(ParamsTest, UnknownSectionNamesTheSections) {
   ReadText("genetic:\n  population: 10\n", &p, diag);
   ASSERT_EQ(diag.error_count(), 1) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(),
-            "p.yaml:1:1: error: at 'genetic': unknown key 'genetic' (expected one of: clearance, cost, "
+            "p.yaml:1:1: error: at 'genetic': unknown key 'genetic' (expected one of: baselines, clearance, cost, "
             "force_closure, ga, random, sampling, validation)");
   EXPECT_EQ(p.ga.population, 160);
 }
@@ -182,6 +182,16 @@ Params Unusual() {
   p.validation.finger_step = 0.0017453292519943295;
   p.validation.approach_step = 4.5;
   p.validation.contact_merge_distance = 0.0035;
+  p.baselines.table_ray_spacing = 0.0375;
+  p.baselines.table_rolls = 3;
+  p.baselines.table_standoffs = 5;
+  p.baselines.table_standoff_step = 0.0125;
+  p.baselines.table_replay = 9;
+  p.baselines.primitive_side_angles = 5;
+  p.baselines.primitive_heights = 2;
+  p.baselines.primitive_cap_rolls = 3;
+  p.baselines.primitive_standoffs = 4;
+  p.baselines.primitive_standoff_step = 0.03125;
   return p;
 }
 
