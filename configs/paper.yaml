@@ -26,7 +26,9 @@ ga:
   position_mutation: 0.03           # m; +- uniform on a position component
   convergence_tolerance: 0.0001     # relative change of the best cost that counts as none
   convergence_generations: 4        # stop after this many generations without change
-  convergence_top: 1                # ... of the best individual's cost (the paper's rule); 16 watches the top 16
+  convergence_top: 16               # ... of the mean cost of the 16 best (those validated); 1 = the best
+                                    # individual's, the paper's literal rule, which stops after 6-9
+                                    # generations far from the optimum (README, "The GA's stopping rule")
   max_generations: 200              # generation cap (reported when hit)
   validate_fraction: 0.1            # top 10 % validated (16 of 160)
 random:

@@ -56,8 +56,9 @@ struct GaParams {
   double position_mutation{0.03};      ///< m; ± uniform perturbation of a position component
   double convergence_tolerance{1e-4};  ///< relative change of the best cost counted as no change
   int convergence_generations{4};      ///< stop after this many generations without change
-  int convergence_top{1};              ///< the rule watches the mean cost of this many best
-                                       ///< individuals (1: the best individual, the paper's rule)
+  int convergence_top{16};             ///< the rule watches the mean cost of this many best
+                                       ///< individuals (16: those validated; 1: the best
+                                       ///< individual, the paper's literal rule; README)
   int max_generations{200};            ///< generation cap (reported when hit)
   double validate_fraction{0.1};       ///< top fraction of the final population validated (16 of 160)
 };

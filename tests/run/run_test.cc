@@ -51,8 +51,9 @@ TEST(GaVersusRandom, PaperBudgets) {
     const SceneModels models = PrepareScene(*scene, 2);
     const CostModel& model = *models.cost;
     ContactQuery query(*models.world);
-    GaParams top16 = p.ga;
-    top16.convergence_top = 16;
+    GaParams paper = p.ga, top16 = p.ga;
+    paper.convergence_top = 1;  // the paper's literal rule: the best individual
+    top16.convergence_top = 16;  // the default: the mean of the 16 that are validated
     double paper_rule = 0, top_rule = 0, own_seeds = 0, random = 0;
     double paper_generations = 0, top_generations = 0;
     for (uint64_t seed = 1; seed <= 10; ++seed) {
@@ -60,7 +61,7 @@ TEST(GaVersusRandom, PaperBudgets) {
       Rng seeds_rng = master.Child(1);
       const auto ga_seeds = SceneSeeds(*scene, models, p.ga.population, seeds_rng);
       Rng a = master.Child(2), b = master.Child(2);
-      const GaResult with_paper_rule = RunGa(model, ga_seeds, p.ga, a, query);
+      const GaResult with_paper_rule = RunGa(model, ga_seeds, paper, a, query);
       const GaResult with_top_rule = RunGa(model, ga_seeds, top16, b, query);
       paper_rule += MeanTopCost(with_paper_rule.population, 16);
       top_rule += MeanTopCost(with_top_rule.population, 16);

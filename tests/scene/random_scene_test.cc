@@ -61,8 +61,12 @@ TEST(RandomScene, SameSeedSameBytesOtherSeedOtherScene) {
   const std::string a = RandomSceneYaml(Options("B", 7));
   EXPECT_EQ(a, RandomSceneYaml(Options("B", 7)));
   EXPECT_NE(a, RandomSceneYaml(Options("B", 8)));
-  // The committed scene is this generator's output.
+  // The committed scenes 4A–4D (seed 7 each) are this generator's output.
   EXPECT_EQ(a, testing::ReadText(SourceDir() / "scenes/4B-seed7.yaml"));
+  for (const char* object : {"A", "C", "D"}) {
+    EXPECT_EQ(RandomSceneYaml(Options(object, 7)), testing::ReadText(SourceDir() / ("scenes/4" + std::string(object) + "-seed7.yaml")))
+        << object;
+  }
 }
 
 TEST(RandomScene, UnknownObject) { EXPECT_THROW(RandomSceneYaml(Options("E", 1)), std::invalid_argument); }

@@ -63,7 +63,9 @@ TEST(EndToEnd, ACylinderAloneGetsValidGraspsThatPassTheIndependentCheck) {
                                         "hand: " + (testing::SourceDir() / "hands/barrett/barrett.yaml").string() + "\n"
                                         "preshape: bottle\n");
   std::string log;
-  ASSERT_EQ(Cli({"run", scene.string(), "--validate", "64", "--out", (dir / "g.json").string()}, &log), 0) << log;
+  // Random sampling: its top 64 are varied (the GA's converge on a few poses, valid or not).
+  ASSERT_EQ(Cli({"run", scene.string(), "--method", "random", "--validate", "64", "--out", (dir / "g.json").string()}, &log), 0)
+      << log;
   ExpectReasonsFromTheList(dir / "g.json");
   const testing::RecheckReport report = testing::RecheckGraspFile(dir / "g.json");
   EXPECT_EQ(report.grasps, 64);

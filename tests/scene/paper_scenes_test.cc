@@ -1,0 +1,80 @@
+// The hand-made scenes 1–3 (SPEC §6): each loads, no two bodies touch, and each meets the
+// difficulty criterion fixed before any method runs: at most 20 % of the object's samples have a
+// CylCM above the fixed cylinder's length. Scene 1 yields valid GA grasps; scenes 2 and 3 do not
+// yet (measured and printed here, asserted when they do; see the README).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "run/run.h"
+#include "util/test_util.h"
+
+namespace graspsynth {
+namespace {
+
+std::optional<Scene> Load(const std::string& name, Params params = {}) {
+  Diagnostics d;
+  auto scene = LoadScene(testing::SourceDir() / "scenes" / name, params, d);
+  EXPECT_TRUE(scene.has_value()) << d.FormatAll();
+  return scene;
+}
+
+std::unique_ptr<CollisionShape> ShapeOf(const BodyGeometry& g) {
+  CollisionGeometry c;
+  if (g.primitive) c.primitives.push_back({*g.primitive, Eigen::Isometry3d::Identity()});
+  for (const Mesh& piece : g.convex_pieces) c.convex_meshes.emplace_back(Eigen::Isometry3d::Identity(), piece);
+  if (c.empty()) c.convex_meshes.emplace_back(Eigen::Isometry3d::Identity(), g.surface);
+  return std::make_unique<CollisionShape>(c);
+}
+
+class PaperScene : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PaperScene, LoadsWithNoTwoBodiesTouchingAndMeetsTheDifficultyCriterion) {
+  auto scene = Load(GetParam());
+  ASSERT_TRUE(scene.has_value());
+  const std::unique_ptr<World> world = MakeWorld(*scene);
+  ContactQuery query(*world);
+  std::vector<std::unique_ptr<CollisionShape>> shapes;
+  for (int i = 0; i < world->num_bodies(); ++i) shapes.push_back(ShapeOf(*world->body(i).geometry));
+  for (int i = 0; i < world->num_bodies(); ++i) {
+    for (int j = i + 1; j < world->num_bodies(); ++j) {
+      for (const Contact& c : query.PairContacts(*shapes[i], world->body(i).X_WB, *shapes[j], world->body(j).X_WB, 0.0)) {
+        EXPECT_GT(c.distance, 0.0) << world->body(i).geometry->name << " and " << world->body(j).geometry->name;
+      }
+    }
+  }
+  const SceneModels models = PrepareScene(*scene, 2);
+  int clear = 0;
+  for (double c : models.maps.cylinder) clear += c > scene->hand->sidecar().cylinder.length;
+  const double fraction = static_cast<double>(clear) / models.maps.cylinder.size();
+  std::printf("%s: %d of %zu object samples (%.1f %%) clear the fixed part\n", GetParam(), clear,
+              models.maps.cylinder.size(), 100 * fraction);
+  EXPECT_LE(fraction, 0.20);
+  EXPECT_GT(clear, 0);  // but not closed off entirely
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PaperScene, ::testing::Values("1-dish-rack.yaml", "2-table-of-mugs.yaml", "3-shelf.yaml"));
+
+TEST(PaperScenes, TheGaFindsValidGraspsInTheDishRack) {
+  Params params;
+  params.force_closure.solver = "glpk";
+  for (const char* name : {"1-dish-rack.yaml", "2-table-of-mugs.yaml", "3-shelf.yaml"}) {
+    auto scene = Load(name, params);
+    ASSERT_TRUE(scene.has_value());
+    // Runs succeed or fail nearly as a whole (the top-16 rule converges the population), so the
+    // count is over four seeds.
+    int valid = 0, validated = 0;
+    for (uint64_t seed = 1; seed <= 4; ++seed) {
+      RunOptions options;
+      options.seed = seed;
+      const RunResult r = RunPlanner(*scene, options);
+      for (const PlannedGrasp& g : r.grasps) valid += g.validation.valid;
+      validated += r.to_validate;
+    }
+    std::printf("%s, GA seeds 1-4: %d of %d valid\n", name, valid, validated);
+    if (std::string(name) == "1-dish-rack.yaml") EXPECT_GE(valid, 1);
+  }
+}
+
+}  // namespace
+}  // namespace graspsynth
