@@ -18,6 +18,8 @@ const char kUsage[] =
     "  run SCENE.yaml    plan grasps in a scene and write the grasp file\n"
     "  check FILE...     validate scene, hand sidecar, preshape set, params and URDF files\n"
     "  scene             write a generated clutter scene (YAML) to stdout\n"
+    "  bench             run the paper's benchmark protocol (sharded, resumable), raw rows\n"
+    "  tables DIR...     the paper's tables (CSV) from the raw rows of benches/shards\n"
     "\n"
     "Run 'graspsynth COMMAND --help' for a command's options. Exit status: 0 ok, 1 the job\n"
     "failed, 2 bad usage or bad input.\n";
@@ -94,7 +96,9 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   if (command == "run") return RunCommand(args, out, err);
   if (command == "check") return Check(args, out, err);
   if (command == "scene") return SceneCommand(args, out, err);
-  err << "graspsynth: unknown command '" << command << "' (expected one of: run, check, scene)\n\n" << kUsage;
+  if (command == "bench") return BenchCommand(args, out, err);
+  if (command == "tables") return TablesCommand(args, out, err);
+  err << "graspsynth: unknown command '" << command << "' (expected one of: run, check, scene, bench, tables)\n\n" << kUsage;
   return 2;
 }
 

@@ -17,6 +17,8 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
 int Check(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int SceneCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int TablesCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 /// A non-negative decimal integer, the whole string; false otherwise.
 bool ParseUnsigned(const std::string& text, uint64_t* value);

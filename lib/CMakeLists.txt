@@ -39,3 +39,16 @@ graspsynth_stage(baselines
 graspsynth_stage(run
   SOURCES run/run.cc
   DEPS graspsynth::planner graspsynth::scene graspsynth::validate graspsynth::baselines Threads::Threads)
+graspsynth_stage(bench
+  SOURCES bench/bench.cc bench/tables.cc
+  DEPS graspsynth::run)
+# The context every bench records: tool version, git commit, build type, dependency versions.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE GRASPSYNTH_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT GRASPSYNTH_GIT_HASH)
+  set(GRASPSYNTH_GIT_HASH unknown)
+endif()
+target_compile_definitions(graspsynth_bench PRIVATE
+  GRASPSYNTH_VERSION="${PROJECT_VERSION}" GRASPSYNTH_GIT_HASH="${GRASPSYNTH_GIT_HASH}"
+  GRASPSYNTH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  GRASPSYNTH_DEPENDENCIES="Eigen ${Eigen3_VERSION}, Bullet ${BULLET_VERSION}, Ipopt ${IPOPT_VERSION}, assimp ${assimp_VERSION}, urdfdom ${urdfdom_VERSION}, yaml-cpp ${yaml-cpp_VERSION}")

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The README's first command: set up, build, and run the main job on the bundled scene.
-# The main job: the scene's summary, then `graspsynth run` (planning; validation is not built yet).
+# The main job: the scene's summary, then `graspsynth run` (planning and validation) on scene 4A (the
+# T among nine obstacles; with this Barrett model the T is the object it grasps best, README).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh" >/dev/null
-"$root/build/apps/graspsynth" check -v "$root/scenes/4B-seed7.yaml"
-"$root/build/apps/graspsynth" run "$root/scenes/4B-seed7.yaml" --out "$root/build/grasps-4B-seed7.json"
+"$root/build/apps/graspsynth" check -v "$root/scenes/4A-seed7.yaml"
+"$root/build/apps/graspsynth" run "$root/scenes/4A-seed7.yaml" --out "$root/build/grasps-4A-seed7.json"

@@ -53,3 +53,4 @@ graspsynth_test(validate_test SOURCES validate/validate_test.cc DEPS graspsynth:
 graspsynth_test(validate_end_to_end_test SOURCES validate/end_to_end_test.cc DEPS graspsynth_cli graspsynth_independent_check)
 graspsynth_test(baselines_test SOURCES baselines/baselines_test.cc DEPS graspsynth::baselines graspsynth::run)
 graspsynth_test(paper_scenes_test SOURCES scene/paper_scenes_test.cc DEPS graspsynth::run)
+graspsynth_test(bench_test SOURCES bench/bench_test.cc DEPS graspsynth_cli graspsynth::bench)

@@ -68,6 +68,15 @@ std::vector<Hpo> SceneSeeds(const Scene& scene, const SceneModels& models, int c
 }
 
 RunResult RunPlanner(const Scene& scene, const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const SceneModels models = PrepareScene(scene, options.threads);
+  const double prepare_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  RunResult result = RunPlanner(scene, models, options);
+  result.timings.total_s += prepare_s;
+  return result;
+}
+
+RunResult RunPlanner(const Scene& scene, const SceneModels& models, const RunOptions& options) {
   using Clock = std::chrono::steady_clock;
   auto seconds = [](Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); };
   const auto start = Clock::now();
@@ -75,8 +84,6 @@ RunResult RunPlanner(const Scene& scene, const RunOptions& options) {
   const Params& params = scene.params;
   const HandSidecar& sc = scene.hand->sidecar();
 
-  // The models, once per scene.
-  const SceneModels models = PrepareScene(scene, options.threads);
   const ObjectSamples& samples = models.samples;
   const ClearanceMaps& maps = models.maps;
   const CostModel& model = *models.cost;

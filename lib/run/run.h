@@ -95,6 +95,9 @@ std::vector<Validation> ValidateAll(const SceneModels& models, const std::vector
 
 /// Plans grasps in a loaded scene with its hand and preshape, and validates the top candidates.
 RunResult RunPlanner(const Scene& scene, const RunOptions& options);
+/// The same with the scene's models already built (shared by many runs of one scene; the
+/// result's total_s then excludes the models, whose times are in cylcm_s, concm_s, sampling_s).
+RunResult RunPlanner(const Scene& scene, const SceneModels& models, const RunOptions& options);
 
 /// How many validated grasps had each reason, in SPEC §8's order (no_candidate counts the
 /// missing candidates).

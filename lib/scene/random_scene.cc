@@ -45,6 +45,18 @@ std::string Vec(const std::vector<double>& v) {
 
 }  // namespace
 
+uint64_t DerivedSceneSeed(uint64_t base, const std::string& object, int index) {
+  auto mix = [](uint64_t z) {
+    z += 0x9e3779b97f4a7c15ull;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  };
+  uint64_t h = mix(base);
+  for (unsigned char c : object) h = mix(h ^ c);
+  return mix(h ^ static_cast<uint64_t>(index)) % 1000000007ull;  // short enough to type in `scene --seed`
+}
+
 std::string LibraryObjectName(const std::string& object) {
   if (object == "A") return "t_shape";
   if (object == "B") return "mug_small";

@@ -26,6 +26,10 @@ struct RandomSceneOptions {
 /// obstacle cannot be placed within max_attempts, std::invalid_argument for an unknown object.
 std::string RandomSceneYaml(const RandomSceneOptions& options);
 
+/// The seed of generated scene `index` of `object` in a benchmark with seed `base` (SplitMix64
+/// of the three): scene k of object X is the same scene in every bench with that base seed.
+uint64_t DerivedSceneSeed(uint64_t base, const std::string& object, int index);
+
 /// The library name for a letter or a name ("B" → "mug_small"); empty when unknown.
 std::string LibraryObjectName(const std::string& object);
 

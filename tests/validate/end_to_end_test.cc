@@ -74,11 +74,35 @@ TEST(EndToEnd, ACylinderAloneGetsValidGraspsThatPassTheIndependentCheck) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(EndToEnd, EveryValidGraspOfTheBundledSceneAndAGeneratedScenePassesTheIndependentCheck) {
-  const auto dir = testing::FreshTempDir("e2e_bundled");
-  const std::filesystem::path generated = GeneratedScene(dir, "D", 11);
+TEST(EndToEnd, TheBundledSceneGetsValidGraspsThatPassTheIndependentCheck) {
+  const auto dir = testing::FreshTempDir("e2e_t");
   std::string log;
-  for (const std::filesystem::path& scene : {testing::SourceDir() / "scenes/4B-seed7.yaml", generated}) {
+  // The bundled scene (4A-seed7, the demo's) with the GA's seed 1. (Generated scenes of the T
+  // give valid GA grasps only rarely: 0 of 32 on each of four tried, README; they are re-checked
+  // in the next test.)
+  const std::vector<std::pair<std::filesystem::path, std::vector<int>>> cases = {
+      {testing::SourceDir() / "scenes/4A-seed7.yaml", {1}}};
+  for (const auto& [scene, seeds] : cases) {
+    int valid = 0;
+    for (int seed : seeds) {
+      const auto file = dir / (scene.stem().string() + "-" + std::to_string(seed) + ".json");
+      ASSERT_EQ(Cli({"run", scene.string(), "--seed", std::to_string(seed), "--threads", "2", "--out", file.string()}, &log), 0) << log;
+      ExpectReasonsFromTheList(file);
+      const testing::RecheckReport report = testing::RecheckGraspFile(file);
+      EXPECT_EQ(report.grasps, 16);
+      valid += report.valid;
+      for (const std::string& problem : report.problems) ADD_FAILURE() << scene << " seed " << seed << ": " << problem;
+    }
+    EXPECT_GE(valid, 1) << scene;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(EndToEnd, EveryValidGraspOfTheMugSceneAndAGeneratedScenePassesTheIndependentCheck) {
+  const auto dir = testing::FreshTempDir("e2e_bundled");
+  const std::filesystem::path generated = GeneratedScene(dir, "D", 11), generated_t = GeneratedScene(dir, "A", 4);
+  std::string log;
+  for (const std::filesystem::path& scene : {testing::SourceDir() / "scenes/4B-seed7.yaml", generated, generated_t}) {
     for (const char* method : {"ga", "random"}) {
       const auto file = dir / (scene.stem().string() + "-" + method + ".json");
       const int status = Cli({"run", scene.string(), "--method", method, "--validate", "48", "--threads", "2",

@@ -1,0 +1,192 @@
+// graspsynth bench / tables: the paper's benchmark protocol (SPEC §7) and its tables.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ostream>
+#include <sstream>
+
+#include "bench/bench.h"
+#include "cli.h"
+#include "core/files.h"
+
+namespace graspsynth::cli {
+namespace {
+
+const char kBenchHelp[] =
+    "usage: graspsynth bench [--scenes N] [--runs N] [--hands LIST] [--objects LIST] [--methods LIST]\n"
+    "                        [--seed N] [--threads N] [--shard K/N] [--resume] [--out DIR]\n"
+    "                        [--table1-runs N] [--fig9-seeds N] [--no-handmade] [--params FILE]\n"
+    "                        [--table-cache DIR]\n"
+    "\n"
+    "Runs the paper's experimental protocol (SPEC section 7) and appends one raw row per validated\n"
+    "grasp to DIR/raw-K-of-N.csv as each run finishes (DIR/bench.yaml records the context):\n"
+    "  Table I    per object, its fixed scene scenes/4X-seed7.yaml: the GA --table1-runs times\n"
+    "             (63) against random sampling once (10,080 seeds, 1008 validated);\n"
+    "  Table II   scenes 1-3 and --scenes generated scenes per object (seed derived from --seed,\n"
+    "             the object and the index), the GA --runs times each (top 16 validated);\n"
+    "  Table III  the same scenes, grasp tables and shape primitives once each;\n"
+    "  Fig. 9     per object, --fig9-seeds seeds (20,000) validated without the GA.\n"
+    "Clearance maps are computed once per scene. The rows do not depend on --threads or on the\n"
+    "sharding; merge shards with 'graspsynth tables DIR...'.\n"
+    "\n"
+    "  --scenes N        generated scenes per object (default 100)\n"
+    "  --runs N          GA runs per scene (default 30)\n"
+    "  --hands LIST      comma-separated hands/<name>/<name>.yaml (default barrett)\n"
+    "  --objects LIST    comma-separated of A,B,C,D (default all)\n"
+    "  --methods LIST    comma-separated of ga,random,table,primitives (default all)\n"
+    "  --seed N          the bench seed (default 1)\n"
+    "  --threads N       threads for maps and validation (default 1)\n"
+    "  --shard K/N       run the K-th of N shards (scenes K, K+N, ...; default 1/1)\n"
+    "  --resume          continue DIR's rows: finished runs are skipped, cut-off ones redone\n"
+    "  --out DIR         the bench directory (default bench-out)\n"
+    "  --table1-runs N   GA runs in Table I's scenes (default 63; 0 leaves Table I's GA out)\n"
+    "  --fig9-seeds N    seeds validated per object for Fig. 9 (default 20000; 0: none)\n"
+    "  --no-handmade     leave scenes 1-3 out\n"
+    "  --params FILE     parameters under each scene's own (default built-in = configs/paper.yaml)\n"
+    "  --table-cache DIR grasp tables (default DIR/tables-cache)\n";
+
+const char kTablesHelp[] =
+    "usage: graspsynth tables DIR... [--out DIR]\n"
+    "\n"
+    "Writes table1_ga_vs_random.csv, table2_scenes.csv, table3_baselines.csv, table4_runtimes.csv,\n"
+    "fig9_cost_vs_success.csv and fig8_contact_safety.csv from the raw rows of the bench\n"
+    "directories (shards of one bench) into --out (default the first DIR). Each file starts with\n"
+    "the bench's context as '#' lines. Byte-identical, table4's timing columns aside, for any\n"
+    "sharding or thread count.\n";
+
+std::vector<std::string> SplitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string Clock(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  char b[32];
+  std::snprintf(b, sizeof(b), "%02ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return b;
+}
+
+}  // namespace
+
+int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const ParsedOptions options = ParseOptions(
+      args, {{"help", false}, {"scenes", true}, {"runs", true}, {"hands", true}, {"objects", true}, {"methods", true},
+             {"seed", true}, {"threads", true}, {"shard", true}, {"resume", false}, {"out", true}, {"table1-runs", true},
+             {"fig9-seeds", true}, {"no-handmade", false}, {"params", true}, {"table-cache", true}});
+  auto usage_error = [&](const std::string& message) {
+    err << "graspsynth bench: " << message << "\n\n" << kBenchHelp;
+    return 2;
+  };
+  if (!options.error.empty()) return usage_error(options.error);
+  if (options.Has("help")) {
+    out << kBenchHelp;
+    return 0;
+  }
+  if (!options.positional.empty()) return usage_error("unexpected argument '" + options.positional[0] + "'");
+  BenchOptions b;
+  b.data_dir = DataDir();
+  b.out = options.Has("out") ? std::filesystem::path(options.values.at("out")) : std::filesystem::path("bench-out");
+  auto count = [&](const char* name, int* value, uint64_t lo, uint64_t hi) {
+    if (!options.Has(name)) return true;
+    uint64_t v = 0;
+    if (!ParseUnsigned(options.values.at(name), &v) || v < lo || v > hi) return false;
+    *value = static_cast<int>(v);
+    return true;
+  };
+  if (!count("scenes", &b.scenes, 0, 100000)) return usage_error("--scenes is not an integer in [0, 100000]");
+  if (!count("runs", &b.runs, 0, 100000)) return usage_error("--runs is not an integer in [0, 100000]");
+  if (!count("threads", &b.threads, 1, 256)) return usage_error("--threads is not an integer in [1, 256]");
+  if (!count("table1-runs", &b.table1_runs, 0, 100000)) return usage_error("--table1-runs is not an integer in [0, 100000]");
+  if (!count("fig9-seeds", &b.fig9_seeds, 0, 10000000)) return usage_error("--fig9-seeds is not an integer in [0, 10000000]");
+  if (options.Has("seed") && !ParseUnsigned(options.values.at("seed"), &b.seed)) return usage_error("--seed is not a non-negative integer");
+  if (options.Has("hands")) b.hands = SplitList(options.values.at("hands"));
+  if (options.Has("objects")) {
+    b.objects = SplitList(options.values.at("objects"));
+    for (const std::string& o : b.objects)
+      if (o != "A" && o != "B" && o != "C" && o != "D") return usage_error("unknown object '" + o + "' in --objects (expected A, B, C, D)");
+  }
+  if (options.Has("methods")) {
+    b.methods = SplitList(options.values.at("methods"));
+    for (const std::string& m : b.methods)
+      if (m != "ga" && m != "random" && m != "table" && m != "primitives")
+        return usage_error("unknown method '" + m + "' in --methods (expected ga, random, table, primitives)");
+  }
+  if (options.Has("shard")) {
+    const std::string s = options.values.at("shard");
+    const size_t slash = s.find('/');
+    uint64_t k = 0, n = 0;
+    if (slash == std::string::npos || !ParseUnsigned(s.substr(0, slash), &k) || !ParseUnsigned(s.substr(slash + 1), &n) || k < 1 ||
+        k > n || n > 100000) {
+      return usage_error("--shard '" + s + "' is not K/N with 1 <= K <= N");
+    }
+    b.shard = static_cast<int>(k), b.shards = static_cast<int>(n);
+  }
+  b.resume = options.Has("resume");
+  b.handmade = !options.Has("no-handmade");
+  if (options.Has("table-cache")) b.table_cache = options.values.at("table-cache");
+  if (options.Has("params")) {
+    Diagnostics d;
+    LoadParamsFile(options.values.at("params"), &b.params, d);
+    err << d.FormatAll();
+    if (d.HasErrors()) return 2;
+  }
+
+  const bool terminal = ::isatty(2);
+  const auto start = std::chrono::steady_clock::now();
+  int last_units = -1;
+  try {
+    RunBench(b, [&](const BenchProgress& p) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double rate = elapsed > 0 ? p.jobs_done / elapsed : 0;
+      const double eta = rate > 0 ? (p.jobs_total - p.jobs_done) / rate : 0;
+      if (terminal) {
+        const int width = 30, filled = p.units_total ? width * p.units_done / p.units_total : width;
+        err << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << p.units_done << "/" << p.units_total
+            << " scenes, " << p.jobs_done << "/" << p.jobs_total << " runs, " << (rate * 60) << " runs/min, ETA " << Clock(eta)
+            << "   " << std::flush;
+      } else if (p.units_done != last_units) {
+        err << "graspsynth bench: " << p.units_done << "/" << p.units_total << " scenes (" << p.unit << "), " << p.jobs_done << "/"
+            << p.jobs_total << " runs, elapsed " << Clock(elapsed) << ", ETA " << Clock(eta) << "\n";
+      }
+      last_units = p.units_done;
+    });
+  } catch (const std::exception& e) {
+    if (terminal) err << "\n";
+    err << "graspsynth bench: " << e.what() << "\n";
+    return 2;
+  }
+  if (terminal) err << "\n";
+  out << "graspsynth bench: rows in " << (b.out / ("raw-" + std::to_string(b.shard) + "-of-" + std::to_string(b.shards) + ".csv")).string()
+      << "\n";
+  return 0;
+}
+
+int TablesCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const ParsedOptions options = ParseOptions(args, {{"help", false}, {"out", true}});
+  if (!options.error.empty() || (options.positional.empty() && !options.Has("help"))) {
+    err << "graspsynth tables: " << (options.error.empty() ? "expected at least one bench DIR" : options.error) << "\n\n" << kTablesHelp;
+    return 2;
+  }
+  if (options.Has("help")) {
+    out << kTablesHelp;
+    return 0;
+  }
+  std::vector<std::filesystem::path> dirs(options.positional.begin(), options.positional.end());
+  const std::filesystem::path to = options.Has("out") ? std::filesystem::path(options.values.at("out")) : dirs[0];
+  try {
+    const auto tables = MakeTables(dirs);
+    std::filesystem::create_directories(to);
+    for (const auto& [name, text] : tables) WriteFileAtomically(to / name, text);
+    out << "graspsynth tables: wrote " << tables.size() << " tables in " << to.string() << "\n";
+  } catch (const std::exception& e) {
+    err << "graspsynth tables: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace graspsynth::cli

@@ -1,0 +1,129 @@
+// The bench harness: a small bench gives byte-identical tables (timing columns aside) with 1 and
+// 2 threads and as 1 shard or 3 merged; a bench killed with SIGKILL part way and resumed gives
+// the uninterrupted tables and no duplicated raw rows; an independent script recomputes the
+// tables from the raw rows.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "bench/bench.h"
+#include "cli.h"
+#include "util/test_util.h"
+
+namespace graspsynth {
+namespace {
+
+int Cli(std::vector<std::string> args) {
+  std::ostringstream out, err;
+  const int status = cli::Main(args, out, err);
+  if (status != 0) ADD_FAILURE() << err.str();
+  return status;
+}
+
+// A bench small enough for CI: object A's Table I scene (2 GA runs, random sampling), two
+// generated scenes (2 GA runs, primitives), 40 Fig. 9 seeds; GLPK.
+std::vector<std::string> SmallBench(const std::filesystem::path& out, const std::filesystem::path& params) {
+  return {"bench", "--scenes", "2", "--runs", "2", "--objects", "A", "--methods", "ga,random,primitives", "--table1-runs", "2",
+          "--fig9-seeds", "40", "--no-handmade", "--params", params.string(), "--out", out.string()};
+}
+
+std::map<std::string, std::string> Tables(const std::vector<std::filesystem::path>& dirs, bool with_timings = false) {
+  std::map<std::string, std::string> out;
+  for (const auto& [name, text] : MakeTables(dirs))
+    if (with_timings || name != "table4_runtimes.csv") out[name] = text;
+  return out;
+}
+
+class Bench : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = testing::FreshTempDir("bench");
+    params_ = testing::WriteText(dir_ / "glpk.yaml", "force_closure:\n  solver: glpk\n");
+    auto args = SmallBench(dir_ / "one", params_);
+    ASSERT_EQ(Cli(args), 0);
+    reference_ = Tables({dir_ / "one"});
+  }
+  static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
+  static std::filesystem::path dir_, params_;
+  static std::map<std::string, std::string> reference_;
+};
+std::filesystem::path Bench::dir_, Bench::params_;
+std::map<std::string, std::string> Bench::reference_;
+
+TEST_F(Bench, TablesAreTheSameForAnyThreadCountAndSharding) {
+  ASSERT_EQ(reference_.size(), 5u);
+  EXPECT_NE(reference_.at("table1_ga_vs_random.csv").find("barrett,A,random,1008,"), std::string::npos);
+  EXPECT_NE(reference_.at("table3_baselines.csv").find("barrett,4A,primitives,"), std::string::npos);
+  auto two = SmallBench(dir_ / "two-threads", params_);
+  two.insert(two.end(), {"--threads", "2"});
+  ASSERT_EQ(Cli(two), 0);
+  EXPECT_EQ(Tables({dir_ / "two-threads"}), reference_);
+  std::vector<std::filesystem::path> shards;
+  for (int k = 1; k <= 3; ++k) {
+    auto args = SmallBench(dir_ / ("shard" + std::to_string(k)), params_);
+    args.insert(args.end(), {"--shard", std::to_string(k) + "/3"});
+    ASSERT_EQ(Cli(args), 0);
+    shards.push_back(dir_ / ("shard" + std::to_string(k)));
+  }
+  EXPECT_EQ(Tables(shards), reference_);
+  // The written tables carry the bench's context.
+  EXPECT_NE(reference_.at("table2_scenes.csv").find("# git: "), std::string::npos);
+  EXPECT_NE(reference_.at("table2_scenes.csv").find("#   ga.convergence_top: 16"), std::string::npos);
+}
+
+TEST_F(Bench, AKilledBenchResumesToTheSameTablesWithoutDuplicates) {
+  const auto out = dir_ / "killed";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::ostringstream o, e;
+    ::_exit(cli::Main(SmallBench(out, params_), o, e));
+  }
+  // Kill it once some runs are on disk but before it is done.
+  const auto raw = out / "raw-1-of-1.csv";
+  bool killed = false;
+  for (int i = 0; i < 6000 && !killed; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (std::filesystem::exists(raw) && std::filesystem::file_size(raw) > 4000) {
+      ::kill(child, SIGKILL);
+      killed = true;
+    }
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(killed && WIFSIGNALED(status)) << "the bench finished before it could be killed";
+  const size_t rows_before = ReadRawRows(raw).size();
+  EXPECT_LT(rows_before, 1200u);  // part way
+  // Without --resume the directory is refused; with it the bench completes.
+  {
+    std::ostringstream o, e;
+    EXPECT_EQ(cli::Main(SmallBench(out, params_), o, e), 2);
+  }
+  auto resume = SmallBench(out, params_);
+  resume.push_back("--resume");
+  ASSERT_EQ(Cli(resume), 0);
+  EXPECT_EQ(Tables({out}), reference_);
+  std::set<std::string> keys;
+  for (const RawRow& r : ReadRawRows(raw)) {
+    const std::string key = r.experiment + "|" + r.scene + "|" + r.method + "|" + std::to_string(r.run) + "|" + std::to_string(r.rank);
+    EXPECT_TRUE(keys.insert(key).second) << "duplicated row " << key;
+  }
+}
+
+TEST_F(Bench, AnIndependentScriptRecomputesTheTablesFromTheRawRows) {
+  const auto written = dir_ / "tables";
+  ASSERT_EQ(Cli({"tables", (dir_ / "one").string(), "--out", written.string()}), 0);
+  const std::string command = "python3 " + (testing::SourceDir() / "tests/bench/recompute_tables.py").string() + " " +
+                              written.string() + " " + (dir_ / "one").string();
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+}
+
+}  // namespace
+}  // namespace graspsynth
