@@ -54,3 +54,4 @@ graspsynth_test(validate_end_to_end_test SOURCES validate/end_to_end_test.cc DEP
 graspsynth_test(baselines_test SOURCES baselines/baselines_test.cc DEPS graspsynth::baselines graspsynth::run)
 graspsynth_test(paper_scenes_test SOURCES scene/paper_scenes_test.cc DEPS graspsynth::run)
 graspsynth_test(bench_test SOURCES bench/bench_test.cc DEPS graspsynth_cli graspsynth::bench)
+graspsynth_test(bench_regression_test SOURCES bench/regression_test.cc DEPS graspsynth_cli graspsynth::bench yaml-cpp)
