@@ -42,13 +42,14 @@ graspsynth_stage(run
 graspsynth_stage(bench
   SOURCES bench/bench.cc bench/tables.cc
   DEPS graspsynth::run)
-# The context every bench records: tool version, git commit, build type, dependency versions.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE GRASPSYNTH_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT GRASPSYNTH_GIT_HASH)
-  set(GRASPSYNTH_GIT_HASH unknown)
-endif()
+# The context every bench records: tool version, git commit (at build time), build type,
+# dependency versions.
+add_custom_target(graspsynth_git_hash
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_hash.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_hash.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_hash.h)
+add_dependencies(graspsynth_bench graspsynth_git_hash)
+target_include_directories(graspsynth_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(graspsynth_bench PRIVATE
-  GRASPSYNTH_VERSION="${PROJECT_VERSION}" GRASPSYNTH_GIT_HASH="${GRASPSYNTH_GIT_HASH}"
-  GRASPSYNTH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  GRASPSYNTH_DEPENDENCIES="Eigen ${Eigen3_VERSION}, Bullet ${BULLET_VERSION}, Ipopt ${IPOPT_VERSION}, assimp ${assimp_VERSION}, urdfdom ${urdfdom_VERSION}, yaml-cpp ${yaml-cpp_VERSION}")
+  GRASPSYNTH_VERSION="${PROJECT_VERSION}" GRASPSYNTH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  GRASPSYNTH_DEPENDENCIES="Eigen ${Eigen3_VERSION}, Bullet ${BULLET_VERSION}, Ipopt ${IPOPT_VERSION}, assimp ${assimp_VERSION}, yaml-cpp ${yaml-cpp_VERSION}")

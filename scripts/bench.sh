@@ -9,6 +9,6 @@ build="$root/build-bench"
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRASPSYNTH_BUILD_TESTS=OFF -DGRASPSYNTH_BUILD_BENCHMARKS=ON >/dev/null
 fi
-cmake --build "$build" -j"$(nproc)" --target graspsynth_bench
-"$build/bench/graspsynth_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+cmake --build "$build" -j"$(nproc)" --target graspsynth_microbench
+"$build/bench/graspsynth_microbench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_out="$out" --benchmark_out_format=json

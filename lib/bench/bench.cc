@@ -18,9 +18,7 @@
 #include "run/run.h"
 #include "scene/random_scene.h"
 
-#ifndef GRASPSYNTH_GIT_HASH
-#define GRASPSYNTH_GIT_HASH "unknown"
-#endif
+#include "git_hash.h"  // generated at build time: GRASPSYNTH_GIT_HASH
 #ifndef GRASPSYNTH_BUILD_TYPE
 #define GRASPSYNTH_BUILD_TYPE "unknown"
 #endif
