@@ -7,9 +7,9 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "core/files.h"
+#include "core/parallel.h"
 #include "core/pose.h"
 
 namespace graspsynth {
@@ -34,6 +34,10 @@ Eigen::Isometry3d HandFrame(const Eigen::Vector3d& origin, const Eigen::Vector3d
   X.translation() = origin;
   return X;
 }
+
+// How far from its target along the approach a placed grasp starts: far enough that no part of
+// the hand (l_max ahead of H, ~0.12 m across) can reach an object of this radius.
+double StartDistance(const Hand& hand, double object_radius) { return 2 * object_radius + hand.sidecar().l_max + 0.12; }
 
 std::string Fraction(int k, int n) { return std::to_string(k) + "/" + std::to_string(n); }
 
@@ -140,8 +144,7 @@ std::vector<BaselineGrasp> PlaceRules(const std::vector<PrimitiveRule>& rules, c
                                       const Eigen::Isometry3d& X_WO, const std::string& fallback_preshape,
                                       ContactQuery& query, int* dropped) {
   std::vector<BaselineGrasp> placed;
-  // Far enough out that no part of the hand (l_max ahead of H, ~0.12 across) can reach the object.
-  const double start = 2 * validator.max_radius() + hand.sidecar().l_max + 0.12;
+  const double start = StartDistance(hand, validator.max_radius());
   int missed = 0;
   for (const PrimitiveRule& r : rules) {
     const Preshape* preshape = hand.FindPreshape(r.preshape);
@@ -240,7 +243,7 @@ GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads
   double radius = 0;
   ObjectFrameStats(scene.object.geometry->surface, &centroid, &radius);
   const Validator validator(hand, world, params, centroid, radius);
-  const double start = 2 * radius + hand.sidecar().l_max + 0.12;
+  const double start = StartDistance(hand, radius);
 
   // One unit of work per (direction, roll, preshape): an approach, then each standoff closed.
   struct Unit {
@@ -286,7 +289,7 @@ GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads
   std::vector<std::vector<BaselineGrasp>> found(units.size());
   const int n = static_cast<int>(units.size());
   const int workers = std::max(1, std::min(threads, n));
-  auto work = [&](int w) {
+  RunWorkers(workers, [&](int w) {
     ContactQuery query(world);
     for (int u = w; u < n; u += workers) {
       const Eigen::VectorXd q = hand.Configuration(*units[u].preshape);
@@ -308,14 +311,7 @@ GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads
         found[u].push_back(std::move(g));
       }
     }
-  };
-  if (workers == 1) {
-    work(0);
-  } else {
-    std::vector<std::thread> pool;
-    for (int w = 0; w < workers; ++w) pool.emplace_back(work, w);
-    for (std::thread& t : pool) t.join();
-  }
+  });
   GraspTable table;
   table.key = GraspTableKey(scene, params);
   table.tried = n * bp.table_standoffs;
@@ -420,15 +416,7 @@ std::vector<std::pair<int, double>> RankTable(const GraspTable& table, const Wor
     const RayHit hit = world.CastRay(X_WH.translation(), X_WH.linear().col(2), 10.0, BodyFilter::kObject);
     double score = 0;
     if (hit.hit) {
-      int best = -1;
-      double best_sq = std::numeric_limits<double>::infinity();
-      for (size_t k = 0; k < samples.size(); ++k) {
-        const double sq = (samples[k].p - hit.p_W).squaredNorm();
-        if (sq < best_sq) {
-          best_sq = sq;
-          best = static_cast<int>(k);
-        }
-      }
+      const int best = NearestSample(samples, hit.p_W);
       if (best >= 0) score = cylinder[best];
     }
     ranked.emplace_back(static_cast<int>(i), score);

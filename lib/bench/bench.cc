@@ -238,13 +238,8 @@ Scene LoadUnitScene(const BenchOptions& o, const Unit& u) {
 int UnsafeContacts(const SceneModels& m, const std::vector<GraspContact>& contacts) {
   int unsafe = 0;
   for (const GraspContact& c : contacts) {
-    size_t best = 0;
-    double best_sq = std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k < m.samples.combined.size(); ++k) {
-      const double sq = (m.samples.combined[k].p - c.position).squaredNorm();
-      if (sq < best_sq) best_sq = sq, best = k;
-    }
-    unsafe += m.maps.unsafe[best] != 0;
+    const int best = NearestSample(m.samples.combined, c.position);
+    unsafe += best >= 0 && m.maps.unsafe[best] != 0;
   }
   return unsafe;
 }

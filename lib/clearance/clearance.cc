@@ -1,8 +1,9 @@
 #include "clearance/clearance.h"
 
+#include "core/parallel.h"
+
 #include <chrono>
 #include <cmath>
-#include <thread>
 
 #include "core/pose.h"
 
@@ -110,13 +111,9 @@ ClearanceMaps ComputeClearanceMaps(const World& world, const DirectedPoints& sam
 
   // Fixed chunks per thread: sample i is always computed the same way, whoever computes it.
   auto run = [&](auto&& per_sample) {
-    std::vector<std::thread> workers;
-    for (int t = 0; t < threads; ++t) {
-      workers.emplace_back([&, t] {
-        for (size_t i = t; i < n; i += threads) per_sample(i, t);
-      });
-    }
-    for (std::thread& w : workers) w.join();
+    RunWorkers(threads, [&](int t) {
+      for (size_t i = t; i < n; i += threads) per_sample(i, t);
+    });
   };
   using Clock = std::chrono::steady_clock;
   auto start = Clock::now();

@@ -1,6 +1,7 @@
 #include "geometry/sampling.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <unordered_map>
 
@@ -120,6 +121,19 @@ DirectedPoints SampleSurface(const Mesh& mesh, double spacing, Rng& rng, const S
     accepted.push_back(point);
   }
   return accepted;
+}
+
+int NearestSample(const DirectedPoints& samples, const Eigen::Vector3d& p) {
+  int best = -1;
+  double best_sq = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const double sq = (samples[k].p - p).squaredNorm();
+    if (sq < best_sq) {
+      best_sq = sq;
+      best = static_cast<int>(k);
+    }
+  }
+  return best;
 }
 
 ObjectSamples SampleObject(const Mesh& surface, double spacing, Rng& rng, const SurfaceProjector& project) {

@@ -39,6 +39,10 @@ struct ObjectSamples {
   DirectedPoints combined;  ///< surface then hull: O_dp
 };
 
+/// The index of the sample nearest to p (position only; the lowest index on ties), -1 when empty.
+/// Brute force: for occasional queries (contacts, ray hits), not the cost function's.
+int NearestSample(const DirectedPoints& samples, const Eigen::Vector3d& p);
+
 /// Samples the object's surface and its convex hull at `spacing`.
 ObjectSamples SampleObject(const Mesh& surface, double spacing, Rng& rng, const SurfaceProjector& project = {});
 

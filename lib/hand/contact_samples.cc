@@ -120,6 +120,16 @@ HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const 
   return samples;
 }
 
+ForceClosureOptions ForceClosureOptionsFrom(const ForceClosureParams& params) {
+  ForceClosureOptions options;
+  options.solver = params.solver == "glpk" ? LpSolver::kGlpk : LpSolver::kIpopt;
+  options.friction = params.friction;
+  options.pyramid_edges = params.pyramid_edges;
+  options.interior_margin = params.interior_margin;
+  options.rank_tolerance = params.rank_tolerance;
+  return options;
+}
+
 Admissibility CheckAdmissible(const Hand& hand, const Preshape& preshape, const Params& params) {
   Admissibility result;
   const HandSamples samples = SampleHandSurface(hand, hand.Configuration(preshape), params.sampling);
@@ -138,12 +148,7 @@ Admissibility CheckAdmissible(const Hand& hand, const Preshape& preshape, const 
   centre /= static_cast<double>(tips.size());
   double radius = 0;
   for (const DirectedPoint& dp : tips) radius = std::max(radius, (dp.p - centre).norm());
-  ForceClosureOptions options;
-  options.solver = params.force_closure.solver == "glpk" ? LpSolver::kGlpk : LpSolver::kIpopt;
-  options.friction = params.force_closure.friction;
-  options.pyramid_edges = params.force_closure.pyramid_edges;
-  options.interior_margin = params.force_closure.interior_margin;
-  options.rank_tolerance = params.force_closure.rank_tolerance;
+  const ForceClosureOptions options = ForceClosureOptionsFrom(params.force_closure);
   const ForceClosureResult fc = TestForceClosure(contacts, centre, std::max(radius, 1e-3), options);
   result.admissible = fc.in_force_closure;
   result.explanation = std::to_string(tips.size()) + " fingertip points: " +

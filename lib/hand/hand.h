@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/diagnostics.h"
+#include "forceclosure/force_closure.h"
 #include "geometry/sampling.h"
 #include "hand/urdf_model.h"
 #include "params/params.h"
@@ -138,6 +139,10 @@ struct HandSamples {
 /// as the hand closes (every closing joint turning its closing way); for links no closing joint
 /// moves (the palm), of the approach direction. Deterministic (seeded by `params.sampling_seed`).
 HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const SamplingParams& params);
+
+/// The force-closure test's options from the parameters (the one conversion, for admissibility
+/// and validation alike).
+ForceClosureOptions ForceClosureOptionsFrom(const ForceClosureParams& params);
 
 /// Whether a preshape is admissible: its fingertip directed points, as contacts pushing along
 /// their directions, are in force closure (paper §III).

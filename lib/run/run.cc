@@ -1,13 +1,13 @@
 #include "run/run.h"
 
 #include "baselines/baselines.h"
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
-#include <thread>
 
 namespace graspsynth {
 
@@ -66,6 +66,29 @@ std::vector<Hpo> SceneSeeds(const Scene& scene, const SceneModels& models, int c
   const HandSidecar& sc = scene.hand->sidecar();
   return DrawSeeds(models.samples.combined, models.maps.cylinder, sc.cylinder.length, sc.l_max, count, rng);
 }
+
+namespace {
+
+// Validates every planned grasp of `result` from its pose (snapped, or placed for a baseline)
+// and its own preshape, and records the time.
+void ValidatePlanned(const SceneModels& models, bool refine, int threads, RunResult* result) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<Eigen::VectorXd> q0;
+  for (const PlannedGrasp& g : result->grasps) {
+    poses.push_back(g.snapped.Pose());
+    q0.push_back(g.q0);
+  }
+  std::vector<Validation> checked = ValidateAll(models, poses, q0, refine, threads);
+  for (size_t k = 0; k < checked.size(); ++k) {
+    result->grasps[k].validated = true;
+    result->grasps[k].validation = std::move(checked[k]);
+  }
+  result->validated = true;
+  result->timings.validation_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
 
 RunResult RunPlanner(const Scene& scene, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -156,22 +179,8 @@ RunResult RunPlanner(const Scene& scene, const SceneModels& models, const RunOpt
     }
     result.seeds = static_cast<int>(placed.size());
     result.best_cost = result.median_cost = std::numeric_limits<double>::quiet_NaN();
-    if (options.validate != 0) {
-      t = Clock::now();
-      std::vector<Eigen::Isometry3d> poses;
-      std::vector<Eigen::VectorXd> q0;
-      for (const PlannedGrasp& g : result.grasps) {
-        poses.push_back(g.snapped.Pose());
-        q0.push_back(g.q0);
-      }
-      std::vector<Validation> checked = ValidateAll(models, poses, q0, /*refine=*/false, options.threads);
-      for (size_t k = 0; k < checked.size(); ++k) {
-        result.grasps[k].validated = true;
-        result.grasps[k].validation = std::move(checked[k]);
-      }
-      result.validated = true;
-      result.timings.validation_s = seconds(t);
-    }
+    // No snap and no refinement for the baselines (SPEC §5).
+    if (options.validate != 0) ValidatePlanned(models, /*refine=*/false, options.threads, &result);
     result.timings.total_s = seconds(start);
     return result;
   }
@@ -228,18 +237,7 @@ RunResult RunPlanner(const Scene& scene, const SceneModels& models, const RunOpt
   result.timings.snap_s = seconds(t);
 
   // Validation of the snapped candidates, with refinement (SPEC §4).
-  if (options.validate != 0) {
-    t = Clock::now();
-    std::vector<Eigen::Isometry3d> poses;
-    for (const PlannedGrasp& g : result.grasps) poses.push_back(g.snapped.Pose());
-    std::vector<Validation> checked = ValidateAll(models, poses, {}, /*refine=*/true, options.threads);
-    for (size_t k = 0; k < checked.size(); ++k) {
-      result.grasps[k].validated = true;
-      result.grasps[k].validation = std::move(checked[k]);
-    }
-    result.validated = true;
-    result.timings.validation_s = seconds(t);
-  }
+  if (options.validate != 0) ValidatePlanned(models, /*refine=*/true, options.threads, &result);
   result.timings.total_s = seconds(start);
   return result;
 }
@@ -249,19 +247,12 @@ std::vector<Validation> ValidateAll(const SceneModels& models, const std::vector
   std::vector<Validation> out(X_WH.size());
   const int n = static_cast<int>(X_WH.size());
   const int workers = std::max(1, std::min(threads, n));
-  auto work = [&](int w) {
+  RunWorkers(workers, [&](int w) {
     ContactQuery query(*models.world);
     for (int k = w; k < n; k += workers) {
       out[k] = models.validator->Validate(X_WH[k], q0.empty() ? models.preshape_q : q0[k], refine, query);
     }
-  };
-  if (workers == 1) {
-    work(0);
-  } else {
-    std::vector<std::thread> pool;
-    for (int w = 0; w < workers; ++w) pool.emplace_back(work, w);
-    for (std::thread& th : pool) th.join();
-  }
+  });
   return out;
 }
 

@@ -68,13 +68,21 @@ std::vector<Finger> MakeFingers(const Hand& hand) {
   return fingers;
 }
 
-// The index of the joint whose value is dof.
-int JointOfDof(const KinematicModel& m, int dof) { return m.JointIndex(m.dof_joint(dof).name); }
+// What the step-size bound needs of the model, computed once per call rather than per step:
+// the links below each joint and the joint of each dof.
+struct Levers {
+  explicit Levers(const KinematicModel& m) {
+    for (size_t j = 0; j < m.joints().size(); ++j) below.push_back(m.LinksBelow(static_cast<int>(j)));
+    for (int d = 0; d < m.num_dofs(); ++d) joint_of_dof.push_back(m.JointIndex(m.dof_joint(d).name));
+  }
+  std::vector<std::vector<int>> below;
+  std::vector<int> joint_of_dof;
+};
 
 // A bound on how fast (m per unit of the joint's value) any collision point of the links below
 // `joint` moves when the joint alone moves, at link poses X_RL: the farthest point's distance from
 // a revolute axis, 1 for a prismatic joint.
-double Lever(const KinematicModel& m, const std::vector<Eigen::Isometry3d>& X_RL, int joint_index) {
+double Lever(const KinematicModel& m, const Levers& levers, const std::vector<Eigen::Isometry3d>& X_RL, int joint_index) {
   const JointInfo& joint = m.joints()[joint_index];
   if (joint.type == JointInfo::Type::kPrismatic) return 1.0;
   const Eigen::Isometry3d& X_RC = X_RL[joint.child_link];
@@ -84,7 +92,7 @@ double Lever(const KinematicModel& m, const std::vector<Eigen::Isometry3d>& X_RL
     const Eigen::Vector3d r = p - origin;
     lever = std::max(lever, (r - r.dot(axis) * axis).norm() + radius);
   };
-  for (int l : m.LinksBelow(joint_index)) {
+  for (int l : levers.below[joint_index]) {
     const CollisionGeometry& g = m.links()[l].collision;
     for (const PosedPrimitive& p : g.primitives) extend(X_RL[l] * p.X_BP.translation(), p.shape.BoundingRadius());
     for (const auto& [X_LM, mesh] : g.convex_meshes)
@@ -205,6 +213,7 @@ ControllerResult CloseHand(const Hand& hand, const HandShapes& shapes, const Wor
   ControllerResult result;
   result.q = q0;
   std::vector<Finger> fingers = MakeFingers(hand);
+  const Levers levers(m);
   Prober prober(hand, shapes, world, X_WR, query);
 
   // The fingers do not interact (self-collision is ignored and the world does not move), so each
@@ -251,8 +260,8 @@ ControllerResult CloseHand(const Hand& hand, const HandShapes& shapes, const Wor
       };
       auto speed = [&](double s) {
         const std::vector<Eigen::Isometry3d> X_RL = m.LinkPoses(path(s));
-        double v = Lever(m, X_RL, c.joint);
-        for (const auto& [dof, ratio] : moving) v += std::abs(ratio) * Lever(m, X_RL, JointOfDof(m, dof));
+        double v = Lever(m, levers, X_RL, c.joint);
+        for (const auto& [dof, ratio] : moving) v += std::abs(ratio) * Lever(m, levers, X_RL, levers.joint_of_dof[dof]);
         return v;
       };
       const Stop stop = Advance(path, remaining, speed, c.links, nullptr, params.finger_step, prober, &result.steps);
@@ -298,6 +307,7 @@ Eigen::VectorXd OpenFingersHalfway(const Hand& hand, const HandShapes& shapes, c
   const KinematicModel& m = hand.model();
   Eigen::VectorXd q = q0;
   Prober prober(hand, shapes, world, X_WR, query);
+  const Levers levers(m);
   int steps = 0;
   for (const Finger& f : MakeFingers(hand)) {
     // Every closing joint toward its opening limit, rigid followers with their leaders.
@@ -321,7 +331,7 @@ Eigen::VectorXd OpenFingersHalfway(const Hand& hand, const HandShapes& shapes, c
       const std::vector<Eigen::Isometry3d> X_RL = m.LinkPoses(path(s));
       double v = 0;
       for (int dof = 0; dof < m.num_dofs(); ++dof)
-        if (delta[dof] != 0) v += std::abs(delta[dof]) * Lever(m, X_RL, JointOfDof(m, dof));
+        if (delta[dof] != 0) v += std::abs(delta[dof]) * Lever(m, levers, X_RL, levers.joint_of_dof[dof]);
       return v;
     };
     const bool started_in_contact = !ignore.empty();

@@ -59,16 +59,6 @@ Validator::Validator(const Hand& hand, const World& world, const Params& params,
   if (!g.primitive) surface_ = std::make_unique<MeshIndex>(g.surface);
 }
 
-ForceClosureOptions Validator::force_closure_options() const {
-  ForceClosureOptions o;
-  o.solver = params_.force_closure.solver == "glpk" ? LpSolver::kGlpk : LpSolver::kIpopt;
-  o.friction = params_.force_closure.friction;
-  o.pyramid_edges = params_.force_closure.pyramid_edges;
-  o.interior_margin = params_.force_closure.interior_margin;
-  o.rank_tolerance = params_.force_closure.rank_tolerance;
-  return o;
-}
-
 GraspContact Validator::ProjectToObject(const Eigen::Vector3d& p_W) const {
   const WorldBody& body = world_.body(object_);
   const Eigen::Vector3d p_B = body.X_WB.inverse() * p_W;
@@ -234,7 +224,7 @@ Validation Validator::Validate(const Eigen::Isometry3d& X_WH, const Eigen::Vecto
   std::vector<ContactPoint> points;
   for (const GraspContact& c : v.contacts) points.push_back({c.position, -c.normal});
   t = Clock::now();
-  const ForceClosureOptions options = force_closure_options();
+  const ForceClosureOptions options = ForceClosureOptionsFrom(params_.force_closure);
   const ForceClosureResult fc = TestForceClosure(points, centroid_, max_radius_, options);
   v.timings.lp_s = Since(t);
   if (fc.reason == "too_few_contacts") {

@@ -84,7 +84,6 @@ class Validator {
   GraspContact ProjectToObject(const Eigen::Vector3d& p_W) const;
 
   const HandShapes& shapes() const { return shapes_; }
-  ForceClosureOptions force_closure_options() const;
   const Eigen::Vector3d& centroid() const { return centroid_; }
   double max_radius() const { return max_radius_; }
 

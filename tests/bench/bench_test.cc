@@ -100,7 +100,7 @@ TEST_F(Bench, AKilledBenchResumesToTheSameTablesWithoutDuplicates) {
   ::waitpid(child, &status, 0);
   ASSERT_TRUE(killed && WIFSIGNALED(status)) << "the bench finished before it could be killed";
   const size_t rows_before = ReadRawRows(raw).size();
-  EXPECT_LT(rows_before, 1200u);  // part way
+  EXPECT_LT(rows_before, ReadRawRows(dir_ / "one" / "raw-1-of-1.csv").size());  // part way
   // Without --resume the directory is refused; with it the bench completes.
   {
     std::ostringstream o, e;

@@ -7,26 +7,15 @@
 #include "clearance/clearance.h"
 #include "scene/scene.h"
 #include "util/test_util.h"
+#include "util/world_util.h"
 
 namespace graspsynth {
 namespace {
 
+using testing::At;
+constexpr auto Prim = testing::PrimitiveBody;
+
 constexpr double kRadius = 0.067, kLength = 0.080, kLMax = 0.120;
-
-std::shared_ptr<BodyGeometry> Prim(const Primitive& p) {
-  auto g = std::make_shared<BodyGeometry>();
-  g->name = p.TypeName();
-  g->primitive = p;
-  g->surface = Tessellate(p);
-  return g;
-}
-
-Eigen::Isometry3d At(const Eigen::Vector3d& p, const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = R;
-  X.translation() = p;
-  return X;
-}
 
 // A table whose top is z = 0 (the object), optionally a ceiling box whose bottom is at `ceiling`.
 std::vector<WorldBody> Table() { return {{Prim(Primitive::Box({1, 1, 0.1})), At({0, 0, -0.05}), true}}; }

@@ -6,23 +6,14 @@
 #include <cmath>
 
 #include "util/test_util.h"
+#include "util/world_util.h"
 #include "validate/controller.h"
 
 namespace graspsynth {
 namespace {
 
-std::shared_ptr<BodyGeometry> BoxBody(const Eigen::Vector3d& size) {
-  auto g = std::make_shared<BodyGeometry>();
-  g->primitive = Primitive::Box(size);
-  g->surface = Tessellate(*g->primitive);
-  return g;
-}
-
-Eigen::Isometry3d At(double x, double y, double z) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
+using testing::At;
+std::shared_ptr<BodyGeometry> BoxBody(const Eigen::Vector3d& size) { return testing::PrimitiveBody(Primitive::Box(size)); }
 
 // The proximal angle at which the inner face of a proximal link (box 0.020 thick, so its inner
 // face lies 0.010 from the joint axis) reaches the box's top edge at (y_edge, z_edge) relative to

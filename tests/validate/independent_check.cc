@@ -61,27 +61,29 @@ std::string Num(double x) {
   return buffer;
 }
 
-// The closest point of triangle abc to p (Ericson, Real-Time Collision Detection §5.1.5),
-// written here rather than taken from lib/geometry so that a bug there is not shared.
+// The closest point of triangle abc to p, derived differently from lib/geometry's Voronoi-region
+// walk (Ericson) so that the two cannot share a bug: the projection onto the triangle's plane
+// when its barycentric coordinates are all non-negative, else the nearest of the three edges'
+// closest points.
 Eigen::Vector3d ClosestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                   const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-  const double denom = 1 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
+  auto on_segment = [&](const Eigen::Vector3d& u, const Eigen::Vector3d& v) -> Eigen::Vector3d {
+    const Eigen::Vector3d e = v - u;
+    const double len2 = e.squaredNorm();
+    if (len2 == 0) return u;
+    return u + std::clamp((p - u).dot(e) / len2, 0.0, 1.0) * e;
+  };
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double area2 = n.squaredNorm();
+  if (area2 > 0) {
+    const Eigen::Vector3d q = p - ((p - a).dot(n) / area2) * n;
+    const double wa = (b - q).cross(c - q).dot(n), wb = (c - q).cross(a - q).dot(n), wc = (a - q).cross(b - q).dot(n);
+    if (wa >= 0 && wb >= 0 && wc >= 0) return q;
+  }
+  Eigen::Vector3d best = on_segment(a, b);
+  for (const Eigen::Vector3d& x : {on_segment(b, c), on_segment(c, a)})
+    if ((x - p).squaredNorm() < (best - p).squaredNorm()) best = x;
+  return best;
 }
 
 // Keeps the normals of the faces within `band` of the closest.

@@ -6,24 +6,14 @@
 #include <cmath>
 
 #include "util/test_util.h"
+#include "util/world_util.h"
 #include "validate/validate.h"
 
 namespace graspsynth {
 namespace {
 
-std::shared_ptr<BodyGeometry> Body(const Primitive& p) {
-  auto g = std::make_shared<BodyGeometry>();
-  g->name = p.TypeName();
-  g->primitive = p;
-  g->surface = Tessellate(p);
-  return g;
-}
-
-Eigen::Isometry3d At(double x, double y, double z) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
+using testing::At;
+constexpr auto Body = testing::PrimitiveBody;
 
 class BarrettValidation : public ::testing::Test {
  protected:
@@ -161,8 +151,18 @@ TEST_F(BarrettValidation, RefinementMovesAnInterpenetratingHandOutAndKeepsPalmCo
   Eigen::Isometry3d X_in = X_WH_;
   X_in.translation() += 0.012 * X_WH_.linear().col(2);
   const Validation v = validator.Validate(X_in, q0_, /*refine=*/true, query);
-  // Backed out by the 12 mm it was in (the knuckles, 0.0044 above the palm's face, meet the box first).
-  EXPECT_NEAR(v.backoff, 0.012 + 0.0044, 1e-4);
+  // Backed out by the 12 mm it was pushed in plus how far the knuckles (the highest part below
+  // the fingers) already reached into the box at the start: the top of their collision boxes
+  // above the box's bottom face.
+  const std::vector<Eigen::Isometry3d> X_RL0 = hand_->model().LinkPoses(q0_);
+  double knuckle_top = -1;
+  for (const char* link : {"f1_knuckle", "f2_knuckle"}) {
+    for (const PosedPrimitive& p : hand_->model().links()[Link(link)].collision.primitives) {
+      for (const Eigen::Vector3d& v : Tessellate(p.shape).vertices) knuckle_top = std::max(knuckle_top, (X_RL0[Link(link)] * p.X_BP * v).z());
+    }
+  }
+  ASSERT_GT(knuckle_top, kBoxBottom);  // the knuckles are what the box meets first
+  EXPECT_NEAR(v.backoff, 0.012 + (knuckle_top - kBoxBottom), 1e-4);
   EXPECT_EQ(v.reason, "ok");
   // Nothing of the refined and closed hand is deeper in the object than the tolerance...
   const HandShapes& shapes = validator.shapes();
@@ -175,9 +175,14 @@ TEST_F(BarrettValidation, RefinementMovesAnInterpenetratingHandOutAndKeepsPalmCo
   int knuckle_contacts = 0;
   for (const GraspContact& c : v.contacts) knuckle_contacts += c.link == Link("f1_knuckle") || c.link == Link("f2_knuckle");
   EXPECT_GE(knuckle_contacts, 1);
-  // Without refinement (the baselines' replay) nothing moves the hand back.
+  // Without refinement (the baselines' replay) the hand stays where it was put, deep in the box.
   const Validation raw = validator.Validate(X_in, q0_, /*refine=*/false, query);
-  EXPECT_EQ(raw.backoff, 0.0);
+  const std::vector<Eigen::Isometry3d> X_RL_raw = hand_->model().LinkPoses(raw.q);
+  double deepest = 0;
+  for (int l = 0; l < shapes.size(); ++l) {
+    if (shapes.link(l)) deepest = std::max(deepest, query.MaxPenetration(*shapes.link(l), raw.X_WR * X_RL_raw[l], BodyFilter::kObject));
+  }
+  EXPECT_GT(deepest, 0.010);
 }
 
 }  // namespace
