@@ -7,7 +7,12 @@
 
   Frame of the root link `palm`: origin at the centre of the mounting face, +z = palm
   normal (approach direction), F3 on the -y side, F1 spread axis at +x, F2 at -x.
-  Joint zero = fingers fully open (proximal links pointing +z).
+  Joint zero = fingers fully open FLAT: each inner (proximal) link horizontal, pointing
+  radially outward (away from the palm axis), as in Barrett's DH table (Theta2 = 0 puts the
+  inner link along the knuckle arm A1) and the dex-urdf/ROS model at q = 0. Closing 0..2.443
+  (140 deg) raises it through vertical (pi/2) to 50 deg past vertical, above the palm. The
+  distal joint's zero is the inner link's direction; its value 0.733 (= Phi3 = 42 deg) at the
+  flat pose bends the fingertip 42 deg toward the closing side (dex-urdf: 41.8 deg).
 
   Every joint is independent: there are NO mimic elements. The couplings (F2 spread = F1
   spread; distal = proximal / 3 + 0.733 until the proximal link stops) live in the YAML
@@ -75,12 +80,13 @@
     </collision>
   </link>
 
-  <!-- proximal (inner link) flex: about +x at A1 = 0.050 along the knuckle arm;
-       +value tilts the finger toward -y (toward the palm centre at spread 0) -->
+  <!-- proximal (inner link) flex: about +x at A1 = 0.050 along the knuckle arm. The origin's
+       roll -pi/2 turns the link's +z onto the knuckle's +y (radially outward): value 0 = flat,
+       pi/2 = vertical (+z), 2.443 = 50 deg past vertical toward -y (the palm centre at spread 0) -->
   <joint name="f1_prox" type="revolute">
     <parent link="f1_knuckle"/>
     <child link="f1_proximal"/>
-    <origin xyz="0 0.050 0" rpy="0 0 0"/>
+    <origin xyz="0 0.050 0" rpy="-1.5707963267949 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="0" upper="2.443" effort="5" velocity="2"/>
   </joint>
@@ -183,7 +189,7 @@
   <joint name="f2_prox" type="revolute">
     <parent link="f2_knuckle"/>
     <child link="f2_proximal"/>
-    <origin xyz="0 0.050 0" rpy="0 0 0"/>
+    <origin xyz="0 0.050 0" rpy="-1.5707963267949 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="0" upper="2.443" effort="5" velocity="2"/>
   </joint>
@@ -253,11 +259,12 @@
 
   <!-- ================================== finger F3 ================================== -->
   <!-- no spread: the knuckle is part of the palm. Proximal flex about -x at
-       (0, -0.050, 0.0754); +value tilts the finger toward +y (the palm centre) -->
+       (0, -0.050, 0.0754); the origin's roll +pi/2 turns the link's +z onto -y (radially
+       outward): value 0 = flat, pi/2 = vertical, larger values toward +y (the palm centre) -->
   <joint name="f3_prox" type="revolute">
     <parent link="palm"/>
     <child link="f3_proximal"/>
-    <origin xyz="0 -0.050 0.0754" rpy="0 0 0"/>
+    <origin xyz="0 -0.050 0.0754" rpy="1.5707963267949 0 0"/>
     <axis xyz="-1 0 0"/>
     <limit lower="0" upper="2.443" effort="5" velocity="2"/>
   </joint>

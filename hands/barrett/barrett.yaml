@@ -25,7 +25,8 @@ closing:                   # +1 = increasing the joint value closes (flexes the 
   f2_dist: 1
   f3_dist: 1
 couplings:                 # follower = ratio * leader + offset
-  # distal = proximal / 3 + 42 deg (Barrett drivetrain 125:1 vs 93.75:1); breakaway: after the
+  # distal = proximal / 3 + 42 deg (Barrett drivetrain 125:1 vs 93.75:1; 42 deg = Phi3, the
+  # fingertip bend at the flat-open pose prox = 0, as in the DH table); breakaway: after the
   # proximal link stops on contact, the fingertip keeps closing alone up to its limit 1.548
   # (= 0.733 + 2.443/3, so the coupled value stays within limits over the proximal's range).
   - {joint: f1_dist, leader: f1_prox, ratio: 0.3333333333, offset: 0.733, breakaway: true}

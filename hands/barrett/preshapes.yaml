@@ -1,35 +1,50 @@
 # Barrett preshapes, one per object class (in the spirit of Berenson & Srinivasa 2008, Fig. 7).
 # Values for every actuated joint (non-followers): f1_spread (f2_spread follows it), and the
 # three proximal joints (the distal joints follow at prox/3 + 0.733). Radians.
+# Proximal convention (barrett.urdf): 0 = inner link flat, pointing outward; pi/2 = vertical
+# (along the palm normal); 2.443 = fully closed, 50 deg past vertical. The preshapes that
+# predate this convention (when 0 meant vertical) keep their inner-link directions: old + pi/2.
+# Their fingertips are bent pi/6 more than before (the coupled distal is prox/3 + 0.733).
 # Reasons for admissibility: NOTES.md.
 hand: barrett.yaml   # the sidecar this set belongs to
 preshapes:
-  mug:       # spread 0: F1+F2 side by side opposing F3; fingers slightly closed so the three
-             # tips meet at the mid-plane (tip centres y = +-0.0106): pinch of rim, wall or handle
+  mug:       # spread 0: F1+F2 side by side opposing F3; inner links 0.07 rad short of vertical
+             # so that the (now more bent) fingertips meet at the mid-plane as before (tip
+             # centres y = +-0.009, z = 0.165): pinch of rim, wall or handle. (pi/2 + 0.05, the
+             # old value shifted, is not admissible: the tips then face the palm.)
     f1_spread: 0.0
-    f1_prox: 0.05
-    f2_prox: 0.05
-    f3_prox: 0.05
-  t_shape:   # spread pi/2: F1 and F2 face each other across x (fingertip surfaces ~0.052 m
-             # apart, the T bar is 0.05 m); F3 half-closed pushes the bar from the third side
+    f1_prox: 1.5
+    f2_prox: 1.5
+    f3_prox: 1.5
+  mug_wide:  # spread 0, opened 0.77 rad beyond vertical (inner links 46 deg above the
+             # horizontal, outward): fingertip centres y = +-0.087, i.e. inner tip surfaces
+             # ~0.155 m apart, enough to go round a 0.106 m mug body before closing on it
+    f1_spread: 0.0
+    f1_prox: 0.8
+    f2_prox: 0.8
+    f3_prox: 0.8
+  t_shape:   # spread pi/2: F1 and F2 face each other across x; F3 closed further pushes the
+             # bar from the third side
     f1_spread: 1.5707963268
-    f1_prox: 0.05
-    f2_prox: 0.05
-    f3_prox: 0.3
-  statue:    # spread pi/3: the three finger planes 120 deg apart (tripod), all partly closed
+    f1_prox: 1.6207963268
+    f2_prox: 1.6207963268
+    f3_prox: 1.8707963268
+  statue:    # spread pi/3: the three finger planes 120 deg apart (tripod), all 0.05 rad past
+             # vertical (the old 0.1 shifted, pi/2 + 0.1, is not admissible)
     f1_spread: 1.0471975512
-    f1_prox: 0.1
-    f2_prox: 0.1
-    f3_prox: 0.1
-  box:       # spread 0, fully open: parallel proximal links 0.080 m apart (inner faces),
-             # F1+F2 on one face, F3 on the opposite face; fingertips bent 42 deg inward
+    f1_prox: 1.6207963268
+    f2_prox: 1.6207963268
+    f3_prox: 1.6207963268
+  box:       # spread 0, inner links vertical: parallel proximal links 0.080 m apart (inner
+             # faces), F1+F2 on one face, F3 on the opposite face; fingertips bent 72 deg inward
     f1_spread: 0.0
-    f1_prox: 0.0
-    f2_prox: 0.0
-    f3_prox: 0.0
+    f1_prox: 1.5707963268
+    f2_prox: 1.5707963268
+    f3_prox: 1.5707963268
   bottle:    # spread 0, cylindrical wrap (ketchup/pitcher-like, dia ~0.06 m): proximal links
-             # tilted 0.3 rad inward around the body, fingertips reach over its far side
+             # near vertical round the body, fingertips bent over its far side. (The old 0.3 rad
+             # past vertical, pi/2 + 0.3, is not admissible: the tips then face the palm.)
     f1_spread: 0.0
-    f1_prox: 0.3
-    f2_prox: 0.3
-    f3_prox: 0.3
+    f1_prox: 1.5
+    f2_prox: 1.5
+    f3_prox: 1.5

@@ -41,12 +41,15 @@ void ExpectNear(const Eigen::Vector3d& got, const Eigen::Vector3d& want, const s
   EXPECT_LT((got - want).norm(), 1e-6) << what << ": got " << got.transpose() << ", want " << want.transpose();
 }
 
+// hands/NOTES.md §1 (a): prox 0 = inner links flat, pointing outward; distal 0.733 bends the
+// fingertip 42° up from the inner link. F1: joint (0.025, 0.05, 0.0754), distal joint 0.070
+// further along +y, tip + 0.050·(cos 0.733, sin 0.733) in (y, z).
 TEST(BarrettFk, OpenHandWithCoupledDistals) {
   const Hand hand = LoadHand("barrett/barrett.yaml");
   const Eigen::VectorXd q = hand.Configuration(std::map<std::string, double>{});
-  ExpectNear(Tip(hand, q, "f1_tip"), {0.025, 0.016544892, 0.182558522}, "f1");
-  ExpectNear(Tip(hand, q, "f2_tip"), {-0.025, 0.016544892, 0.182558522}, "f2");
-  ExpectNear(Tip(hand, q, "f3_tip"), {0.0, -0.016544892, 0.182558522}, "f3");
+  ExpectNear(Tip(hand, q, "f1_tip"), {0.025, 0.157158522, 0.108855108}, "f1");
+  ExpectNear(Tip(hand, q, "f2_tip"), {-0.025, 0.157158522, 0.108855108}, "f2");
+  ExpectNear(Tip(hand, q, "f3_tip"), {0.0, -0.157158522, 0.108855108}, "f3");
 }
 
 TEST(BarrettFk, UncoupledJointValues) {
@@ -54,9 +57,10 @@ TEST(BarrettFk, UncoupledJointValues) {
   const Eigen::VectorXd q = Explicit(hand, {{"f1_spread", M_PI / 2}, {"f2_spread", M_PI / 2}, {"f1_prox", M_PI / 6},
                                             {"f2_prox", M_PI / 6}, {"f1_dist", M_PI / 3}, {"f2_dist", M_PI / 3},
                                             {"f3_prox", M_PI / 4}, {"f3_dist", M_PI / 4}});
-  ExpectNear(Tip(hand, q, "f1_tip"), {-0.010, 0.0, 0.136021778}, "f1");
-  ExpectNear(Tip(hand, q, "f2_tip"), {0.010, 0.0, 0.136021778}, "f2");
-  ExpectNear(Tip(hand, q, "f3_tip"), {0.0, 0.049497475, 0.124897475}, "f3");
+  // NOTES.md §1 (b): both fingertips end at φ = π/2, i.e. pointing straight up.
+  ExpectNear(Tip(hand, q, "f1_tip"), {0.135621778, 0.0, 0.1604}, "f1");
+  ExpectNear(Tip(hand, q, "f2_tip"), {-0.135621778, 0.0, 0.1604}, "f2");
+  ExpectNear(Tip(hand, q, "f3_tip"), {0.0, -0.099497475, 0.174897475}, "f3");
 }
 
 TEST(BarrettFk, CouplingsDriveFollowers) {
@@ -69,9 +73,10 @@ TEST(BarrettFk, CouplingsDriveFollowers) {
   for (const char* f : {"f1", "f2", "f3"}) {
     EXPECT_NEAR(value(std::string(f) + "_dist"), 0.6 / 3 + 0.733, 1e-9) << f;
   }
-  ExpectNear(Tip(hand, q, "f1_tip"), {-0.009198705, -0.019744632, 0.135062859}, "f1");
-  ExpectNear(Tip(hand, q, "f2_tip"), {0.009198705, -0.019744632, 0.135062859}, "f2");
-  ExpectNear(Tip(hand, q, "f3_tip"), {0.0, 0.039489263, 0.135062859}, "f3");
+  // NOTES.md §1 (c).
+  ExpectNear(Tip(hand, q, "f1_tip"), {0.119970822, 0.054831430, 0.164889263}, "f1");
+  ExpectNear(Tip(hand, q, "f2_tip"), {-0.119970822, 0.054831430, 0.164889263}, "f2");
+  ExpectNear(Tip(hand, q, "f3_tip"), {0.0, -0.109662859, 0.164889263}, "f3");
   EXPECT_EQ(hand.ActuatedJoints(), (std::vector<std::string>{"f1_spread", "f1_prox", "f2_prox", "f3_prox"}));
 }
 

@@ -25,12 +25,14 @@ Eigen::Isometry3d At(double x, double y, double z) {
 }
 
 // The proximal angle at which the inner face of a proximal link (box 0.020 thick, so its inner
-// face lies 0.010 from the joint axis) reaches the box's top edge at (y_edge, z_edge) relative to
-// the proximal joint: n(θ)·c = 0.010 with n = (-cos θ, -sin θ) and c = (y_edge, z_edge) in the
-// finger's plane (y toward the box). Solved by bisection on the closed form.
-double FaceMeetsEdge(double dy, double dz) {
-  auto f = [&](double t) { return -dy * std::cos(t) - dz * std::sin(t) - 0.010; };
-  double lo = 0, hi = 1.0;
+// face lies 0.010 from the joint axis) reaches the box's top edge at c = (de, dz) relative to the
+// proximal joint, in the finger's plane with e = radially outward and z = the palm normal. The
+// link points along (cos θ, sin θ) (θ = 0 flat outward, π/2 vertical) and its inner (closing-side)
+// face normal is n(θ) = (−sin θ, cos θ): contact when n(θ)·c = 0.010. Solved by bisection on the
+// closed form between vertical (π/2, where n·c > 0.010) and π/2 + 1.
+double FaceMeetsEdge(double de, double dz) {
+  auto f = [&](double t) { return -de * std::sin(t) + dz * std::cos(t) - 0.010; };
+  double lo = M_PI / 2, hi = M_PI / 2 + 1.0;
   for (int i = 0; i < 100; ++i) {
     const double mid = 0.5 * (lo + hi);
     (f(mid) > 0 ? lo : hi) = mid;
@@ -51,10 +53,12 @@ TEST(Controller, BarrettClosesOnABoxAtTheHandComputedAngle) {
   const Eigen::VectorXd q0 = hand->Configuration(*hand->FindPreshape("box"));
   const ControllerResult r = CloseHand(*hand, shapes, world, Eigen::Isometry3d::Identity(), q0, params.validation, query);
 
-  // F1/F2: proximal joint at y = +0.05, z = 0.0754; the box's top edge at y = +0.03, z = 0.12.
-  // In the finger's plane toward the box: dy = -(0.05 - 0.03) mirrored as +0.02 toward the box.
+  // F1/F2: proximal joint at y = +0.05, z = 0.0754; the box's top edge at y = +0.03, z = 0.12,
+  // i.e. de = 0.03 − 0.05 = −0.02 along the outward e = +y (F3 mirrored), dz = 0.0446. With
+  // θ = π/2 + t the contact condition reads 0.02 cos t − 0.0446 sin t = 0.010, so
+  // t = acos(0.010 / hypot(0.02, 0.0446)) − atan2(0.0446, 0.02) = 1.36440 − 1.14890 = 0.2155.
   const double expected = FaceMeetsEdge(-0.02, 0.12 - 0.0754);
-  EXPECT_NEAR(expected, 0.2154, 2e-3);  // the value derived in the comment of FaceMeetsEdge
+  EXPECT_NEAR(expected, M_PI / 2 + 0.2155, 2e-3);  // 1.7863
   const KinematicModel& m = hand->model();
   auto value = [&](const char* joint) { return r.q[m.joints()[m.JointIndex(joint)].dof]; };
   // Within one step: the step is 1 mm at the finger's farthest point from the proximal axis, at

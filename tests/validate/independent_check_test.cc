@@ -48,7 +48,8 @@ bool Mentions(const RecheckReport& r, const std::vector<std::string>& words) {
   return false;
 }
 
-// The fixture's geometry (hands/NOTES.md, barrett.urdf). At spread 0 and proximal joints 0 the
+// The fixture's geometry (hands/NOTES.md, barrett.urdf). At spread 0 and proximal joints π/2
+// (0 is flat-open; the distal values 0.733 are written explicitly, not the coupled π/6 + 0.733) the
 // proximal links are upright boxes 25 x 20 x 80 mm: F1 at x 12.5..37.5 mm and F2 at
 // x -37.5..-12.5 mm, both at y 40..60 mm; F3 at x ±12.5 mm, y -60..-40 mm; all at z 70.4..150.4 mm.
 // The object box spans y ±40.1 mm, so each proximal link presses 0.1 mm into it, and z 100..140
@@ -66,8 +67,8 @@ struct WrittenGrasp {
   bool valid{true};
   std::string reason{"ok"};
   std::optional<Eigen::Isometry3d> root_pose{Eigen::Isometry3d::Identity()};
-  std::map<std::string, double> joints{{"f1_spread", 0}, {"f1_prox", 0},    {"f1_dist", 0.733}, {"f2_spread", 0},
-                                       {"f2_prox", 0},   {"f2_dist", 0.733}, {"f3_prox", 0},    {"f3_dist", 0.733}};
+  std::map<std::string, double> joints{{"f1_spread", 0}, {"f1_prox", M_PI / 2}, {"f1_dist", 0.733}, {"f2_spread", 0},
+                                       {"f2_prox", M_PI / 2}, {"f2_dist", 0.733}, {"f3_prox", M_PI / 2}, {"f3_dist", 0.733}};
   std::vector<WrittenContact> contacts{{{0.02, 0.0401, 0.12}, {0, 1, 0}, "f1_proximal"},
                                        {{-0.02, 0.0401, 0.12}, {0, 1, 0}, "f2_proximal"},
                                        {{0, -0.0401, 0.12}, {0, -1, 0}, "f3_proximal"}};
