@@ -3,8 +3,7 @@
 # y = -0.05 and all close toward +y. Every fingertip's inward surface faces the same way
 # (+y), so no fingertip pushes back: the fingertip directed points are not in force closure.
 hand: ../../hands/barrett/barrett.yaml   # the sidecar this set belongs to
-# (prox = pi/2 + 0.3: inner links 0.3 rad past vertical; 0 = flat-open, see barrett.urdf)
-preshapes:
+preshapes:   # prox pi/2 + 0.3: inner links 0.3 rad past vertical (0 = flat-open, see barrett.urdf)
   paddle:
     f1_spread: 3.14159265358979
     f1_prox: 1.8707963268
