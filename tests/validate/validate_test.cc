@@ -103,12 +103,29 @@ TEST_F(BarrettValidation, ABoxBetweenTheFingersIsValidWithContactsOnItsFaces) {
   EXPECT_NEAR(w.epsilon, v.epsilon, 1e-12);
 }
 
-// The proximal angle at which the inner face of a proximal link (0.010 from the joint's axis)
-// becomes tangent to a circle of radius r whose centre is at (dy, dz) from the joint in the
-// finger's plane: n(θ)·c = 0.010 + r with n = (−cos θ, −sin θ).
-double FaceTangentToCircle(double dy, double dz, double r) {
-  const double R = std::hypot(dy, dz), phi = std::atan2(dz, -dy);
-  return std::acos((0.010 + r) / R) - phi;
+// The proximal angle at which the coupled fingertip (capsule r 0.0095 on the segment from the
+// distal joint, 0.050 long) first touches a circle of radius r centred at (dy, dz) from the
+// proximal joint, in the finger's plane with e = outward (for F1/F2 at spread 0: +y) and z up.
+// Inner link along u(θ) = (cos θ, sin θ) (0 = flat, π/2 = vertical), distal joint D = 0.070·u(θ),
+// fingertip along u(φ), φ = θ + θ/3 + 0.733. With the inner link vertical the fingertip is bent
+// 72° inward, so it (not the inner link's face) meets a circle centred between the fingers: the
+// contact is where the circle centre's perpendicular distance from the fingertip's axis,
+// |(c − D) × u(φ)|, equals r + 0.0095 (the foot of the perpendicular lying on the segment).
+// Solved by bisection from vertical (π/2, clear).
+double FingertipTangentToCircle(double dy, double dz, double r, double* foot) {
+  auto gap = [&](double t) {
+    const double phi = t + t / 3 + 0.733;
+    const double ex = dy - 0.070 * std::cos(t), ez = dz - 0.070 * std::sin(t);  // c − D
+    *foot = ex * std::cos(phi) + ez * std::sin(phi);
+    return std::abs(ex * std::sin(phi) - ez * std::cos(phi)) - (r + 0.0095);
+  };
+  double lo = M_PI / 2, hi = M_PI / 2 + 0.6;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (gap(mid) > 0 ? lo : hi) = mid;
+  }
+  gap(lo);
+  return lo;
 }
 
 TEST_F(BarrettValidation, TheControllerClosesOnACylinderAtTheHandComputedAngle) {
@@ -121,13 +138,23 @@ TEST_F(BarrettValidation, TheControllerClosesOnACylinderAtTheHandComputedAngle) 
   const HandShapes shapes(*hand_);
   const ControllerResult result = CloseHand(*hand_, shapes, world, Eigen::Isometry3d::Identity(), q0_,
                                             params_.validation, query);
-  // Every proximal joint sits at y = ±0.05, z = 0.0754 in the root frame (hands/NOTES.md).
-  const double expected = FaceTangentToCircle(-0.05, zc - 0.0754, r);
-  EXPECT_NEAR(expected, 0.4489, 1e-3);  // worked out by hand: 0.05 cos θ − 0.0346 sin θ = 0.030
+  // Every proximal joint sits at y = ±0.05, z = 0.0754 in the root frame (hands/NOTES.md): the
+  // centre is at dy = −0.05 (inward), dz = 0.0346 in each finger's plane.
+  double foot = 0;
+  const double expected = FingertipTangentToCircle(-0.05, zc - 0.0754, r, &foot);
+  // By hand at θ = π/2 + 0.3025 = 1.8733: φ = 3.2308; D = (−0.02082, 0.06683); c − D =
+  // (−0.02918, −0.03223); foot = 0.02918·0.99607 + 0.03223·0.08854 = 0.03192 (on the segment);
+  // distance = |−0.02918·(−0.08854) + 0.03223·(−0.99607)|... = 0.02952 ≈ r + 0.0095 = 0.0295.
+  EXPECT_NEAR(expected, M_PI / 2 + 0.3025, 1e-3);
+  EXPECT_GT(foot, 0.0);
+  EXPECT_LT(foot, 0.050);
+  // The inner link's face is still clear there (the old, vertical-zero model's contact):
+  // n·c − 0.010 − r with n = (−sin θ, cos θ) is 0.05·sin θ + 0.0346·cos θ − 0.030 > 0.
+  EXPECT_GT(0.05 * std::sin(expected) + 0.0346 * std::cos(expected) - 0.030, 0.005);
   // Within one step: 1 mm at the finger's farthest point (inner link + fingertip + its radius).
   const double step = params_.validation.finger_step / (0.070 + 0.050 + 0.0095);
   for (const char* joint : {"f1_prox", "f2_prox", "f3_prox"}) EXPECT_NEAR(Joint(result.q, joint), expected, step) << joint;
-  for (const char* link : {"f1_proximal", "f2_proximal", "f3_proximal"}) {
+  for (const char* link : {"f1_distal", "f2_distal", "f3_distal"}) {
     EXPECT_NE(std::find(result.touching_links.begin(), result.touching_links.end(), Link(link)),
               result.touching_links.end()) << link;
   }
