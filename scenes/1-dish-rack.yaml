@@ -66,4 +66,5 @@ obstacles:
     pose: {position: [0.16, 0.065, -0.03], orientation: [1, 0, 0, 0]}
 support_plane: {point: [0, 0, -0.152], normal: [0, 0, 1]}
 hand: ../hands/barrett/barrett.yaml
-preshape: bottle
+# Preshape: the T's own preshape: F1 and F2 face each other across the cross-bar (GA seeds 1-6, 16 validated each: 41 of 96 valid; mug 26, bottle 0).
+preshape: t_shape

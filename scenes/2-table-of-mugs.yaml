@@ -50,4 +50,5 @@ obstacles:
     pose: {position: [-0.24, -0.07, -0.082], orientation: [-0.573576436, 0, 0, 0.819152044]}
 support_plane: {point: [0, 0, -0.152], normal: [0, 0, 1]}
 hand: ../hands/barrett/barrett.yaml
-preshape: bottle
+# Preshape: a pinch (GA seeds 1-6, 16 validated each: 30 of 96 valid; t_shape 2, bottle 0).
+preshape: mug

@@ -26,4 +26,5 @@ obstacles:
     pose: {position: [0, -0.065, -0.059], orientation: [1, 0, 0, 0]}
 support_plane: {point: [0, 0, -0.152], normal: [0, 0, 1]}
 hand: ../hands/barrett/barrett.yaml
-preshape: bottle
+# Preshape: parallel vertical fingers, under the low ceiling (GA seeds 1-6, 16 validated each: 7 of 96 valid; t_shape, mug_wide and bottle 0).
+preshape: box

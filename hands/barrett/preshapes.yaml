@@ -41,10 +41,13 @@ preshapes:
     f1_prox: 1.5707963268
     f2_prox: 1.5707963268
     f3_prox: 1.5707963268
-  bottle:    # spread 0, cylindrical wrap (ketchup/pitcher-like, dia ~0.06 m): proximal links
-             # near vertical round the body, fingertips bent over its far side. (The old 0.3 rad
-             # past vertical, pi/2 + 0.3, is not admissible: the tips then face the palm.)
+  bottle:    # spread 0, cylindrical wrap (ketchup/pitcher-like, dia ~0.06 m): inner links opened
+             # 0.67 rad beyond vertical, fingertip centres at y = +-0.076, z = 0.177 (inner tip
+             # surfaces ~0.13 m apart), so the fingers go round the body before closing on it.
+             # (Nearer vertical the bent fingertips meet a 0.06 m cylinder's near side first:
+             # random sampling on the cylinder alone, 64 validated, 64 valid at 0.9, 47 at 1.1,
+             # 25 at 1.25, 0 at 1.5.)
     f1_spread: 0.0
-    f1_prox: 1.5
-    f2_prox: 1.5
-    f3_prox: 1.5
+    f1_prox: 0.9
+    f2_prox: 0.9
+    f3_prox: 0.9

@@ -109,7 +109,9 @@ CostTerms CostModel::Fit(const Hpo& hpo) const {
 
 CostTerms CostModel::Evaluate(const Hpo& hpo, ContactQuery& query) const {
   // X first: a blocked approach makes the rest irrelevant (F and S are left NaN, not computed).
-  if (query.MaxPenetration(*cylinder_shape_, hpo.Pose(), BodyFilter::kObstacles) > 0) {
+  // Against the obstacles' collision pieces, an outer bound of their surfaces: a cylinder in the
+  // hollow of a concave obstacle counts as blocked, and the test stays a few convex pairs.
+  if (query.MaxPenetration(*cylinder_shape_, hpo.Pose(), BodyFilter::kObstacles, Against::kPieces) > 0) {
     CostTerms blocked;
     blocked.approach = 0;
     blocked.fit = blocked.safety = std::numeric_limits<double>::quiet_NaN();

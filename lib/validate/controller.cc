@@ -124,7 +124,7 @@ class Prober {
       const CollisionShape* shape = shapes_.link(l);
       if (!shape) continue;
       ++queries;
-      for (const Contact& c : query_.Contacts(*shape, X_WR_ * X_RL[l], BodyFilter::kAll, reach)) {
+      for (const Contact& c : query_.Contacts(*shape, X_WR_ * X_RL[l], BodyFilter::kAll, reach, Against::kSolid)) {
         const LinkTouch pair{l, c.body};
         if (ignore && std::find(ignore->begin(), ignore->end(), pair) != ignore->end()) {
           if (c.distance <= 0 && std::find(seen.ignored.begin(), seen.ignored.end(), pair) == seen.ignored.end())

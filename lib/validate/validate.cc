@@ -13,23 +13,28 @@ double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 constexpr double kResolution = 1e-5;  // m; bisection of the back-off stops at this motion
 constexpr double kNormalProbe = 1e-3;  // m; how far out the edge-normal probe looks
+// m; a link the controller stopped on the object is touching it to within this: the first touch
+// is found to 10 µm of motion, by an inside test of the link's deepest point or by its triangles,
+// and the two agree to about Bullet's margins (0.1 mm).
+constexpr double kContactSlack = 1e-4;
 
 // The deepest penetration of any link into the bodies of the filter, and whether any link
-// touches one (signed distance <= 0); the touching pairs when `touches` is given.
+// touches one (signed distance <= 0); the touching pairs when `touches` is given. With `any`,
+// only whether: it stops at the first touching link.
 struct HandContact {
   bool touching{false};
   double depth{0};
 };
 HandContact HandAgainst(const KinematicModel& m, const HandShapes& shapes, const Eigen::Isometry3d& X_WR,
                         const Eigen::VectorXd& q, BodyFilter filter, ContactQuery& query, int* queries,
-                        std::vector<LinkTouch>* touches = nullptr) {
+                        std::vector<LinkTouch>* touches = nullptr, bool any = false) {
   HandContact result;
   const std::vector<Eigen::Isometry3d> X_RL = m.LinkPoses(q);
   for (int l = 0; l < shapes.size(); ++l) {
     const CollisionShape* shape = shapes.link(l);
     if (!shape) continue;
     ++*queries;
-    for (const Contact& c : query.Contacts(*shape, X_WR * X_RL[l], filter, 0.0)) {
+    for (const Contact& c : query.Contacts(*shape, X_WR * X_RL[l], filter, 0.0, Against::kSolid)) {
       if (c.distance > 0) continue;
       result.touching = true;
       result.depth = std::max(result.depth, -c.distance);
@@ -37,8 +42,68 @@ HandContact HandAgainst(const KinematicModel& m, const HandShapes& shapes, const
         touches->push_back({l, c.body});
       }
     }
+    if (any && result.touching) break;
   }
   return result;
+}
+
+// One link's contacts that share a normal (to `kSameNormal`) and lie on its plane, as a knuckle's
+// edge along a flat face gives (one per triangle, every 2 mm), reduced to the corners of their
+// convex hull in that plane. A contact's wrenches are linear in its position for a given force, so
+// those of a point inside the hull are convex combinations of the corners': the wrench hull, and
+// so force closure and ε, are the same, with a fraction of the LP's and qhull's work.
+constexpr double kSameNormal = 1e-3;  // rad
+void ReduceFlatPatches(std::vector<GraspContact>* contacts, size_t first) {
+  std::vector<GraspContact> kept(contacts->begin(), contacts->begin() + first);
+  std::vector<bool> done(contacts->size(), false);
+  for (size_t i = first; i < contacts->size(); ++i) {
+    if (done[i]) continue;
+    const GraspContact& lead = (*contacts)[i];
+    std::vector<size_t> group;
+    for (size_t k = i; k < contacts->size(); ++k) {
+      const GraspContact& c = (*contacts)[k];
+      if (!done[k] && c.normal.dot(lead.normal) >= std::cos(kSameNormal) &&
+          std::abs((c.position - lead.position).dot(lead.normal)) < 1e-5) {
+        group.push_back(k);
+        done[k] = true;
+      }
+    }
+    if (group.size() < 3) {
+      for (size_t k : group) kept.push_back((*contacts)[k]);
+      continue;
+    }
+    // Monotone-chain hull in the plane, collinear points dropped; corners kept in index order.
+    const Eigen::Vector3d u = lead.normal.unitOrthogonal(), v = lead.normal.cross(u);
+    std::vector<std::pair<Eigen::Vector2d, size_t>> pts;
+    for (size_t k : group) {
+      const Eigen::Vector3d d = (*contacts)[k].position - lead.position;
+      pts.push_back({Eigen::Vector2d(d.dot(u), d.dot(v)), k});
+    }
+    std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+      return a.first.x() < b.first.x() || (a.first.x() == b.first.x() && a.first.y() < b.first.y());
+    });
+    auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+    };
+    constexpr double kCollinear = 1e-10;  // m²: twice the area of a triangle this thin is a line
+    std::vector<size_t> hull(2 * pts.size());
+    size_t n = 0;
+    for (size_t pass = 0; pass < 2; ++pass) {
+      const size_t start = n;
+      for (size_t j = 0; j < pts.size(); ++j) {
+        const auto& p = pts[pass == 0 ? j : pts.size() - 1 - j];
+        while (n >= start + 2 && cross(pts[hull[n - 2]].first, pts[hull[n - 1]].first, p.first) <= kCollinear) --n;
+        hull[n++] = pass == 0 ? j : pts.size() - 1 - j;
+      }
+      --n;  // the last point starts the other chain
+    }
+    std::vector<size_t> corners;
+    for (size_t j = 0; j < n; ++j) corners.push_back(pts[hull[j]].second);
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    for (size_t k : corners) kept.push_back((*contacts)[k]);
+  }
+  *contacts = std::move(kept);
 }
 
 Eigen::Isometry3d Shifted(const Eigen::Isometry3d& X, const Eigen::Vector3d& offset) {
@@ -84,8 +149,8 @@ std::vector<GraspContact> Validator::ObjectContacts(const Eigen::Isometry3d& X_W
     const CollisionShape* shape = shapes_.link(l);
     if (!shape) continue;
     const size_t first = contacts.size();
-    for (const Contact& c : query.Contacts(*shape, X_WR * X_RL[l], BodyFilter::kObject, 0.0)) {
-      if (c.distance > 0) continue;
+    for (const Contact& c : query.Contacts(*shape, X_WR * X_RL[l], BodyFilter::kObject, kContactSlack)) {
+      if (c.distance > kContactSlack) continue;
       // The point of the link that touches, taken to the object's true surface (the collision
       // pieces are convex hulls, slightly outside a concave surface).
       GraspContact contact = ProjectToObject(c.p_shape_W);
@@ -104,6 +169,7 @@ std::vector<GraspContact> Validator::ObjectContacts(const Eigen::Isometry3d& X_W
       }
       if (!duplicate) contacts.push_back(contact);
     }
+    ReduceFlatPatches(&contacts, first);
   }
   return contacts;
 }
@@ -121,7 +187,7 @@ std::optional<double> Validator::ApproachDistance(const Eigen::Isometry3d& X_WH,
     const Eigen::Isometry3d X = Shifted(X_WR, travel * forward);
     for (int l = 0; l < shapes_.size(); ++l) {
       if (!shapes_.link(l)) continue;
-      for (const Contact& c : query.Contacts(*shapes_.link(l), X * X_RL[l], BodyFilter::kObject, kReach))
+      for (const Contact& c : query.Contacts(*shapes_.link(l), X * X_RL[l], BodyFilter::kObject, kReach, Against::kSolid))
         nearest = std::min(nearest, c.distance);
     }
     return nearest;
@@ -186,8 +252,9 @@ Validation Validator::Validate(const Eigen::Isometry3d& X_WH, const Eigen::Vecto
       double lo = inside, hi = offset;  // lo touches, hi is free
       while (hi - lo > kResolution) {
         const double mid = 0.5 * (lo + hi);
-        (HandAgainst(m, shapes_, Shifted(v.X_WR, mid * back), v.q, BodyFilter::kObject, query, &v.queries).touching ? lo
-                                                                                                                   : hi) = mid;
+        const HandContact at =
+            HandAgainst(m, shapes_, Shifted(v.X_WR, mid * back), v.q, BodyFilter::kObject, query, &v.queries, nullptr, true);
+        (at.touching ? lo : hi) = mid;
       }
       v.backoff = lo;
       v.X_WR = Shifted(v.X_WR, lo * back);
@@ -235,8 +302,10 @@ Validation Validator::Validate(const Eigen::Isometry3d& X_WH, const Eigen::Vecto
     t = Clock::now();
     v.epsilon = WrenchHullTest(WrenchMatrix(points, centroid_, max_radius_, options)).epsilon;
     v.timings.hull_s = Since(t);
-    v.valid = true;
-    v.reason = "ok";
+    // Valid only when the hull confirms the LP: on a set this close to the boundary (or one qhull
+    // cannot build) the two may disagree, and a grasp called valid must be in force closure.
+    v.valid = v.epsilon > 0;
+    v.reason = v.valid ? "ok" : "not_force_closure";
   }
   v.timings.total_s = Since(start);
   return v;

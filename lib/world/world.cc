@@ -140,6 +140,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<btCollisionObject>> ray_objects;
   std::vector<btTransform> transforms;
   std::vector<Eigen::AlignedBox3d> world_boxes;  // surface AABB in world, slightly padded
+  std::vector<bool> refine;  // per body: contacts near its pieces are decided on its triangle mesh
   int object{-1};
 };
 
@@ -156,6 +157,7 @@ World::World(std::vector<WorldBody> bodies, const WorldParams& params) : impl_(s
     }
     btCollisionShape* ray_shape = nullptr;
     btCollisionShape* contact_shape = nullptr;
+    bool refine = false;
     if (g.primitive) {
       ray_shape = contact_shape = MakePrimitive(*g.primitive, params.collision_margin, w.store);
     } else {
@@ -168,8 +170,15 @@ World::World(std::vector<WorldBody> bodies, const WorldParams& params) : impl_(s
           compound->addChildShape(btTransform::getIdentity(), MakeHull(piece, params.collision_margin, w.store));
         }
         contact_shape = compound;
+        // Pieces that contain the surface and add up to its volume are the body; any others
+        // (overlapping, or bulging over a concave surface) are only an outer bound.
+        double pieces_volume = 0;
+        for (const Mesh& piece : g.convex_pieces) pieces_volume += std::abs(piece.SignedVolume());
+        const double volume = std::abs(g.surface.SignedVolume());
+        refine = !(std::abs(pieces_volume - volume) <= 1e-6 * volume);
       }
     }
+    w.refine.push_back(refine);
     w.ray_shapes.push_back(ray_shape);
     w.contact_shapes.push_back(contact_shape);
     w.transforms.push_back(ToBt(body.X_WB));
@@ -297,6 +306,7 @@ struct ContactQuery::Impl {
   btDbvtBroadphase broadphase;
   btCollisionWorld collision_world{&dispatcher, &broadphase, &configuration};
   std::vector<std::unique_ptr<btCollisionObject>> objects;
+  std::vector<std::unique_ptr<btCollisionObject>> surfaces;  // per body: its triangle mesh, when refined
   btCollisionObject probe;
 
   explicit Impl(const World& w) : world(w) {
@@ -313,6 +323,15 @@ struct ContactQuery::Impl {
       object->setUserIndex(static_cast<int>(i));
       collision_world.addCollisionObject(object.get());
       objects.push_back(std::move(object));
+      std::unique_ptr<btCollisionObject> surface;
+      if (wi.refine[i]) {
+        // Not in the collision world: queried pairwise only.
+        surface = std::make_unique<btCollisionObject>();
+        surface->setCollisionShape(wi.ray_shapes[i]);
+        surface->setWorldTransform(wi.transforms[i]);
+        surface->setUserIndex(static_cast<int>(i));
+      }
+      surfaces.push_back(std::move(surface));
     }
     probe.setUserIndex(-1);
     collision_world.updateAabbs();
@@ -371,7 +390,7 @@ ContactQuery::ContactQuery(const World& world) : impl_(std::make_unique<Impl>(wo
 ContactQuery::~ContactQuery() = default;
 
 std::vector<Contact> ContactQuery::Contacts(const CollisionShape& shape, const Eigen::Isometry3d& X_WS,
-                                            BodyFilter filter, double max_distance) {
+                                            BodyFilter filter, double max_distance, Against against) {
   Impl& q = *impl_;
   q.probe.setCollisionShape(shape.impl().root);
   q.probe.setWorldTransform(ToBt(X_WS));
@@ -384,18 +403,67 @@ std::vector<Contact> ContactQuery::Contacts(const CollisionShape& shape, const E
   hi += pad;
   Collector collector(&q.probe, q.world, filter, -1, max_distance);
   for (const auto& object : q.objects) {
-    if (!Selected(filter, q.world.body(object->getUserIndex()).is_object)) continue;
+    const int i = object->getUserIndex();
+    if (!Selected(filter, q.world.body(i).is_object)) continue;
     btVector3 body_lo, body_hi;
     object->getCollisionShape()->getAabb(object->getWorldTransform(), body_lo, body_hi);
     if (!TestAabbAgainstAabb2(lo, hi, body_lo, body_hi)) continue;
-    q.collision_world.contactPairTest(&q.probe, object.get(), collector);
+    if (!q.surfaces[i] || against == Against::kPieces) {
+      q.collision_world.contactPairTest(&q.probe, object.get(), collector);
+      continue;
+    }
+    // The pieces first: they contain the surface, so nothing within their reach is nothing near.
+    Collector pieces(&q.probe, q.world, filter, i, max_distance);
+    q.collision_world.contactPairTest(&q.probe, object.get(), pieces);
+    if (pieces.contacts.empty()) continue;
+    const Contact nearest = *std::min_element(pieces.contacts.begin(), pieces.contacts.end(),
+                                              [](const Contact& a, const Contact& b) { return a.distance < b.distance; });
+    if (nearest.distance > (against == Against::kSolid ? 0.0 : kExactBand)) {
+      collector.contacts.push_back(nearest);  // a lower bound on the distance to the surface
+      continue;
+    }
+    // A point of the shape inside the body: touching, whatever the surface does (kSolid).
+    if (against == Against::kSolid && nearest.distance < 0) {
+      bool inside = false;
+      for (const Contact& c : pieces.contacts) {
+        if (c.distance < 0 && q.world.IsInsideBody(i, c.p_shape_W)) {
+          collector.contacts.push_back(c);
+          inside = true;
+          break;
+        }
+      }
+      if (inside) continue;
+    }
+    // Near the pieces: the triangle mesh decides.
+    const double band = std::min(max_distance, std::max(nearest.distance, 0.0) + kExactBand);
+    Collector exact(&q.probe, q.world, filter, i, band);
+    q.collision_world.contactPairTest(&q.probe, q.surfaces[i].get(), exact);
+    if (!exact.contacts.empty()) {
+      collector.contacts.insert(collector.contacts.end(), exact.contacts.begin(), exact.contacts.end());
+      continue;
+    }
+    // No triangle within the band: wholly inside the body, or in the gap between pieces and surface.
+    bool inside = false;
+    for (const Contact& c : pieces.contacts) {
+      if (c.distance < 0 && q.world.IsInsideBody(i, c.p_shape_W)) {
+        collector.contacts.push_back(c);
+        inside = true;
+        break;
+      }
+    }
+    if (!inside && band < max_distance) {
+      Contact bound = nearest;  // farther than the band from the surface
+      bound.distance = band;
+      collector.contacts.push_back(bound);
+    }
   }
   return collector.contacts;
 }
 
-double ContactQuery::MaxPenetration(const CollisionShape& shape, const Eigen::Isometry3d& X_WS, BodyFilter filter) {
+double ContactQuery::MaxPenetration(const CollisionShape& shape, const Eigen::Isometry3d& X_WS, BodyFilter filter,
+                                    Against against) {
   double deepest = 0;
-  for (const Contact& c : Contacts(shape, X_WS, filter, 0.0)) deepest = std::max(deepest, -c.distance);
+  for (const Contact& c : Contacts(shape, X_WS, filter, 0.0, against)) deepest = std::max(deepest, -c.distance);
   return deepest;
 }
 

@@ -9,6 +9,18 @@
 // Rays hit each body's outer surface (its exact primitive, or its triangle mesh through a BVH):
 // exact distances. Contacts use each body's collision pieces (convex hulls or the primitive),
 // about 50–100× faster than a triangle mesh; a body without pieces falls back to its mesh.
+//
+// Convex pieces of a concave surface lie outside it (up to several mm on a rippled statue), so
+// "touching the pieces" is not "touching the body". Pieces are exact when their volumes add up to
+// the surface's (to 1e-6; they contain it, so they are the body: a box, a T of two boxes). For any
+// other body a
+// contact query takes the pieces as a cheap outer bound and decides on the true surface: pieces
+// farther than the query's reach mean nothing is near (they contain the surface, so their distance
+// is a lower bound); pieces within `kExactBand` (2 mm) are re-queried against the body's triangle
+// mesh, whose contacts are reported instead (exact points, normals and distances); a shape that
+// penetrates the pieces but meets no triangle is either in the gap between pieces and surface
+// (no contact) or wholly inside the body (a contact at the pieces' depth), told apart by an inside
+// test of its deepest point. Farther than the band, the pieces' distance is reported: a lower bound.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -39,6 +51,18 @@ struct WorldBody {
 
 /// Which bodies a query looks at.
 enum class BodyFilter { kAll, kObstacles, kObject };
+
+/// What a contact query measures against (see the file comment for bodies with inexact pieces).
+enum class Against {
+  kSurface,  ///< the true surface: every contact is a point on it, with the exact gap or depth
+  kSolid,    ///< the true solid, for touch tests and conservative steps: a shape clear of the pieces
+             ///< gets their gap (a lower bound, however small); one with a point inside the body
+             ///< touches it (reported at the pieces' depth and points, without finding where it
+             ///< crosses the surface); only one in the pieces but not seen inside is queried against
+             ///< the triangles (about 1 ms). What the controller and refinement need
+  kPieces,   ///< the pieces only, an outer bound: the planner's cost uses it to reject a cylinder
+             ///< that nears clutter (nothing valid is decided on it)
+};
 
 /// The closest hit of a ray.
 struct RayHit {
@@ -107,13 +131,17 @@ class World {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Within this distance of a body's pieces, contacts are decided on its true surface (see above).
+inline constexpr double kExactBand = 0.002;  // m
+
 /// One contact point between a query shape (or body) and a world body.
 struct Contact {
   int body{-1};                        ///< world body index
   Eigen::Vector3d p_body_W{0, 0, 0};   ///< closest point on the body
   Eigen::Vector3d p_shape_W{0, 0, 0};  ///< closest point on the query shape
   Eigen::Vector3d n_W{0, 0, 0};        ///< unit normal from the body toward the shape
-  double distance{0};                  ///< signed: negative when penetrating, m
+  double distance{0};                  ///< signed: negative when penetrating, m; beyond kExactBand of a
+                                       ///< body with inexact pieces, a lower bound (the pieces' distance)
 };
 
 /// Contact queries against a World. Not thread-safe: make one per thread (cheap; the shapes are
@@ -126,11 +154,13 @@ class ContactQuery {
   ContactQuery& operator=(const ContactQuery&) = delete;
 
   /// Contacts of `shape` at pose X_WS with the bodies of the filter, for pairs closer than
-  /// `max_distance` (0: touching or penetrating only).
+  /// `max_distance` (0: touching or penetrating only), on each body's true surface (see above).
   std::vector<Contact> Contacts(const CollisionShape& shape, const Eigen::Isometry3d& X_WS,
-                                BodyFilter filter = BodyFilter::kAll, double max_distance = 0.0);
+                                BodyFilter filter = BodyFilter::kAll, double max_distance = 0.0,
+                                Against against = Against::kSurface);
   /// The deepest penetration (>= 0) of the shape into any body of the filter; 0 when free.
-  double MaxPenetration(const CollisionShape& shape, const Eigen::Isometry3d& X_WS, BodyFilter filter);
+  double MaxPenetration(const CollisionShape& shape, const Eigen::Isometry3d& X_WS, BodyFilter filter,
+                        Against against = Against::kSurface);
   /// Contacts between two shapes at the given poses (neither needs to be in the world).
   std::vector<Contact> PairContacts(const CollisionShape& a, const Eigen::Isometry3d& X_WA, const CollisionShape& b,
                                     const Eigen::Isometry3d& X_WB, double max_distance = 0.0);

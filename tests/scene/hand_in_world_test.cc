@@ -22,8 +22,8 @@ TEST(HandInWorld, PalmPressedIntoATableByTwoMillimetres) {
   const World world({{table, X_WT, false}});
   ContactQuery query(world);
 
-  // Fingers wide open (spread 0, flex 0): only the palm can reach the table first.
-  const Eigen::VectorXd q = hand->Configuration(std::map<std::string, double>{});
+  // Spread 0, inner links vertical (proximal π/2), fingertips at their coupled bend.
+  const Eigen::VectorXd q = hand->Configuration({{"f1_prox", M_PI / 2}, {"f2_prox", M_PI / 2}, {"f3_prox", M_PI / 2}});
   const std::vector<Eigen::Isometry3d> X_HL = hand->LinkPosesInHand(q);
   auto place = [&](double height) {
     // H's +z points down (-z world); H's origin `height` above the table.
@@ -37,12 +37,14 @@ TEST(HandInWorld, PalmPressedIntoATableByTwoMillimetres) {
   // The palm's contact face is H's xy-plane: 2 mm below the table top it penetrates 2 mm.
   EXPECT_NEAR(query.MaxPenetration(palm_shape, place(-0.002) * X_HL[palm], BodyFilter::kAll), 0.002, 2e-4);
   EXPECT_EQ(query.MaxPenetration(palm_shape, place(0.002) * X_HL[palm], BodyFilter::kAll), 0.0);
-  // The fingertips stand 0.1026 m in front of the palm face (0.1826 - 0.080): with H 0.05 m above
-  // the table they are 0.0526 m into it, the palm is clear.
+  // The fingertip centres stand at z = 0.0754 + 0.070 + 0.050 sin(π/2 + π/6 + 0.733) = 0.16085
+  // (hands/NOTES.md's formula; the distal joint follows at prox/3 + 0.733), 0.08085 m in front of
+  // the palm face: with H 0.05 m above the table they are 0.03085 m into it, the palm is clear.
   const int tip = hand->model().LinkIndex("f3_distal");
   const CollisionShape tip_shape(hand->model().links()[tip].collision);
   const double depth = query.MaxPenetration(tip_shape, place(0.05) * X_HL[tip], BodyFilter::kAll);
-  EXPECT_NEAR(depth, 0.1826 + 0.0095 - 0.080 - 0.05, 2e-3);  // tip sphere radius 0.0095
+  const double tip_z = 0.0754 + 0.070 + 0.050 * std::sin(M_PI / 2 + M_PI / 6 + 0.733);
+  EXPECT_NEAR(depth, tip_z + 0.0095 - 0.080 - 0.05, 2e-3);  // tip sphere radius 0.0095
   EXPECT_EQ(query.MaxPenetration(palm_shape, place(0.05) * X_HL[palm], BodyFilter::kAll), 0.0);
 }
 

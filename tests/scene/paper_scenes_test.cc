@@ -55,7 +55,7 @@ TEST_P(PaperScene, LoadsWithNoTwoBodiesTouchingAndMeetsTheDifficultyCriterion) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PaperScene, ::testing::Values("1-dish-rack.yaml", "2-table-of-mugs.yaml", "3-shelf.yaml"));
 
-TEST(PaperScenes, TheGaFindsValidGraspsInTheDishRack) {
+TEST(PaperScenes, TheGaFindsValidGraspsInEachScene) {
   Params params;
   params.force_closure.solver = "glpk";
   for (const char* name : {"1-dish-rack.yaml", "2-table-of-mugs.yaml", "3-shelf.yaml"}) {
@@ -72,7 +72,7 @@ TEST(PaperScenes, TheGaFindsValidGraspsInTheDishRack) {
       validated += r.to_validate;
     }
     std::printf("%s, GA seeds 1-4: %d of %d valid\n", name, valid, validated);
-    if (std::string(name) == "1-dish-rack.yaml") EXPECT_GE(valid, 1);
+    EXPECT_GE(valid, 1) << name;
   }
 }
 

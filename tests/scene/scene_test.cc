@@ -132,7 +132,7 @@ TEST(Scene, UnknownPreshapeListsTheAvailableOnes) {
   const Loaded l = LoadText(text);
   EXPECT_FALSE(l.scene.has_value());
   EXPECT_NE(l.messages.find("at 'preshape': preshape 'cup' is not in '"), std::string::npos) << l.messages;
-  EXPECT_NE(l.messages.find("(it has: mug, t_shape, statue, box, bottle)"), std::string::npos) << l.messages;
+  EXPECT_NE(l.messages.find("(it has: mug, mug_wide, t_shape, statue, box, bottle)"), std::string::npos) << l.messages;
 }
 
 TEST(Scene, ParamsOverridesAreStrict) {

@@ -75,15 +75,18 @@ TEST(Controller, AThinPlateInAFingersPathIsNotSteppedThrough) {
   Diagnostics d;
   auto hand = Hand::Load(testing::SourceDir() / "hands/barrett/barrett.yaml", d);
   ASSERT_TRUE(hand.has_value());
-  // A 2 mm plate (y from 0.004 to 0.006, |x| < 0.008, z from 0.09 to 0.16) across F3's sweep:
-  // F3 closes toward +y from y = -0.05 and its fingertip swings through there.
-  const World world({{BoxBody({0.016, 0.002, 0.07}), At(0, 0.005, 0.125), false}});
+  // A 2 mm plate (y from -0.030 to -0.028, |x| < 0.008, z from 0.09 to 0.23) across F3's sweep.
+  // From the mug_wide preshape (proximal 0.8) F3's fingertip centre goes from y -0.087, z 0.174
+  // to y -0.002, z 0.161 by the time the inner link is vertical (hands/NOTES.md's formula), while
+  // the inner link stays at y < -0.04: the fingertip swings through the plate, which rises above
+  // it so that it cannot pass over the top edge.
+  const World world({{BoxBody({0.016, 0.002, 0.14}), At(0, -0.029, 0.16), false}});
   ContactQuery query(world);
   const HandShapes shapes(*hand);
   const Params params;
-  const Eigen::VectorXd q0 = hand->Configuration(*hand->FindPreshape("box"));
+  const Eigen::VectorXd q0 = hand->Configuration(*hand->FindPreshape("mug_wide"));
   const ControllerResult r = CloseHand(*hand, shapes, world, Eigen::Isometry3d::Identity(), q0, params.validation, query);
-  // F3 stops on the plate's near face: no point of it in the plate's x–z window beyond y = 0.004.
+  // F3 stops on the plate's near face: no point of it in the plate's x–z window beyond y = -0.030.
   const KinematicModel& m = hand->model();
   const std::vector<Eigen::Isometry3d> X = m.LinkPoses(r.q);
   for (const char* link : {"f3_proximal", "f3_distal"}) {
@@ -92,7 +95,7 @@ TEST(Controller, AThinPlateInAFingersPathIsNotSteppedThrough) {
       Mesh mesh = Tessellate(p.shape, 0.002);
       mesh.Transform(X[l] * p.X_BP);
       for (const Eigen::Vector3d& v : mesh.vertices) {
-        if (std::abs(v.x()) < 0.008 && v.z() > 0.09 && v.z() < 0.16) EXPECT_LT(v.y(), 0.004 + 5e-4) << link;
+        if (std::abs(v.x()) < 0.008 && v.z() > 0.09 && v.z() < 0.23) EXPECT_LT(v.y(), -0.030 + 5e-4) << link;
       }
     }
   }

@@ -401,10 +401,14 @@ TEST(RecheckHandTest, BarrettProximalLinkSitsWhereTheNotesSay) {
   std::string error;
   const std::optional<RecheckHand> hand = LoadRecheckHand(SourceDir() / "hands/barrett/barrett.urdf", &error);
   ASSERT_TRUE(hand) << error;
-  const auto X = PoseRecheckHand(*hand, Eigen::Isometry3d::Identity(), {{"f1_prox", M_PI / 2}});
-  // F1's proximal joint at (0.025, 0.05, 0.0754); flexed 90° about +x its link points along -y.
-  EXPECT_TRUE(X.at("f1_proximal").translation().isApprox(Eigen::Vector3d(0.025, 0.05, 0.0754), 1e-12));
-  EXPECT_TRUE((X.at("f1_proximal").linear() * Eigen::Vector3d::UnitZ()).isApprox(-Eigen::Vector3d::UnitY(), 1e-12));
+  // F1's proximal joint at (0.025, 0.05, 0.0754). At 0 the hand is open flat: the inner link points
+  // outward along +y; at π/2 it stands vertical along +z.
+  for (const auto& [angle, along] : {std::pair{0.0, Eigen::Vector3d(0, 1, 0)}, std::pair{M_PI / 2, Eigen::Vector3d(0, 0, 1)}}) {
+    const auto X = PoseRecheckHand(*hand, Eigen::Isometry3d::Identity(), {{"f1_prox", angle}});
+    EXPECT_TRUE(X.at("f1_proximal").translation().isApprox(Eigen::Vector3d(0.025, 0.05, 0.0754), 1e-12));
+    EXPECT_TRUE((X.at("f1_proximal").linear() * Eigen::Vector3d::UnitZ()).isApprox(along, 1e-12)) << angle;
+  }
+  const auto X = PoseRecheckHand(*hand, Eigen::Isometry3d::Identity(), {{"f1_prox", 0.0}});
   // A point 1 mm beside the link's box face (y = -0.0125 in the link, +x side) is 1 mm away.
   const Eigen::Vector3d p_W = X.at("f1_proximal") * Eigen::Vector3d(0.0125 + 0.001, 0, 0.035);
   EXPECT_NEAR(DistanceToLinkGeometry(hand->collision.at("f1_proximal"), X.at("f1_proximal"), p_W), 0.001, 1e-12);

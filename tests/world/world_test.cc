@@ -1,11 +1,16 @@
 // The Bullet world: rays against primitives (analytic) and meshes (tessellation error), thread
-// safety of rays, inside tests, and contacts with penetration depth.
+// safety of rays, inside tests, and contacts with penetration depth, decided on the true surface of
+// a concave body whose convex piece bulges over it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <thread>
 
+#include <random>
+
+#include "geometry/convex_hull.h"
 #include "geometry/sampling.h"
+#include "geometry/surface_nets.h"
 #include "world/world.h"
 
 namespace graspsynth {
@@ -231,6 +236,102 @@ TEST(Contacts, MeshPiecesAndPairs) {
   EXPECT_FALSE(query.PairContacts(shape, At(0, 0, 0), shape, At(0.015, 0, 0)).empty());
   EXPECT_TRUE(query.PairContacts(shape, At(0, 0, 0), shape, At(0.025, 0, 0)).empty());
   EXPECT_FALSE(query.PairContacts(shape, At(0, 0, 0), shape, At(0.025, 0, 0), 0.01).empty());
+}
+
+// A U channel: a 10 x 6 x 6 cm block with a 4 cm wide, 4 cm deep slot from the top (floor at
+// z = -0.01, walls' inner faces at x = ±0.02), meshed from its distance function; its one
+// collision piece is the convex hull, which closes the slot.
+std::shared_ptr<BodyGeometry> Channel() {
+  const Sdf sdf = [](const Eigen::Vector3d& p) {
+    auto box = [&](const Eigen::Vector3d& c, const Eigen::Vector3d& h) {
+      const Eigen::Vector3d q = (p - c).cwiseAbs() - h;
+      return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+    };
+    return std::max(box({0, 0, 0}, {0.05, 0.03, 0.03}), -box({0, 0, 0.03}, {0.02, 0.04, 0.04}));
+  };
+  auto g = std::make_shared<BodyGeometry>();
+  g->name = "channel";
+  g->surface = MeshSdf(sdf, Eigen::AlignedBox3d(Eigen::Vector3d(-0.05, -0.03, -0.03), Eigen::Vector3d(0.05, 0.03, 0.03)),
+                       0.002);
+  g->convex_pieces = {ConvexHull(g->surface.vertices)};
+  return g;
+}
+
+CollisionShape Ball(double radius) {
+  CollisionGeometry ball;
+  ball.primitives.push_back({Primitive::Sphere(radius), Eigen::Isometry3d::Identity()});
+  return CollisionShape(ball);
+}
+
+double Nearest(const std::vector<Contact>& contacts) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const Contact& c : contacts) d = std::min(d, c.distance);
+  return d;
+}
+
+TEST(Contacts, AConcaveBodyIsTouchedOnItsSurfaceNotOnItsPiece) {
+  World world({{Channel(), At(0, 0, 0), true}});
+  const CollisionShape ball = Ball(0.005);
+  ContactQuery query(world);
+  // In the slot, 1 cm above its floor and 1.5 cm from each wall: inside the hull, touching nothing.
+  EXPECT_TRUE(query.Contacts(ball, At(0, 0, 0.005 + 0.01 - 0.01), BodyFilter::kObject).empty());
+  const std::vector<Contact> near = query.Contacts(ball, At(0, 0, 0.005), BodyFilter::kObject, 0.02);
+  ASSERT_FALSE(near.empty());
+  EXPECT_LE(Nearest(near), 0.01 + 2e-4);  // never more than the true distance
+  // 1 mm into the floor: a contact on the floor, with the floor's depth and normal.
+  const std::vector<Contact> floor = query.Contacts(ball, At(0, 0, -0.01 + 0.004), BodyFilter::kObject);
+  ASSERT_FALSE(floor.empty());
+  EXPECT_NEAR(Nearest(floor), -0.001, 2e-4);
+  // Every point on the floor; the deepest along its normal (the others, on triangles the ball's
+  // centre is not over, may take an internal edge's direction: Bullet's mesh normals are not the
+  // surface's, which is why validation takes its normals from the mesh).
+  for (const Contact& c : floor) EXPECT_NEAR(c.p_body_W.z(), -0.01, 2e-4);
+  const Contact deepest = *std::min_element(floor.begin(), floor.end(),
+                                            [](const Contact& a, const Contact& b) { return a.distance < b.distance; });
+  EXPECT_GT(deepest.n_W.z(), 0.99);
+  // 1 mm from a wall's inner face, inside the slot: the exact gap (within the band).
+  const std::vector<Contact> wall = query.Contacts(ball, At(0.02 - 0.006, 0, 0.01), BodyFilter::kObject, 0.02);
+  EXPECT_NEAR(Nearest(wall), 0.001, 2e-4);
+  // Wholly inside the solid base, far from every triangle: in collision.
+  EXPECT_FALSE(query.Contacts(ball, At(0, 0, -0.02), BodyFilter::kObject).empty());
+  // Above the slot's top, 5 mm clear of the hull's lid: the lid's distance, a lower bound.
+  const std::vector<Contact> above = query.Contacts(ball, At(0, 0, 0.03 + 0.005 + 0.005), BodyFilter::kObject, 0.02);
+  ASSERT_FALSE(above.empty());
+  EXPECT_NEAR(Nearest(above), 0.005, 2e-4);
+}
+
+TEST(Contacts, TouchingAgreesWithTheBruteForceDistanceToTheSurface) {
+  // A ball at random places around the channel: touching exactly when the brute-force signed
+  // distance from its centre to the surface is below its radius; reported gaps never above the
+  // true one, and equal to it within the 2 mm band.
+  const std::shared_ptr<BodyGeometry> channel = Channel();
+  World world({{channel, At(0, 0, 0), true}});
+  const double r = 0.004;
+  const CollisionShape ball = Ball(r);
+  ContactQuery query(world);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> x(-0.06, 0.06), y(-0.04, 0.04), z(-0.04, 0.04);
+  int touching = 0, in_slot_gap = 0, checked = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Eigen::Vector3d c(x(rng), y(rng), z(rng));
+    const double unsigned_distance = DistanceToMesh(channel->surface, c);
+    const bool inside = WindingNumber(channel->surface, c) > 0.5;
+    const double gap = (inside ? -unsigned_distance : unsigned_distance) - r;
+    if (std::abs(gap) < 3e-4) continue;  // too close to call against Bullet's 0.1 mm margins
+    ++checked;
+    const std::vector<Contact> contacts = query.Contacts(ball, At(c.x(), c.y(), c.z()), BodyFilter::kObject);
+    EXPECT_EQ(!contacts.empty(), gap < 0) << "centre " << c.transpose() << " gap " << gap;
+    touching += gap < 0;
+    in_slot_gap += gap > 0 && std::abs(c.x()) < 0.02 && c.z() > -0.01 && c.z() < 0.03;
+    if (gap > 0 && gap < 0.02) {
+      const double reported = Nearest(query.Contacts(ball, At(c.x(), c.y(), c.z()), BodyFilter::kObject, 0.02));
+      EXPECT_LE(reported, gap + 3e-4) << "centre " << c.transpose();
+      if (gap < kExactBand - 3e-4) EXPECT_NEAR(reported, gap, 3e-4) << "centre " << c.transpose();
+    }
+  }
+  EXPECT_GT(checked, 2500);
+  EXPECT_GT(touching, 300);
+  EXPECT_GT(in_slot_gap, 100);  // the places the hull alone would call touching
 }
 
 }  // namespace
