@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's first command: set up, build, and run the main job on the bundled scene.
 # The main job: the scene's summary, then `graspsynth run` (planning and validation) on scene 4A (the
-# T among nine obstacles; with this Barrett model the T is the object it grasps best, README).
+# T among nine obstacles).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh" >/dev/null

@@ -18,6 +18,8 @@ set terminal pngcairo size 900,500
 set datafile separator " "
 set style fill solid 0.6 border -1
 set yrange [0:100]
+set boxwidth 0.8
+set offsets 0.6, 0.6, 0, 0
 set ylabel "valid (%)"
 set output "table2_scenes.png"; set title "Table II: valid GA grasps per scene (95 % CI over scenes)"
 plot ".t2.dat" using 0:2:3:xtic(1) with boxerrorbars notitle
@@ -28,7 +30,7 @@ set output "table3_baselines.png"; set title "Table III: GA, grasp tables, shape
 plot ".t3.dat" using 0:2:xtic(1) with boxes notitle
 unset xtics; set xtics; set xlabel "cost decile"
 set output "fig9_cost_vs_success.png"; set title "Fig. 9: valid seeds per cost decile"
-plot for [o in "A B C D"] ".f9.dat" using ($1 eq o ? $2 : 1/0):3 with linespoints title o
+plot for [o in "A B C D"] ".f9.dat" using (strcol(1) eq o ? $2 : 1/0):3 with linespoints title o
 GP
 rm -f .t1.dat .t2.dat .t3.dat .f9.dat
-echo "plots.sh: wrote $(ls "$dir"/*.png | wc -l) PNGs in $dir"
+echo "plots.sh: wrote $(ls ./*.png | wc -l) PNGs in $dir"

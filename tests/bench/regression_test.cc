@@ -1,7 +1,8 @@
-// The CI regression: a reduced bench (Table I for object A, the grasp tables in scenes 1-3 and
-// five generated scenes of A; about a minute) must not fall below the floors of
-// results/ci_thresholds.yaml, derived there from the committed results, and the GA must still
-// beat random sampling where the committed results show it ahead.
+// The CI regression: a reduced bench (Table I for the objects results/ci_thresholds.yaml names,
+// A and D, and the grasp tables in scenes 1-3 and five generated scenes of each; ~4 minutes) must not fall below
+// the floors of results/ci_thresholds.yaml, derived by scripts/ci_thresholds.py from the
+// committed results, and the GA must still beat random sampling where the committed results
+// show it ahead.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -40,15 +41,17 @@ std::map<std::string, double> Percents(const std::string& text, int key_columns,
 TEST(Regression, SuccessRatesStayAboveTheirFloors) {
   const auto dir = testing::FreshTempDir("regression");
   const auto params = testing::WriteText(dir / "glpk.yaml", "force_closure:\n  solver: glpk\n");
+  const YAML::Node floors = YAML::LoadFile((testing::SourceDir() / "results/ci_thresholds.yaml").string());
+  std::string objects;  // the objects whose cells the thresholds name
+  for (const auto& object : floors["table1"]) objects += (objects.empty() ? "" : ",") + object.first.as<std::string>();
   std::ostringstream out, err;
-  ASSERT_EQ(cli::Main({"bench", "--objects", "A", "--scenes", "5", "--runs", "0", "--fig9-seeds", "0", "--methods",
+  ASSERT_EQ(cli::Main({"bench", "--objects", objects, "--scenes", "5", "--runs", "0", "--fig9-seeds", "0", "--methods",
                        "ga,random,table", "--threads", "2", "--params", params.string(), "--out", (dir / "bench").string()},
                       out, err),
             0)
       << err.str();
   std::map<std::string, std::string> tables;
   for (const auto& [name, text] : MakeTables({dir / "bench"})) tables[name] = text;
-  const YAML::Node floors = YAML::LoadFile((testing::SourceDir() / "results/ci_thresholds.yaml").string());
 
   const auto table1 = Percents(tables.at("table1_ga_vs_random.csv"), 3, 5);  // hand|object|method
   for (const auto& object : floors["table1"]) {

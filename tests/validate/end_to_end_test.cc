@@ -77,9 +77,8 @@ TEST(EndToEnd, ACylinderAloneGetsValidGraspsThatPassTheIndependentCheck) {
 TEST(EndToEnd, TheBundledSceneGetsValidGraspsThatPassTheIndependentCheck) {
   const auto dir = testing::FreshTempDir("e2e_t");
   std::string log;
-  // The bundled scene (4A-seed7, the demo's) with the GA's seed 1. (Generated scenes of the T
-  // give valid GA grasps only rarely: 0 of 32 on each of four tried, README; they are re-checked
-  // in the next test.)
+  // The bundled scene (4A-seed7, the demo's) with the GA's seed 1; generated scenes of B, D and A
+  // in the next test.
   const std::vector<std::pair<std::filesystem::path, std::vector<int>>> cases = {
       {testing::SourceDir() / "scenes/4A-seed7.yaml", {1}}};
   for (const auto& [scene, seeds] : cases) {
@@ -98,11 +97,12 @@ TEST(EndToEnd, TheBundledSceneGetsValidGraspsThatPassTheIndependentCheck) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(EndToEnd, EveryValidGraspOfTheMugSceneAndAGeneratedScenePassesTheIndependentCheck) {
+TEST(EndToEnd, TheMugSceneAndTwoGeneratedScenesGetValidGraspsThatPassTheIndependentCheck) {
   const auto dir = testing::FreshTempDir("e2e_bundled");
   const std::filesystem::path generated = GeneratedScene(dir, "D", 11), generated_t = GeneratedScene(dir, "A", 4);
   std::string log;
   for (const std::filesystem::path& scene : {testing::SourceDir() / "scenes/4B-seed7.yaml", generated, generated_t}) {
+    int valid = 0;
     for (const char* method : {"ga", "random"}) {
       const auto file = dir / (scene.stem().string() + "-" + method + ".json");
       const int status = Cli({"run", scene.string(), "--method", method, "--validate", "48", "--threads", "2",
@@ -112,9 +112,11 @@ TEST(EndToEnd, EveryValidGraspOfTheMugSceneAndAGeneratedScenePassesTheIndependen
       const testing::RecheckReport report = testing::RecheckGraspFile(file);
       EXPECT_EQ(report.grasps, 48);
       for (const std::string& problem : report.problems) ADD_FAILURE() << scene << " " << method << ": " << problem;
-      // How many were valid is the planner's quality, reported here (issue 4's note), not asserted.
       std::cout << scene.filename().string() << " " << method << ": " << report.valid << " of 48 valid\n";
+      valid += report.valid;
     }
+    // How many is the planner's quality (results/); that there are some is validation's.
+    EXPECT_GE(valid, 1) << scene;
   }
   std::filesystem::remove_all(dir);
 }

@@ -1,8 +1,8 @@
 # graspsynth bench context: what produced the raw rows beside it (STYLE.md item 13)
 tool: graspsynth 0.1.0
-git: 0ab767612b47
+git: dcf324097f47
 build_type: Release
-dependencies: Eigen 3.4.0, Bullet 3.24, Ipopt 3.11.9, assimp 5.2.4, urdfdom , yaml-cpp 0.7.0
+dependencies: Eigen 3.4.0, Bullet 3.24, Ipopt 3.11.9, assimp 5.2.4, yaml-cpp 0.7.0
 seed: 1
 scenes: 5
 runs: 5
