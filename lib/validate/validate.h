@@ -75,8 +75,9 @@ class Validator {
   std::optional<double> ApproachDistance(const Eigen::Isometry3d& X_WH, const Eigen::VectorXd& q, double max_travel,
                                          ContactQuery& query) const;
 
-  /// The contacts on the object of the hand at (X_WR, q), one per touching piece of each link,
-  /// merged within `validation.contact_merge_distance` per link.
+  /// The contacts on the object's true surface of the hand at (X_WR, q): each point of a link
+  /// within 0.1 mm of it, projected onto it, merged within `validation.contact_merge_distance` per
+  /// link, and one link's contacts with one normal on one plane reduced to their hull's corners.
   std::vector<GraspContact> ObjectContacts(const Eigen::Isometry3d& X_WR, const Eigen::VectorXd& q,
                                            const std::vector<int>& links, ContactQuery& query) const;
 

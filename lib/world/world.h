@@ -55,6 +55,8 @@ enum class BodyFilter { kAll, kObstacles, kObject };
 /// What a contact query measures against (see the file comment for bodies with inexact pieces).
 enum class Against {
   kSurface,  ///< the true surface: every contact is a point on it, with the exact gap or depth
+             ///< (a shape wholly inside the body but within 2 mm of its surface reads as a gap:
+             ///< test touching with kSolid, then take the points with kSurface, as validation does)
   kSolid,    ///< the true solid, for touch tests and conservative steps: a shape clear of the pieces
              ///< gets their gap (a lower bound, however small); one with a point inside the body
              ///< touches it (reported at the pieces' depth and points, without finding where it
