@@ -13,10 +13,7 @@ double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 constexpr double kResolution = 1e-5;  // m; bisection of the back-off stops at this motion
 constexpr double kNormalProbe = 1e-3;  // m; how far out the edge-normal probe looks
-// m; a link the controller stopped on the object is touching it to within this: the first touch
-// is found to 10 µm of motion, by an inside test of the link's deepest point or by its triangles,
-// and the two agree to about Bullet's margins (0.1 mm).
-constexpr double kContactSlack = 1e-4;
+
 
 // The deepest penetration of any link into the bodies of the filter, and whether any link
 // touches one (signed distance <= 0); the touching pairs when `touches` is given. With `any`,
@@ -144,13 +141,17 @@ GraspContact Validator::ProjectToObject(const Eigen::Vector3d& p_W) const {
 std::vector<GraspContact> Validator::ObjectContacts(const Eigen::Isometry3d& X_WR, const Eigen::VectorXd& q,
                                                     const std::vector<int>& links, ContactQuery& query) const {
   const std::vector<Eigen::Isometry3d> X_RL = hand_.model().LinkPoses(q);
+  // A link the controller stopped on the object touches it to within this: the first touch is
+  // found to 10 µm of motion, by an inside test of the link's deepest point or by its triangles,
+  // and the two agree to Bullet's collision margin.
+  const double slack = world_.params().collision_margin;
   std::vector<GraspContact> contacts;
   for (int l : links) {
     const CollisionShape* shape = shapes_.link(l);
     if (!shape) continue;
     const size_t first = contacts.size();
-    for (const Contact& c : query.Contacts(*shape, X_WR * X_RL[l], BodyFilter::kObject, kContactSlack)) {
-      if (c.distance > kContactSlack) continue;
+    for (const Contact& c : query.Contacts(*shape, X_WR * X_RL[l], BodyFilter::kObject, slack)) {
+      if (c.distance > slack) continue;
       // The point of the link that touches, taken to the object's true surface (the collision
       // pieces are convex hulls, slightly outside a concave surface).
       GraspContact contact = ProjectToObject(c.p_shape_W);

@@ -422,17 +422,19 @@ std::vector<Contact> ContactQuery::Contacts(const CollisionShape& shape, const E
       collector.contacts.push_back(nearest);  // a lower bound on the distance to the surface
       continue;
     }
-    // A point of the shape inside the body: touching, whatever the surface does (kSolid).
-    if (against == Against::kSolid && nearest.distance < 0) {
-      bool inside = false;
-      for (const Contact& c : pieces.contacts) {
-        if (c.distance < 0 && q.world.IsInsideBody(i, c.p_shape_W)) {
-          collector.contacts.push_back(c);
-          inside = true;
-          break;
-        }
+    // The first piece contact whose deepest point of the shape lies inside the body, if any: a
+    // shape with a point inside touches the body, whatever its triangles say.
+    auto inside_contact = [&]() -> const Contact* {
+      for (const Contact& c : pieces.contacts)
+        if (c.distance < 0 && q.world.IsInsideBody(i, c.p_shape_W)) return &c;
+      return nullptr;
+    };
+    const bool solid = against == Against::kSolid && nearest.distance < 0;
+    if (solid) {
+      if (const Contact* c = inside_contact()) {
+        collector.contacts.push_back(*c);
+        continue;
       }
-      if (inside) continue;
     }
     // Near the pieces: the triangle mesh decides.
     const double band = std::min(max_distance, std::max(nearest.distance, 0.0) + kExactBand);
@@ -442,15 +444,10 @@ std::vector<Contact> ContactQuery::Contacts(const CollisionShape& shape, const E
       collector.contacts.insert(collector.contacts.end(), exact.contacts.begin(), exact.contacts.end());
       continue;
     }
-    // No triangle within the band: wholly inside the body, or in the gap between pieces and surface.
-    bool inside = false;
-    for (const Contact& c : pieces.contacts) {
-      if (c.distance < 0 && q.world.IsInsideBody(i, c.p_shape_W)) {
-        collector.contacts.push_back(c);
-        inside = true;
-        break;
-      }
-    }
+    // No triangle within the band: wholly inside the body, or in the gap between pieces and surface
+    // (for kSolid the inside test above has already said which).
+    const Contact* inside = solid ? nullptr : inside_contact();
+    if (inside) collector.contacts.push_back(*inside);
     if (!inside && band < max_distance) {
       Contact bound = nearest;  // farther than the band from the surface
       bound.distance = band;
