@@ -1,17 +1,34 @@
 #!/usr/bin/env bash
 # The paper's whole protocol (SPEC section 7) for the Barrett hand, then its tables and plots into
-# results/. Resumable: run it again after an interruption and finished runs are kept.
+# results/. It runs one shard per core on this machine (each single-threaded: the GA does not gain
+# from a second thread, whole runs do), with the GLPK backend (configs/glpk.yaml), and is
+# resumable: run it again after an interruption and finished runs are kept.
 #   scripts/reproduce_paper.sh [extra graspsynth bench options...]
-# Full size (--scenes 100 --runs 30) takes hours on 2 cores; shards spread it over machines
-# (scripts/slurm_bench.sh, scripts/parallel_bench.sh), merged by `graspsynth tables`.
+# Environment: SHARDS (default nproc), OUT (default results/bench-full), BUILD (default build).
+# Full size (--scenes 100 --runs 30) takes hours on 2 cores; scripts/slurm_bench.sh and
+# scripts/parallel_bench.sh spread the same shards over machines, merged by `graspsynth tables`.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/scripts/build.sh" >/dev/null
-out="$root/results/bench-full"
-resume=()
-[ -f "$out/raw-1-of-1.csv" ] && resume=(--resume)
+build=${BUILD:-"$root/build"}
+out=${OUT:-"$root/results/bench-full"}
+shards=${SHARDS:-$(nproc)}
+"$root/scripts/build.sh" "$build" >/dev/null
 start=$(date +%s)
-"$root/build/apps/graspsynth" bench --scenes 100 --runs 30 --hands barrett --threads "$(nproc)" --out "$out" "${resume[@]}" "$@"
-"$root/build/apps/graspsynth" tables "$out" --out "$root/results"
-echo "reproduce_paper: wall time $(( $(date +%s) - start )) s on $(nproc) cores"
+pids=()
+for k in $(seq 1 "$shards"); do
+  dir="$out/$k-of-$shards"
+  resume=()
+  [ -f "$dir/raw-$k-of-$shards.csv" ] && resume=(--resume)
+  "$build/apps/graspsynth" bench --scenes 100 --runs 30 --hands barrett --threads 1 --shard "$k/$shards" \
+    --params "$root/configs/glpk.yaml" --table-cache "$out/tables-cache" --out "$dir" "${resume[@]}" "$@" \
+    2> >(sed "s/^/[shard $k] /" >&2) &
+  pids+=($!)
+done
+status=0
+for pid in "${pids[@]}"; do wait "$pid" || status=1; done
+[ "$status" = 0 ] || { echo "reproduce_paper: a shard failed; rerun to resume it" >&2; exit 1; }
+dirs=()
+for k in $(seq 1 "$shards"); do dirs+=("$out/$k-of-$shards"); done
+"$build/apps/graspsynth" tables "${dirs[@]}" --out "$root/results"
+echo "reproduce_paper: wall time $(( $(date +%s) - start )) s, $shards shards on $(nproc) cores"
 "$root/scripts/plots.sh" "$root/results" || echo "reproduce_paper: plots skipped (see scripts/plots.sh)"
