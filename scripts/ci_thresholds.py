@@ -1,29 +1,43 @@
 #!/usr/bin/env python3
-"""Derives results/ci_thresholds.yaml from committed tables (results/reduced by default).
+"""Derives results/ci_thresholds.yaml from the committed full results.
 
-    scripts/ci_thresholds.py [TABLES_DIR] > results/ci_thresholds.yaml
+    scripts/ci_thresholds.py [TABLES_DIR [BENCH_DIR...]] > results/ci_thresholds.yaml
 
-The CI regression (tests/bench/regression_test.cc) reruns exactly the cells written here, with
-the same bench seed, so an unchanged tool reproduces the committed numbers to the grasp; the
-floors leave room for a change that moves them by chance rather than by breaking something.
-floor = committed percent - 3 standard errors of the cell, SE = 100 sqrt(p (1 - p) / n), n the
-cell's validated grasps, rounded down to 0.1 and floored at 0. ga_beats_random is set where the
-committed GA rate is ahead of random sampling's by more than two standard errors of the
-difference.
+TABLES_DIR (default results/full) holds the tables of the full protocol; BENCH_DIR (default
+TABLES_DIR/bench/*) its raw rows (.csv or .csv.xz), for the spread of the grasp tables' rate across scenes.
+
+The CI regression (tests/bench/regression_test.cc) reruns Table I for the objects named here and
+the grasp tables in scenes 1-3 and in the first REGRESSION_SCENES generated scenes of the 4X
+groups named here, with the bench seed of the full run (so its Table I and its scenes are the
+full run's own). Each floor is the committed percent minus 3 standard errors of the cell the
+regression measures, rounded down to 0.1 and floored at 0:
+- a Table I cell or a single scene (1-3): SE = 100 sqrt(p (1 - p) / n), n its validated grasps;
+- a 4X cell, the mean over REGRESSION_SCENES scenes of each scene's percent: SE = the larger of
+  that binomial SE (n = the grasps of those scenes) and the standard deviation of the per-scene
+  percents over the full run's scenes divided by sqrt(REGRESSION_SCENES).
+ga_beats_random is set where the committed GA rate is ahead of random sampling's by more than
+two standard errors of the difference.
 """
 import csv
+import glob
+import lzma
 import math
+import statistics
 import sys
+from collections import defaultdict
 from pathlib import Path
 
 # The regression bench runs these objects: the exact polyhedron and the concave mesh (contacts on
 # its true surface), about 4 minutes; all four take 10 (B's validation is the slowest).
 TABLE1_OBJECTS = ["A", "D"]
-TABLE3_SCENES = ["1", "2", "3", "4A", "4D"]  # grasp tables: scenes 1-3, means of 4X-000..004
+TABLE3_SCENES = ["1", "2", "3", "4A", "4D"]  # grasp tables: scenes 1-3, and 4X-000.. of the 4X groups
+REGRESSION_SCENES = 5  # generated scenes per 4X group in the regression (its --scenes)
+TABLE_REPLAY = 16  # grasps a grasp table replays per scene
 
 
 def rows(path):
-    with open(path) as f:
+    path = str(path)
+    with (lzma.open(path, "rt") if path.endswith(".xz") else open(path)) as f:
         return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
@@ -32,23 +46,41 @@ def se(percent, n):
     return 100 * math.sqrt(p * (1 - p) / n) if n > 0 else 0.0
 
 
-def floor_of(percent, n):
-    return max(0.0, math.floor((percent - 3 * se(percent, n)) * 10 + 1e-9) / 10)
+def floor_of(percent, s):
+    return max(0.0, math.floor((percent - 3 * s) * 10 + 1e-9) / 10)
 
 
-def cell(percent, n):
-    s = se(percent, n)
+def cell(percent, n, s=None):
+    s = se(percent, n) if s is None else s
     note = f"{percent:.2f} - 3 * {s:.2f}" + (" < 0" if percent - 3 * s < 0 else "")
-    return f"{{committed: {percent:.2f}, n: {n}, floor: {floor_of(percent, n):.1f}}}", note
+    return f"{{committed: {percent:.2f}, n: {n}, floor: {floor_of(percent, s):.1f}}}", note
+
+
+def table_percents_by_scene(bench_dirs):
+    """(group, scene) -> percent of the grasp tables' replayed grasps, from raw rows."""
+    counts = defaultdict(lambda: [0, 0])
+    for d in bench_dirs:
+        for f in sorted(glob.glob(f"{d}/raw-*-of-*.csv") + glob.glob(f"{d}/raw-*-of-*.csv.xz")):
+            for r in rows(f):
+                if r["experiment"] == "table2" and r["method"] == "table" and r["hand"] == "barrett":
+                    c = counts[r["scene"]]
+                    c[0] += 1
+                    c[1] += r["valid"] == "1"
+    by_group = defaultdict(list)
+    for scene, (validated, valid) in counts.items():
+        by_group[scene[:2]].append(100 * valid / validated)
+    return by_group
 
 
 def main():
-    tables = Path(sys.argv[1] if len(sys.argv) > 1 else "results/reduced")
+    tables = Path(sys.argv[1] if len(sys.argv) > 1 else "results/full")
+    bench_dirs = sys.argv[2:] or sorted(glob.glob(str(tables / "bench" / "*")))
     t1 = {(r["object"], r["method"]): r for r in rows(tables / "table1_ga_vs_random.csv") if r["hand"] == "barrett"}
     t3 = {(r["scene"], r["method"]): r for r in rows(tables / "table3_baselines.csv") if r["hand"] == "barrett"}
+    per_scene = table_percents_by_scene(bench_dirs)
     print(f"# Success-rate floors for the CI regression (tests/bench/regression_test.cc), written by")
     print(f"# scripts/ci_thresholds.py from the committed tables in {tables}/ (see results/README.md).")
-    for line in __doc__.strip().splitlines()[4:]:
+    for line in __doc__.strip().splitlines()[7:]:
         print("#" + (" " + line if line else ""))
     print("table1:")
     for o in TABLE1_OBJECTS:
@@ -64,7 +96,17 @@ def main():
     print("table3_table:")
     for s in TABLE3_SCENES:
         r = t3[(s, "table")]
-        value, note = cell(float(r["percent"]), int(r["validated"]))
+        percent = float(r["percent"])
+        if s.startswith("4"):
+            n = REGRESSION_SCENES * TABLE_REPLAY
+            spread = per_scene.get(s, [])
+            if len(spread) < 2:
+                sys.exit(f"ci_thresholds: no per-scene raw rows for {s} in {bench_dirs}")
+            s_scenes = statistics.stdev(spread) / math.sqrt(REGRESSION_SCENES)
+            value, note = cell(percent, n, max(se(percent, n), s_scenes))
+            note += f" (SE over {REGRESSION_SCENES} of the {len(spread)} scenes)"
+        else:
+            value, note = cell(percent, int(r["validated"]))
         print(f"  \"{s}\": {value}    # {note}")
 
 

@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # The paper's whole protocol (SPEC section 7) for the Barrett hand, then its tables and plots into
-# results/. It runs one shard per core on this machine (each single-threaded: the GA does not gain
+# results/full/. It runs one shard per core on this machine (each single-threaded: the GA does not gain
 # from a second thread, whole runs do), with the GLPK backend (configs/glpk.yaml), and is
 # resumable: run it again after an interruption and finished runs are kept.
 #   scripts/reproduce_paper.sh [extra graspsynth bench options...]
-# Environment: SHARDS (default nproc), OUT (default results/bench-full), BUILD (default build).
+# Environment: SHARDS (default nproc), OUT (default results/full/bench), BUILD (default build).
+# The committed raw rows are xz-compressed (their CSV is ~70 MB): `xz -dk results/full/bench/*/*.xz`
+# before resuming or re-tabulating them.
 # Full size (--scenes 100 --runs 30) takes hours on 2 cores; scripts/slurm_bench.sh and
 # scripts/parallel_bench.sh spread the same shards over machines, merged by `graspsynth tables`.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD:-"$root/build"}
-out=${OUT:-"$root/results/bench-full"}
+out=${OUT:-"$root/results/full/bench"}
 shards=${SHARDS:-$(nproc)}
 "$root/scripts/build.sh" "$build" >/dev/null
 start=$(date +%s)
@@ -29,6 +31,6 @@ for pid in "${pids[@]}"; do wait "$pid" || status=1; done
 [ "$status" = 0 ] || { echo "reproduce_paper: a shard failed; rerun to resume it" >&2; exit 1; }
 dirs=()
 for k in $(seq 1 "$shards"); do dirs+=("$out/$k-of-$shards"); done
-"$build/apps/graspsynth" tables "${dirs[@]}" --out "$root/results"
+"$build/apps/graspsynth" tables "${dirs[@]}" --out "$root/results/full"
 echo "reproduce_paper: wall time $(( $(date +%s) - start )) s, $shards shards on $(nproc) cores"
-"$root/scripts/plots.sh" "$root/results" || echo "reproduce_paper: plots skipped (see scripts/plots.sh)"
+"$root/scripts/plots.sh" "$root/results/full" || echo "reproduce_paper: plots skipped (see scripts/plots.sh)"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A Slurm job array running the full protocol as N shards, one per array task; merge afterwards:
 #   sbatch --array=1-32 scripts/slurm_bench.sh 32
-#   build/apps/graspsynth tables results/shards/* --out results
+#   build/apps/graspsynth tables results/shards/* --out results/full
 # Every task writes its own directory; rerunning a task resumes it.
 #SBATCH --job-name=graspsynth-bench
 #SBATCH --cpus-per-task=2
@@ -14,4 +14,4 @@ out="$root/results/shards/$k-of-$shards"
 resume=()
 [ -f "$out/raw-$k-of-$shards.csv" ] && resume=(--resume)
 "$root/build/apps/graspsynth" bench --scenes 100 --runs 30 --hands barrett --threads "${SLURM_CPUS_PER_TASK:-1}" \
-  --shard "$k/$shards" --out "$out" "${resume[@]}"
+  --shard "$k/$shards" --params "$root/configs/glpk.yaml" --out "$out" "${resume[@]}"
