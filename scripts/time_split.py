@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Where a bench's time went, from its raw rows (one or many shard directories).
+"""Where a bench's time went, from its raw rows (.csv or .csv.xz; one or many shard directories).
 
     scripts/time_split.py DIR [DIR...]
 
@@ -10,6 +10,7 @@ number of shards running at once.
 """
 import csv
 import glob
+import lzma
 import sys
 from collections import defaultdict
 
@@ -17,12 +18,12 @@ from collections import defaultdict
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
-    files = [f for d in sys.argv[1:] for f in sorted(glob.glob(f"{d}/raw-*-of-*.csv"))]
+    files = [f for d in sys.argv[1:] for f in sorted(glob.glob(f"{d}/raw-*-of-*.csv") + glob.glob(f"{d}/raw-*-of-*.csv.xz"))]
     maps, search, validation, grasps, runs = (defaultdict(float), defaultdict(float), defaultdict(float),
                                               defaultdict(int), defaultdict(int))
     seen_scene, seen_run = set(), set()
     for f in files:
-        with open(f) as fh:
+        with (lzma.open(f, "rt") if f.endswith(".xz") else open(f)) as fh:
             for r in csv.DictReader(fh):
                 key = (r["experiment"], r["object"], r["method"])
                 scene = (r["hand"], r["experiment"], r["scene"])

@@ -1,0 +1,35 @@
+#!/usr/bin/env python3
+"""Why validated grasps failed, from a bench's raw rows (one or many shard directories):
+percent of each validation `reason` per experiment, scene group and method.
+
+    scripts/reasons.py DIR [DIR...]
+"""
+import csv
+import glob
+import lzma
+import sys
+from collections import Counter, defaultdict
+
+REASONS = ["ok", "not_force_closure", "too_few_contacts", "start_in_collision", "obstacle_collision", "no_candidate", "error"]
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    counts = defaultdict(Counter)
+    for d in sys.argv[1:]:
+        for f in sorted(glob.glob(f"{d}/raw-*-of-*.csv") + glob.glob(f"{d}/raw-*-of-*.csv.xz")):
+            with (lzma.open(f, "rt") if f.endswith(".xz") else open(f)) as fh:
+                for r in csv.DictReader(fh):
+                    group = r["scene"][:2] if r["scene"].startswith("4") else r["scene"]
+                    counts[(r["experiment"], group, r["method"])][r["reason"]] += 1
+    print("| experiment | scene | method | validated | " + " | ".join(REASONS) + " |")
+    print("|---|---|---|---|" + "---|" * len(REASONS))
+    for key in sorted(counts):
+        c = counts[key]
+        n = sum(c.values())
+        print(f"| {' | '.join(key)} | {n} | " + " | ".join(f"{100 * c[x] / n:.1f}" for x in REASONS) + " |")
+
+
+if __name__ == "__main__":
+    main()
