@@ -141,7 +141,8 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
   try {
     RunBench(b, [&](const BenchProgress& p) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double rate = elapsed > 0 ? p.jobs_done / elapsed : 0;
+      // The rate of the jobs run by this process: on --resume, those already in the rows took no time.
+      const double rate = elapsed > 0 ? (p.jobs_done - p.jobs_resumed) / elapsed : 0;
       const double eta = rate > 0 ? (p.jobs_total - p.jobs_done) / rate : 0;
       if (terminal) {
         const int width = 30, filled = p.units_total ? width * p.units_done / p.units_total : width;

@@ -369,6 +369,7 @@ void RunBench(const BenchOptions& o, const std::function<void(const BenchProgres
     for (const Job& j : u.jobs)
       if (!done.count(JobKey(u.hand, u.experiment, u.scene, j.method, j.run))) todo.push_back(&j);
     p.jobs_done += static_cast<int>(u.jobs.size() - todo.size());
+    p.jobs_resumed += static_cast<int>(u.jobs.size() - todo.size());
     if (!todo.empty()) {
       // The one try/catch of the batch sits at the job boundary: a failed job becomes a row.
       std::optional<Scene> scene;

@@ -63,7 +63,8 @@ std::vector<RawRow> ReadRawRows(const std::filesystem::path& file);
 struct BenchProgress {
   int units_done{0}, units_total{0};
   int jobs_done{0}, jobs_total{0};
-  std::string unit;  ///< the unit just finished
+  int jobs_resumed{0};  ///< of jobs_done, those found finished in the rows on --resume (not run now)
+  std::string unit;     ///< the unit just finished
 };
 
 /// Runs this shard of the bench; writes out/raw-K-of-N.csv and out/bench.yaml (the context).
