@@ -18,14 +18,14 @@ regression measures, rounded down to 0.1 and floored at 0:
 ga_beats_random is set where the committed GA rate is ahead of random sampling's by more than
 two standard errors of the difference.
 """
-import csv
 import glob
-import lzma
 import math
 import statistics
 import sys
 from collections import defaultdict
 from pathlib import Path
+
+from raw_rows import raw_files, read_rows
 
 # The regression bench runs these objects: the exact polyhedron and the concave mesh (contacts on
 # its true surface), about 4 minutes; all four take 10 (B's validation is the slowest).
@@ -33,12 +33,6 @@ TABLE1_OBJECTS = ["A", "D"]
 TABLE3_SCENES = ["1", "2", "3", "4A", "4D"]  # grasp tables: scenes 1-3, and 4X-000.. of the 4X groups
 REGRESSION_SCENES = 5  # generated scenes per 4X group in the regression (its --scenes)
 TABLE_REPLAY = 16  # grasps a grasp table replays per scene
-
-
-def rows(path):
-    path = str(path)
-    with (lzma.open(path, "rt") if path.endswith(".xz") else open(path)) as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
 def se(percent, n):
@@ -59,13 +53,12 @@ def cell(percent, n, s=None):
 def table_percents_by_scene(bench_dirs):
     """(group, scene) -> percent of the grasp tables' replayed grasps, from raw rows."""
     counts = defaultdict(lambda: [0, 0])
-    for d in bench_dirs:
-        for f in sorted(glob.glob(f"{d}/raw-*-of-*.csv") + glob.glob(f"{d}/raw-*-of-*.csv.xz")):
-            for r in rows(f):
-                if r["experiment"] == "table2" and r["method"] == "table" and r["hand"] == "barrett":
-                    c = counts[r["scene"]]
-                    c[0] += 1
-                    c[1] += r["valid"] == "1"
+    for f in raw_files(bench_dirs):
+        for r in read_rows(f):
+            if r["experiment"] == "table2" and r["method"] == "table" and r["hand"] == "barrett":
+                c = counts[r["scene"]]
+                c[0] += 1
+                c[1] += r["valid"] == "1"
     by_group = defaultdict(list)
     for scene, (validated, valid) in counts.items():
         by_group[scene[:2]].append(100 * valid / validated)
@@ -75,8 +68,8 @@ def table_percents_by_scene(bench_dirs):
 def main():
     tables = Path(sys.argv[1] if len(sys.argv) > 1 else "results/full")
     bench_dirs = sys.argv[2:] or sorted(glob.glob(str(tables / "bench" / "*")))
-    t1 = {(r["object"], r["method"]): r for r in rows(tables / "table1_ga_vs_random.csv") if r["hand"] == "barrett"}
-    t3 = {(r["scene"], r["method"]): r for r in rows(tables / "table3_baselines.csv") if r["hand"] == "barrett"}
+    t1 = {(r["object"], r["method"]): r for r in read_rows(tables / "table1_ga_vs_random.csv") if r["hand"] == "barrett"}
+    t3 = {(r["scene"], r["method"]): r for r in read_rows(tables / "table3_baselines.csv") if r["hand"] == "barrett"}
     per_scene = table_percents_by_scene(bench_dirs)
     print(f"# Success-rate floors for the CI regression (tests/bench/regression_test.cc), written by")
     print(f"# scripts/ci_thresholds.py from the committed tables in {tables}/ (see results/README.md).")

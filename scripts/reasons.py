@@ -5,10 +5,10 @@ percent of each validation `reason` per experiment, scene group and method.
     scripts/reasons.py DIR [DIR...]
 """
 import csv
-import glob
-import lzma
 import sys
 from collections import Counter, defaultdict
+
+from raw_rows import open_text, raw_files
 
 REASONS = ["ok", "not_force_closure", "too_few_contacts", "start_in_collision", "obstacle_collision", "no_candidate", "error"]
 
@@ -17,12 +17,11 @@ def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
     counts = defaultdict(Counter)
-    for d in sys.argv[1:]:
-        for f in sorted(glob.glob(f"{d}/raw-*-of-*.csv") + glob.glob(f"{d}/raw-*-of-*.csv.xz")):
-            with (lzma.open(f, "rt") if f.endswith(".xz") else open(f)) as fh:
-                for r in csv.DictReader(fh):
-                    group = r["scene"][:2] if r["scene"].startswith("4") else r["scene"]
-                    counts[(r["experiment"], group, r["method"])][r["reason"]] += 1
+    for f in raw_files(sys.argv[1:]):
+        with open_text(f) as fh:
+            for r in csv.DictReader(fh):
+                group = r["scene"][:2] if r["scene"].startswith("4") else r["scene"]
+                counts[(r["experiment"], group, r["method"])][r["reason"]] += 1
     print("| experiment | scene | method | validated | " + " | ".join(REASONS) + " |")
     print("|---|---|---|---|" + "---|" * len(REASONS))
     for key in sorted(counts):

@@ -9,21 +9,21 @@ runs that made them. Shards run side by side, so their sum exceeds the wall time
 number of shards running at once.
 """
 import csv
-import glob
-import lzma
 import sys
 from collections import defaultdict
+
+from raw_rows import open_text, raw_files
 
 
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
-    files = [f for d in sys.argv[1:] for f in sorted(glob.glob(f"{d}/raw-*-of-*.csv") + glob.glob(f"{d}/raw-*-of-*.csv.xz"))]
+    files = raw_files(sys.argv[1:])
     maps, search, validation, grasps, runs = (defaultdict(float), defaultdict(float), defaultdict(float),
                                               defaultdict(int), defaultdict(int))
     seen_scene, seen_run = set(), set()
     for f in files:
-        with (lzma.open(f, "rt") if f.endswith(".xz") else open(f)) as fh:
+        with open_text(f) as fh:
             for r in csv.DictReader(fh):
                 key = (r["experiment"], r["object"], r["method"])
                 scene = (r["hand"], r["experiment"], r["scene"])

@@ -14,7 +14,6 @@ double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 constexpr double kResolution = 1e-5;  // m; bisection of the back-off stops at this motion
 constexpr double kNormalProbe = 1e-3;  // m; how far out the edge-normal probe looks
 
-
 // The deepest penetration of any link into the bodies of the filter, and whether any link
 // touches one (signed distance <= 0); the touching pairs when `touches` is given. With `any`,
 // only whether: it stops at the first touching link.
