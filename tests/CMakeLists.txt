@@ -1,11 +1,16 @@
-# graspsynth_test(NAME SOURCES... [DEPS ...]): one GoogleTest executable registered with CTest.
+# graspsynth_test(NAME SOURCES... [DEPS ...] [PROPERTIES ...]): one GoogleTest executable
+# registered with CTest; PROPERTIES are CTest test properties for each of its tests.
 function(graspsynth_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ${GRASPSYNTH_SOURCE_DIR_DEFINE})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  if(ARG_PROPERTIES)
+    set(properties PROPERTIES ${ARG_PROPERTIES})
+  endif()
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+    ${properties})
 endfunction()
 
 # Core, params, geometry, force closure.
@@ -54,4 +59,7 @@ graspsynth_test(validate_end_to_end_test SOURCES validate/end_to_end_test.cc DEP
 graspsynth_test(baselines_test SOURCES baselines/baselines_test.cc DEPS graspsynth::baselines graspsynth::run)
 graspsynth_test(paper_scenes_test SOURCES scene/paper_scenes_test.cc DEPS graspsynth::run)
 graspsynth_test(bench_test SOURCES bench/bench_test.cc DEPS graspsynth_cli graspsynth::bench)
-graspsynth_test(bench_regression_test SOURCES bench/regression_test.cc DEPS graspsynth_cli graspsynth::bench yaml-cpp)
+# The reduced bench is the longest test (~6 min on 2 cores): a high COST makes a fresh
+# `ctest -j` start it first instead of last, which cuts the suite's wall time by ~3 min.
+graspsynth_test(bench_regression_test SOURCES bench/regression_test.cc DEPS graspsynth_cli graspsynth::bench yaml-cpp
+  PROPERTIES COST 10000)
