@@ -16,6 +16,9 @@ namespace graspsynth {
 namespace {
 
 constexpr char kTableVersion[] = "graspsynth grasp table v1";
+// Part of the cache key: bump it when a change to validation changes which grasps a build keeps,
+// so that tables cached by an older build are rebuilt, not reused.
+constexpr char kTableBuildRevision[] = "build 2: hulls of nearly coplanar wrenches retried joggled";
 
 // A unit vector perpendicular to the unit vector v (deterministic).
 Eigen::Vector3d Perpendicular(const Eigen::Vector3d& v) {
@@ -216,6 +219,7 @@ void ObjectFrameStats(const Mesh& mesh, Eigen::Vector3d* centroid, double* radiu
 std::string GraspTableKey(const Scene& scene, const Params& params) {
   Fnv f;
   f.Text(kTableVersion);
+  f.Text(kTableBuildRevision);
   const BodyGeometry& g = *scene.object.geometry;
   f.Mesh(g.surface);
   for (const graspsynth::Mesh& piece : g.convex_pieces) f.Mesh(piece);

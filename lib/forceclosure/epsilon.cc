@@ -10,6 +10,40 @@ extern "C" {
 
 namespace graspsynth {
 
+namespace {
+
+// One qhull run on the points (column-major 6 × m) with the given options; the smallest distance
+// from the origin to a facet's hyperplane (negative when the origin is outside), or qhull's exit
+// code when it could not build the hull.
+struct HullRun {
+  int exitcode{0};
+  double nearest{0};
+};
+
+HullRun RunQhull(std::vector<coordT>& points, int m, const char* flags) {
+  qhT storage;
+  qhT* qh = &storage;
+  FILE* errfile = std::fopen("/dev/null", "w");
+  qh_zero(qh, errfile);
+  char options[32];
+  std::snprintf(options, sizeof(options), "qhull %s", flags);
+  HullRun run;
+  run.exitcode = qh_new_qhull(qh, 6, m, points.data(), False, options, nullptr, errfile);
+  if (run.exitcode == 0) {
+    // Inside iff the origin is on the inner side of every facet: normal·0 + offset < 0.
+    run.nearest = std::numeric_limits<double>::infinity();
+    facetT* facet;
+    FORALLfacets { run.nearest = std::min(run.nearest, -facet->offset); }
+  }
+  qh_freeqhull(qh, !qh_ALL);
+  int curlong, totlong;
+  qh_memfreeshort(qh, &curlong, &totlong);
+  std::fclose(errfile);
+  return run;
+}
+
+}  // namespace
+
 HullTest WrenchHullTest(const Eigen::MatrixXd& W) {
   HullTest result;
   const int m = static_cast<int>(W.cols());
@@ -17,27 +51,22 @@ HullTest WrenchHullTest(const Eigen::MatrixXd& W) {
   std::vector<coordT> points(static_cast<size_t>(m) * 6);
   for (int j = 0; j < m; ++j)
     for (int r = 0; r < 6; ++r) points[static_cast<size_t>(j) * 6 + r] = W(r, j);
-  qhT storage;
-  qhT* qh = &storage;
-  FILE* errfile = std::fopen("/dev/null", "w");
-  qh_zero(qh, errfile);
   // qhull's default options (merged facets, Qx in 6-D): without merging (Q0) qhull stops on
   // precision errors for many of these wrench sets.
-  char options[] = "qhull";
-  const int exitcode = qh_new_qhull(qh, 6, m, points.data(), False, options, nullptr, errfile);
-  if (exitcode == 0) {
-    // Inside iff the origin is on the inner side of every facet: normal·0 + offset < 0.
-    double nearest = std::numeric_limits<double>::infinity();
-    facetT* facet;
-    FORALLfacets { nearest = std::min(nearest, -facet->offset); }
-    result.hull_built = true;
-    result.epsilon = nearest > 0 ? nearest : 0.0;
+  HullRun run = RunQhull(points, m, "");
+  // Contacts along a nearly flat patch (a pad on a face of a mesh, normals a few 1e-5 apart) give
+  // nearly coplanar wrenches, on which merging can fail with a precision, topology or wide-facet
+  // error even with the origin deep inside (found on 1.3 % of the large mug's table grasps). The
+  // joggled input (QJ: coordinates perturbed by ~1e-11 relative) builds those hulls, and its ε
+  // differs from the exact one by about that much. A singular input (rank < 6) still fails: the
+  // origin is not interior.
+  if (run.exitcode == qh_ERRprec || run.exitcode == qh_ERRtopology || run.exitcode == qh_ERRwide) {
+    run = RunQhull(points, m, "QJ");
   }
-  // A degenerate (rank < 6) input makes qhull fail: the origin is not interior.
-  qh_freeqhull(qh, !qh_ALL);
-  int curlong, totlong;
-  qh_memfreeshort(qh, &curlong, &totlong);
-  std::fclose(errfile);
+  if (run.exitcode == 0) {
+    result.hull_built = true;
+    result.epsilon = run.nearest > 0 ? run.nearest : 0.0;
+  }
   return result;
 }
 

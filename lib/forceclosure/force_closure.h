@@ -64,7 +64,8 @@ InteriorLp InteriorLpSolve(const Eigen::MatrixXd& W, LpSolver solver);
 
 /// The convex hull of the wrench columns (qhull, 6-D) and the Ferrari–Canny L1 quality: the
 /// radius of the largest ball about the origin inside the hull; 0 when the origin is not strictly
-/// inside or the hull cannot be built (rank < 6, fewer than 7 columns).
+/// inside or the hull cannot be built (rank < 6, fewer than 7 columns). A nearly degenerate set
+/// that qhull's merging cannot build is retried with joggled input (QJ).
 struct HullTest {
   bool hull_built{false};
   double epsilon{0};

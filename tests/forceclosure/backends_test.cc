@@ -37,6 +37,46 @@ TEST(Epsilon, HypercubeIsOne) {
   EXPECT_NEAR(WrenchHullTest(W).epsilon, 1.0, 1e-12);
 }
 
+// Two pads pressing opposite faces x = ±0.03 of a box, each an n × n grid of contacts over
+// |y|, |z| ≤ 0.01, the faces bent by `bend` (x = ±(0.03 − bend·(y² + z²)), normals to match).
+std::vector<ContactPoint> Pads(int n, double bend) {
+  std::vector<ContactPoint> contacts;
+  for (int s : {1, -1}) {
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        const double y = -0.01 + 0.02 * i / (n - 1), z = -0.01 + 0.02 * j / (n - 1);
+        const V p(s * (0.03 - bend * (y * y + z * z)), y, z);
+        const V outward = V(s, s * 2 * bend * y, s * 2 * bend * z).normalized();
+        contacts.push_back({p, -outward});
+      }
+    }
+  }
+  return contacts;
+}
+
+TEST(Epsilon, NearlyFlatPadsKeepTheFlatPadsEpsilon) {
+  // A pad's grid of contacts on a flat face adds nothing to the hull of its four corners (each
+  // wrench is affine in the contact point), and bending the face by 1e-4..1e-3 m⁻¹ moves the
+  // contacts by < 1e-6 m: ε must stay that of the flat corners. Such nearly coplanar wrench sets
+  // make qhull's merging fail ("wide facet" errors), as on real meshes' flat patches; a hull test
+  // that gives up on them would call these firm grasps not in force closure.
+  const ForceClosureOptions options;
+  const V centre(0.001, 0.0002, -0.0003);
+  const double radius = 0.05;
+  const HullTest corners = WrenchHullTest(WrenchMatrix(Pads(2, 0), centre, radius, options));
+  ASSERT_TRUE(corners.hull_built);
+  ASSERT_GT(corners.epsilon, 0.1);
+  for (int n : {3, 4, 5}) {
+    for (double bend : {0.0, 1e-4, 1e-3}) {
+      const std::vector<ContactPoint> pads = Pads(n, bend);
+      ASSERT_TRUE(TestForceClosure(pads, centre, radius, options).in_force_closure) << n << " " << bend;
+      const HullTest hull = WrenchHullTest(WrenchMatrix(pads, centre, radius, options));
+      EXPECT_TRUE(hull.hull_built) << n << " × " << n << " contacts per pad, bend " << bend;
+      EXPECT_NEAR(hull.epsilon, corners.epsilon, 1e-5) << n << " × " << n << " contacts per pad, bend " << bend;
+    }
+  }
+}
+
 TEST(ForceClosureCases, KnownAnswersWithBothBackends) {
   for (LpSolver solver : {LpSolver::kIpopt, LpSolver::kGlpk}) {
     ForceClosureOptions o;
