@@ -56,7 +56,7 @@ HullTest WrenchHullTest(const Eigen::MatrixXd& W) {
   HullRun run = RunQhull(points, m, "");
   // Contacts along a nearly flat patch (a pad on a face of a mesh, normals a few 1e-5 apart) give
   // nearly coplanar wrenches, on which merging can fail with a precision, topology or wide-facet
-  // error even with the origin deep inside (found on 1.3 % of the large mug's table grasps). The
+  // error even with the origin deep inside (15 of the large mug's 1,252 table grasps). The
   // joggled input (QJ: coordinates perturbed by ~1e-11 relative) builds those hulls, and its ε
   // differs from the exact one by about that much. A singular input (rank < 6) still fails: the
   // origin is not interior.

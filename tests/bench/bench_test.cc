@@ -13,6 +13,8 @@
 #include <sstream>
 #include <thread>
 
+#include <yaml-cpp/yaml.h>
+
 #include "bench/bench.h"
 #include "cli.h"
 #include "util/test_util.h"
@@ -123,6 +125,30 @@ TEST_F(Bench, AnIndependentScriptRecomputesTheTablesFromTheRawRows) {
   const std::string command = "python3 " + (testing::SourceDir() / "tests/bench/recompute_tables.py").string() + " " +
                               written.string() + " " + (dir_ / "one").string();
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
+}
+
+
+// The generated scenes committed beside the raw rows of results/ name their meshes and hand by
+// paths relative to their own folder: each must point at a file of this tree (they are written
+// where the bench ran; a run made elsewhere and copied in must have its paths rewritten).
+TEST(CommittedResults, EveryScenePointsAtFilesOfTheTree) {
+  namespace fs = std::filesystem;
+  int scenes = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(testing::SourceDir() / "results")) {
+    const fs::path& file = entry.path();
+    if (file.extension() != ".yaml" || file.parent_path().filename() != "scenes") continue;
+    ++scenes;
+    const YAML::Node scene = YAML::LoadFile(file.string());
+    std::vector<std::string> paths{scene["hand"].as<std::string>()};
+    std::vector<YAML::Node> bodies{scene["object"]};
+    for (const YAML::Node& obstacle : scene["obstacles"]) bodies.push_back(obstacle);
+    for (const YAML::Node& body : bodies)
+      for (const char* key : {"mesh", "collision", "decomposition"})
+        if (body[key]) paths.push_back(body[key].as<std::string>());
+    for (const std::string& path : paths)
+      EXPECT_TRUE(fs::is_regular_file(file.parent_path() / path)) << file << ": " << path;
+  }
+  EXPECT_GT(scenes, 0);
 }
 
 }  // namespace
