@@ -43,7 +43,12 @@ const char kHelp[] =
 
 std::string Num(double x) { return std::isfinite(x) ? FormatDouble(x) : "null"; }
 
-std::string Vec(const Eigen::Vector3d& v) { return "[" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + "]"; }
+std::string Vec(const Eigen::Vector3d& v) {
+  // Appended piece by piece: "[" + std::string trips GCC 12's false -Wrestrict.
+  std::string s = "[";
+  s += Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + "]";
+  return s;
+}
 
 std::string PoseJson(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q = CanonicalQuat(X);

@@ -374,7 +374,10 @@ std::vector<ObjectDesign> BuildObjectLibrary() {
 namespace {
 
 std::string Vec(const Vector3d& v) {
-  return "[" + FormatDouble(v.x()) + ", " + FormatDouble(v.y()) + ", " + FormatDouble(v.z()) + "]";
+  // Appended piece by piece: "[" + std::string trips GCC 12's false -Wrestrict.
+  std::string s = "[";
+  s += FormatDouble(v.x()) + ", " + FormatDouble(v.y()) + ", " + FormatDouble(v.z()) + "]";
+  return s;
 }
 
 std::string PrimitivesYaml(const ObjectDesign& o) {
