@@ -58,7 +58,7 @@ graspsynth_test(validate_test SOURCES validate/validate_test.cc DEPS graspsynth:
 graspsynth_test(validate_end_to_end_test SOURCES validate/end_to_end_test.cc DEPS graspsynth_cli graspsynth_independent_check)
 graspsynth_test(baselines_test SOURCES baselines/baselines_test.cc DEPS graspsynth::baselines graspsynth::run)
 graspsynth_test(paper_scenes_test SOURCES scene/paper_scenes_test.cc DEPS graspsynth::run)
-graspsynth_test(bench_test SOURCES bench/bench_test.cc DEPS graspsynth_cli graspsynth::bench yaml-cpp)
+graspsynth_test(bench_test SOURCES bench/bench_test.cc DEPS graspsynth_cli graspsynth::bench graspsynth::scene yaml-cpp)
 # The reduced bench is the longest test (~6 min on 2 cores): a high COST makes a fresh
 # `ctest -j` start it first instead of last, which cuts the suite's wall time by ~3 min.
 graspsynth_test(bench_regression_test SOURCES bench/regression_test.cc DEPS graspsynth_cli graspsynth::bench yaml-cpp

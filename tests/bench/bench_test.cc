@@ -17,6 +17,8 @@
 
 #include "bench/bench.h"
 #include "cli.h"
+#include "core/diagnostics.h"
+#include "scene/scene.h"
 #include "util/test_util.h"
 
 namespace graspsynth {
@@ -127,17 +129,20 @@ TEST_F(Bench, AnIndependentScriptRecomputesTheTablesFromTheRawRows) {
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
 }
 
-
 // The generated scenes committed beside the raw rows of results/ name their meshes and hand by
 // paths relative to their own folder: each must point at a file of this tree (they are written
-// where the bench ran; a run made elsewhere and copied in must have its paths rewritten).
+// where the bench ran; a run made elsewhere and copied in must have its paths rewritten). Every
+// scene's paths are checked from its YAML (loading all ~420 would take minutes), and one scene
+// per folder is loaded by LoadScene itself.
 TEST(CommittedResults, EveryScenePointsAtFilesOfTheTree) {
   namespace fs = std::filesystem;
   int scenes = 0;
+  std::map<fs::path, fs::path> one_per_folder;
   for (const auto& entry : fs::recursive_directory_iterator(testing::SourceDir() / "results")) {
     const fs::path& file = entry.path();
     if (file.extension() != ".yaml" || file.parent_path().filename() != "scenes") continue;
     ++scenes;
+    one_per_folder.emplace(file.parent_path(), file);
     const YAML::Node scene = YAML::LoadFile(file.string());
     std::vector<std::string> paths{scene["hand"].as<std::string>()};
     std::vector<YAML::Node> bodies{scene["object"]};
@@ -149,6 +154,10 @@ TEST(CommittedResults, EveryScenePointsAtFilesOfTheTree) {
       EXPECT_TRUE(fs::is_regular_file(file.parent_path() / path)) << file << ": " << path;
   }
   EXPECT_GT(scenes, 0);
+  for (const auto& [folder, file] : one_per_folder) {
+    Diagnostics diagnostics;
+    EXPECT_TRUE(LoadScene(file, Params{}, diagnostics).has_value()) << diagnostics.FormatAll();
+  }
 }
 
 }  // namespace
