@@ -13,9 +13,9 @@
 # two standard errors of the difference.
 table1:
   A:
-    ga: {committed: 32.64, n: 1008, floor: 28.2}    # 32.64 - 3 * 1.48
+    ga: {committed: 33.13, n: 1008, floor: 28.6}    # 33.13 - 3 * 1.48
     random: {committed: 15.48, n: 1008, floor: 12.0}    # 15.48 - 3 * 1.14
-    ga_beats_random: true    # 32.64 vs 15.48, SE of the difference 1.87
+    ga_beats_random: true    # 33.13 vs 15.48, SE of the difference 1.87
   D:
     ga: {committed: 35.52, n: 1008, floor: 30.9}    # 35.52 - 3 * 1.51
     random: {committed: 29.27, n: 1008, floor: 24.9}    # 29.27 - 3 * 1.43

@@ -1,68 +1,85 @@
 #!/usr/bin/env python3
 """Prints results/README.md's tables (markdown) from a directory of `graspsynth tables` output,
-each beside the paper's numbers (Berenson & Srinivasa 2008, Tables II-IV; Table I's values are
-not in the paper's text).
+each beside the paper's numbers (Berenson & Srinivasa 2008, Tables I-IV; Table III is the
+Barrett hand's only in the paper).
 
-    scripts/results_tables.py results/full
+    scripts/results_tables.py results/full                 # the Barrett hand's rows
+    scripts/results_tables.py results/shadow-reduced shadow
 """
 import csv
 import sys
 from pathlib import Path
 
-PAPER_TABLE2 = {"1": 96.3, "2": 97.5, "3": 83.3, "4A": 84.4, "4B": 88.7, "4C": 80.3, "4D": 54.7}
-PAPER_PRIMITIVES = {"1": 0, "2": 0, "3": 0.95, "4A": 12.8, "4B": 12.2, "4C": 12.4, "4D": 10.2}
-PAPER_TABLES = {"1": 0.68, "2": 0, "3": 2.33, "4A": 44.9, "4B": 51.7, "4C": 48.3, "4D": 53.2}
-# Barrett hand: CylCM, ConCM, cost function, total (s), validation per grasp (s).
-PAPER_TABLE4 = {"A": (0.164, 1.15, 0.994, 2.31, 0.42), "B": (0.475, 1.90, 1.01, 3.38, 0.48),
-                "C": (0.552, 2.79, 1.13, 4.47, 0.50), "D": (0.413, 3.84, 1.31, 5.57, 0.42)}
+# The paper's Tables I, II and IV per hand; Table III (the baselines) for the Barrett hand only.
+PAPER = {
+    "barrett": {
+        "table1": {"A": (98.8, 73.2), "B": (78.6, 31.9), "C": (72.2, 60.0), "D": (60.1, 39.3)},  # GA, random
+        "table2": {"1": 96.3, "2": 97.5, "3": 83.3, "4A": 84.4, "4B": 88.7, "4C": 80.3, "4D": 54.7},
+        "primitives": {"1": 0, "2": 0, "3": 0.95, "4A": 12.8, "4B": 12.2, "4C": 12.4, "4D": 10.2},
+        "table": {"1": 0.68, "2": 0, "3": 2.33, "4A": 44.9, "4B": 51.7, "4C": 48.3, "4D": 53.2},
+        # CylCM, ConCM, cost function, total (s), validation per grasp (s).
+        "table4": {"A": (0.164, 1.15, 0.994, 2.31, 0.42), "B": (0.475, 1.90, 1.01, 3.38, 0.48),
+                   "C": (0.552, 2.79, 1.13, 4.47, 0.50), "D": (0.413, 3.84, 1.31, 5.57, 0.42)},
+    },
+    "shadow": {
+        "table1": {"A": (91.1, 81.3), "B": (94.8, 66.4), "C": (96.9, 81.4), "D": (68.3, 70.8)},
+        "table2": {"1": 82.9, "2": 95.0, "3": 96.3, "4A": 91.9, "4B": 94.0, "4C": 90.0, "4D": 43.5},
+        "table4": {"A": (0.169, 1.21, 1.28, 2.67, 0.78), "B": (0.475, 1.97, 1.47, 3.91, 1.20),
+                   "C": (0.576, 2.88, 1.52, 4.98, 1.22), "D": (0.428, 4.03, 1.72, 6.18, 0.88)},
+    },
+}
 SCENES = ["1", "2", "3", "4A", "4B", "4C", "4D"]
 OBJECTS = {"A": "A (T)", "B": "B (small mug)", "C": "C (large mug)", "D": "D (dog)"}
 
 
-def rows(path):
-    with open(path) as f:
-        return [r for r in csv.DictReader(line for line in f if not line.startswith("#")) if r["hand"] == "barrett"]
-
-
 def main():
     d = Path(sys.argv[1] if len(sys.argv) > 1 else "results/full")
-    t1 = {(r["object"], r["method"]): r for r in rows(d / "table1_ga_vs_random.csv")}
-    print("Table I (percent valid of 1008 validated each; the fixed scene `scenes/4X-seed7.yaml`):\n")
-    print("| object | GA × 63 | random sampling × 1 |")
-    print("|---|---|---|")
-    for o, name in OBJECTS.items():
-        print(f"| {name} | {float(t1[(o, 'ga')]['percent']):.2f} | {float(t1[(o, 'random')]['percent']):.2f} |")
+    hand = sys.argv[2] if len(sys.argv) > 2 else "barrett"
+    paper = PAPER[hand]
 
-    t2 = {r["scene"]: r for r in rows(d / "table2_scenes.csv")}
+    def rows(name):
+        with open(d / name) as f:
+            return [r for r in csv.DictReader(line for line in f if not line.startswith("#")) if r["hand"] == hand]
+
+    t1 = {(r["object"], r["method"]): r for r in rows("table1_ga_vs_random.csv")}
+    print("Table I (percent valid of 1008 validated each; the fixed scene `scenes/4X-seed7.yaml`):\n")
+    print("| object | paper, GA × 63 | here | paper, random sampling × 1 | here |")
+    print("|---|---|---|---|---|")
+    for o, name in OBJECTS.items():
+        ga, rs = paper["table1"][o]
+        print(f"| {name} | {ga} | {float(t1[(o, 'ga')]['percent']):.2f} | {rs} | {float(t1[(o, 'random')]['percent']):.2f} |")
+
+    t2 = {r["scene"]: r for r in rows("table2_scenes.csv")}
     print("\nTable II (GA; percent valid ± 95 % interval: over runs for 1-3, over scenes for 4X):\n")
     print("| scene | " + " | ".join(SCENES) + " |")
     print("|---|" + "---|" * len(SCENES))
-    print("| paper | " + " | ".join(f"{PAPER_TABLE2[s]}" for s in SCENES) + " |")
+    print("| paper | " + " | ".join(f"{paper['table2'][s]}" for s in SCENES) + " |")
     print("| here | " + " | ".join(f"{float(t2[s]['percent']):.1f} ± {float(t2[s]['ci95']):.1f}" for s in SCENES) + " |")
     print("| runs | " + " | ".join(t2[s]["runs"] for s in SCENES) + " |")
 
-    t3 = {(r["scene"], r["method"]): r for r in rows(d / "table3_baselines.csv")}
+    t3 = {(r["scene"], r["method"]): r for r in rows("table3_baselines.csv")}
     print("\nTable III (percent valid; each baseline once per scene, mean over scenes for 4X):\n")
     print("| scene | " + " | ".join(SCENES) + " |")
     print("|---|" + "---|" * len(SCENES))
-    for label, method, paper in (("primitives", "primitives", PAPER_PRIMITIVES), ("grasp tables", "table", PAPER_TABLES)):
-        print(f"| paper, {label} | " + " | ".join(f"{paper[s]}" for s in SCENES) + " |")
+    for label, method in (("primitives", "primitives"), ("grasp tables", "table")):
+        if method in paper:
+            print(f"| paper, {label} | " + " | ".join(f"{paper[method][s]}" for s in SCENES) + " |")
         print(f"| here, {label} | " + " | ".join(f"{float(t3[(s, method)]['percent']):.1f}" for s in SCENES) + " |")
         print(f"| validated, {label} | " + " | ".join(t3[(s, method)]["validated"] for s in SCENES) + " |")
 
-    t4 = {r["object"]: r for r in rows(d / "table4_runtimes.csv")}
+    t4 = {r["object"]: r for r in rows("table4_runtimes.csv")}
     print("\nTable IV (seconds; CylCM and ConCM per scene, cost function per GA run, validation per grasp;")
     print("means over the generated scenes; the paper's on a 2.4 GHz dual core):\n")
     print("| object | CylCM | ConCM | cost fn | total | validation per grasp |")
     print("|---|---|---|---|---|---|")
     for o in OBJECTS:
-        p = PAPER_TABLE4[o]
+        p = paper["table4"][o]
         r = t4[o]
         print(f"| {o}, paper | {p[0]} | {p[1]} | {p[2]} | {p[3]} | {p[4]} |")
         print(f"| {o}, here | {float(r['cylcm_s']):.3f} | {float(r['concm_s']):.3f} | {float(r['cost_s']):.3f} | "
               f"{float(r['total_s']):.3f} | {float(r['validation_per_grasp_s']):.4f} |")
 
-    f8 = {r["object"]: r for r in rows(d / "fig8_contact_safety.csv")}
+    f8 = {r["object"]: r for r in rows("fig8_contact_safety.csv")}
     print("\nFig. 8 (contacts of valid random-sampling grasps on samples the clearance map calls unsafe):\n")
     print("| object | grasps | contacts | on unsafe samples |")
     print("|---|---|---|---|")
@@ -70,7 +87,7 @@ def main():
         r = f8[o]
         print(f"| {o} | {r['grasps']} | {r['contacts']} | {100 * float(r['fraction_unsafe']):.1f} % |")
 
-    f9 = rows(d / "fig9_cost_vs_success.csv")
+    f9 = rows("fig9_cost_vs_success.csv")
     bins = [r["cost_bin"] for r in f9 if r["object"] == "A"]
     print("\nFig. 9 (percent valid per cost decile of the seeds, 1 = cheapest; inf = blocked approach):\n")
     print("| object | " + " | ".join(bins) + " |")

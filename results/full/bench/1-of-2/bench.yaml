@@ -1,6 +1,6 @@
 # graspsynth bench context: what produced the raw rows beside it (STYLE.md item 13)
 tool: graspsynth 0.1.0
-git: 6b0a1532108f
+git: 9163489ff674
 build_type: Release
 dependencies: Eigen 3.4.0, Bullet 3.24, Ipopt 3.11.9, assimp 5.2.4, yaml-cpp 0.7.0
 seed: 1
