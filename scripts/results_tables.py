@@ -3,8 +3,8 @@
 each beside the paper's numbers (Berenson & Srinivasa 2008, Tables I-IV; Table III is the
 Barrett hand's only in the paper).
 
-    scripts/results_tables.py results/full                 # the Barrett hand's rows
-    scripts/results_tables.py results/shadow-reduced shadow
+    scripts/results_tables.py results/full        # the Barrett hand's rows
+    scripts/results_tables.py DIR shadow          # the Shadow hand's rows of DIR
 """
 import csv
 import sys
@@ -42,8 +42,10 @@ def main():
             return [r for r in csv.DictReader(line for line in f if not line.startswith("#")) if r["hand"] == hand]
 
     t1 = {(r["object"], r["method"]): r for r in rows("table1_ga_vs_random.csv")}
-    print("Table I (percent valid of 1008 validated each; the fixed scene `scenes/4X-seed7.yaml`):\n")
-    print("| object | paper, GA × 63 | here | paper, random sampling × 1 | here |")
+    validated = sorted({r["validated"] for r in t1.values()})
+    print(f"Table I (percent valid of {' or '.join(validated)} validated each; the fixed scene `scenes/4X-seed7.yaml`;")
+    print("the paper: GA × 63 against random sampling × 1 with 10,080 seeds):\n")
+    print("| object | paper, GA | here | paper, random sampling | here |")
     print("|---|---|---|---|---|")
     for o, name in OBJECTS.items():
         ga, rs = paper["table1"][o]
