@@ -6,23 +6,27 @@
 #include <ostream>
 #include <sstream>
 
-#include "bench/bench.h"
 #include "cli.h"
 #include "core/files.h"
+#include "methods/method.h"
+#include "protocol/bench.h"
 
 namespace graspsynth::cli {
 namespace {
 
 const char kBenchHelp[] =
-    "usage: graspsynth bench [--scenes N] [--runs N] [--hands LIST] [--objects LIST] [--methods LIST]\n"
-    "                        [--seed N] [--threads N] [--shard K/N] [--resume] [--out DIR]\n"
+    "usage: graspsynth bench [--protocol FILE] [--split NAME] [--scenes N] [--runs N] [--hands LIST]\n"
+    "                        [--objects LIST] [--methods LIST] [--seed N] [--threads N] [--shard K/N]\n"
+    "                        [--resume] [--out DIR]\n"
     "                        [--table1-runs N] [--fig9-seeds N] [--no-handmade] [--params FILE]\n"
     "                        [--table-cache DIR]\n"
     "\n"
-    "Runs the paper's experimental protocol (SPEC section 7) and appends one raw row per validated\n"
-    "grasp to DIR/raw-K-of-N.csv as each run finishes (DIR/bench.yaml records the context):\n"
-    "  Table I    per object, its fixed scene scenes/4X-seed7.yaml: the GA --table1-runs times\n"
-    "             (63) against random sampling once (10,080 seeds, 1008 validated);\n"
+    "Runs a benchmark protocol (default configs/protocol.yaml, the paper's) and appends one raw row\n"
+    "per validated grasp to DIR/raw-K-of-N.csv as each run finishes (DIR/bench.yaml records the\n"
+    "context). The paper's protocol:\n"
+    "  Table I    per object, one clutter scene (the dev split's: scenes/4X-seed7.yaml; other seeds:\n"
+    "             generated from the seed): the GA --table1-runs times (63) against random\n"
+    "             sampling once (10,080 seeds, 1008 validated);\n"
     "  Table II   scenes 1-3 and --scenes generated scenes per object (seed derived from --seed,\n"
     "             the object and the index), the GA --runs times each (top 16 validated);\n"
     "  Table III  the same scenes, grasp tables and shape primitives once each;\n"
@@ -30,18 +34,21 @@ const char kBenchHelp[] =
     "Clearance maps are computed once per scene. The rows do not depend on --threads or on the\n"
     "sharding; merge shards with 'graspsynth tables DIR...'.\n"
     "\n"
-    "  --scenes N        generated scenes per object (default 100)\n"
-    "  --runs N          GA runs per scene (default 30)\n"
-    "  --hands LIST      comma-separated hands/<name>/<name>.yaml (default barrett)\n"
-    "  --objects LIST    comma-separated of A,B,C,D (default all)\n"
-    "  --methods LIST    comma-separated of ga,random,table,primitives (default all)\n"
-    "  --seed N          the bench seed (default 1)\n"
+    "  --protocol FILE   the protocol to run (default configs/protocol.yaml); the flags below\n"
+    "                    change single values of it\n"
+    "  --split NAME      run the protocol's split NAME (dev, test): sets the bench seed\n"
+    "  --scenes N        generated scenes per object (paper: 100)\n"
+    "  --runs N          GA runs per scene (paper: 30)\n"
+    "  --hands LIST      comma-separated hands/<name>/<name>.yaml (paper: barrett)\n"
+    "  --objects LIST    comma-separated of A,B,C,D (paper: all)\n"
+    "  --methods LIST    keep only these methods' runs (paper: ga,random,table,primitives)\n"
+    "  --seed N          the bench seed (default 1, the dev split's)\n"
     "  --threads N       threads for maps and validation (default 1)\n"
     "  --shard K/N       run the K-th of N shards (scenes K, K+N, ...; default 1/1)\n"
     "  --resume          continue DIR's rows: finished runs are skipped, cut-off ones redone\n"
     "  --out DIR         the bench directory (default bench-out)\n"
-    "  --table1-runs N   GA runs in Table I's scenes (default 63; 0 leaves Table I's GA out)\n"
-    "  --fig9-seeds N    seeds validated per object for Fig. 9 (default 20000; 0: none)\n"
+    "  --table1-runs N   GA runs in Table I's scenes (paper: 63; 0 leaves Table I's GA out)\n"
+    "  --fig9-seeds N    seeds validated per object for Fig. 9 (paper: 20000; 0: none)\n"
     "  --no-handmade     leave scenes 1-3 out\n"
     "  --params FILE     parameters under each scene's own (default built-in = configs/paper.yaml)\n"
     "  --table-cache DIR grasp tables (default DIR/tables-cache)\n";
@@ -76,7 +83,8 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
   const ParsedOptions options = ParseOptions(
       args, {{"help", false}, {"scenes", true}, {"runs", true}, {"hands", true}, {"objects", true}, {"methods", true},
              {"seed", true}, {"threads", true}, {"shard", true}, {"resume", false}, {"out", true}, {"table1-runs", true},
-             {"fig9-seeds", true}, {"no-handmade", false}, {"params", true}, {"table-cache", true}});
+             {"fig9-seeds", true}, {"no-handmade", false}, {"params", true}, {"table-cache", true},
+             {"protocol", true}, {"split", true}});
   auto usage_error = [&](const std::string& message) {
     err << "graspsynth bench: " << message << "\n\n" << kBenchHelp;
     return 2;
@@ -90,30 +98,32 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
   BenchOptions b;
   b.data_dir = DataDir();
   b.out = options.Has("out") ? std::filesystem::path(options.values.at("out")) : std::filesystem::path("bench-out");
-  auto count = [&](const char* name, int* value, uint64_t lo, uint64_t hi) {
+  ProtocolOverrides overrides;
+  auto count = [&](const char* name, std::optional<int>* value, uint64_t lo, uint64_t hi) {
     if (!options.Has(name)) return true;
     uint64_t v = 0;
     if (!ParseUnsigned(options.values.at(name), &v) || v < lo || v > hi) return false;
     *value = static_cast<int>(v);
     return true;
   };
-  if (!count("scenes", &b.scenes, 0, 100000)) return usage_error("--scenes is not an integer in [0, 100000]");
-  if (!count("runs", &b.runs, 0, 100000)) return usage_error("--runs is not an integer in [0, 100000]");
-  if (!count("threads", &b.threads, 1, 256)) return usage_error("--threads is not an integer in [1, 256]");
-  if (!count("table1-runs", &b.table1_runs, 0, 100000)) return usage_error("--table1-runs is not an integer in [0, 100000]");
-  if (!count("fig9-seeds", &b.fig9_seeds, 0, 10000000)) return usage_error("--fig9-seeds is not an integer in [0, 10000000]");
+  std::optional<int> threads;
+  if (!count("scenes", &overrides.scenes, 0, 100000)) return usage_error("--scenes is not an integer in [0, 100000]");
+  if (!count("runs", &overrides.runs, 0, 100000)) return usage_error("--runs is not an integer in [0, 100000]");
+  if (!count("threads", &threads, 1, 256)) return usage_error("--threads is not an integer in [1, 256]");
+  if (!count("table1-runs", &overrides.table1_runs, 0, 100000)) return usage_error("--table1-runs is not an integer in [0, 100000]");
+  if (!count("fig9-seeds", &overrides.fig9_seeds, 0, 10000000)) return usage_error("--fig9-seeds is not an integer in [0, 10000000]");
+  if (threads) b.threads = *threads;
   if (options.Has("seed") && !ParseUnsigned(options.values.at("seed"), &b.seed)) return usage_error("--seed is not a non-negative integer");
-  if (options.Has("hands")) b.hands = SplitList(options.values.at("hands"));
+  if (options.Has("hands")) overrides.hands = SplitList(options.values.at("hands"));
   if (options.Has("objects")) {
-    b.objects = SplitList(options.values.at("objects"));
-    for (const std::string& o : b.objects)
+    overrides.objects = SplitList(options.values.at("objects"));
+    for (const std::string& o : *overrides.objects)
       if (o != "A" && o != "B" && o != "C" && o != "D") return usage_error("unknown object '" + o + "' in --objects (expected A, B, C, D)");
   }
   if (options.Has("methods")) {
-    b.methods = SplitList(options.values.at("methods"));
-    for (const std::string& m : b.methods)
-      if (m != "ga" && m != "random" && m != "table" && m != "primitives")
-        return usage_error("unknown method '" + m + "' in --methods (expected ga, random, table, primitives)");
+    overrides.methods = SplitList(options.values.at("methods"));
+    for (const std::string& m : *overrides.methods)
+      if (!FindMethod(m)) return usage_error("unknown method '" + m + "' in --methods (expected one of: " + MethodList() + ")");
   }
   if (options.Has("shard")) {
     const std::string s = options.values.at("shard");
@@ -126,13 +136,24 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
     b.shard = static_cast<int>(k), b.shards = static_cast<int>(n);
   }
   b.resume = options.Has("resume");
-  b.handmade = !options.Has("no-handmade");
+  overrides.no_handmade = options.Has("no-handmade");
   if (options.Has("table-cache")) b.table_cache = options.values.at("table-cache");
-  if (options.Has("params")) {
+  {
     Diagnostics d;
-    LoadParamsFile(options.values.at("params"), &b.params, d);
+    if (options.Has("params")) LoadParamsFile(options.values.at("params"), &b.params, d);
+    b.protocol_file = options.Has("protocol") ? options.values.at("protocol") : DefaultProtocolFile(b.data_dir).string();
+    std::optional<Protocol> protocol = LoadProtocol(b.protocol_file, MethodNames(), d);
     err << d.FormatAll();
-    if (d.HasErrors()) return 2;
+    if (d.HasErrors() || !protocol) return 2;
+    if (options.Has("split")) {
+      const ProtocolSplit* split = protocol->FindSplit(options.values.at("split"));
+      if (!split) return usage_error("--split '" + options.values.at("split") + "' is not a split of " + b.protocol_file);
+      if (options.Has("seed") && b.seed != split->seed) return usage_error("--split " + split->name + " runs seed " +
+                                                                            std::to_string(split->seed) + ", not --seed " +
+                                                                            options.values.at("seed"));
+      b.seed = split->seed;
+    }
+    b.protocol = ApplyOverrides(*protocol, overrides);
   }
 
   const bool terminal = ::isatty(2);

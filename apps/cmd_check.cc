@@ -3,6 +3,8 @@
 
 #include "cli.h"
 #include "core/yaml_reader.h"
+#include "io/protocol_file.h"
+#include "methods/method.h"
 #include "scene/scene.h"
 
 namespace graspsynth::cli {
@@ -11,7 +13,7 @@ namespace {
 const char kHelp[] =
     "usage: graspsynth check [-v] [--params FILE] FILE...\n"
     "\n"
-    "Validates scene, hand sidecar, preshape set, params and URDF files, and prints every\n"
+    "Validates scene, hand sidecar, preshape set, params, protocol and URDF files, and prints every\n"
     "problem with file:line:column. A URDF without a sidecar is loaded for kinematics and\n"
     "collision, and check prints what its sidecar must add.\n"
     "\n"
@@ -21,7 +23,7 @@ const char kHelp[] =
     "\n"
     "Exit status: 0 when every file is valid, 2 otherwise.\n";
 
-enum class FileKind { kScene, kSidecar, kPreshapes, kParams, kUrdf, kUnknown };
+enum class FileKind { kScene, kSidecar, kPreshapes, kParams, kProtocol, kUrdf, kUnknown };
 
 FileKind Classify(const std::filesystem::path& path, Diagnostics& diagnostics) {
   if (path.extension() == ".urdf") return FileKind::kUrdf;
@@ -39,12 +41,13 @@ FileKind Classify(const std::filesystem::path& path, Diagnostics& diagnostics) {
   if (root->Has("object")) return FileKind::kScene;
   if (root->Has("urdf")) return FileKind::kSidecar;
   if (root->Has("preshapes")) return FileKind::kPreshapes;
+  if (root->Has("table1") || root->Has("splits")) return FileKind::kProtocol;
   for (const char* section : {"sampling", "clearance", "cost", "ga", "random", "force_closure", "validation"}) {
     if (root->Has(section)) return FileKind::kParams;
   }
   diagnostics.Error({path.string(), 1, 1}, "",
                     "not a graspsynth file (expected a scene with 'object', a hand sidecar with 'urdf', a preshape "
-                    "set with 'preshapes', or a params file with sections such as 'clearance')");
+                    "set with 'preshapes', a params file with sections such as 'clearance', or a protocol with 'table1')");
   return FileKind::kUnknown;
 }
 
@@ -135,6 +138,11 @@ int Check(const std::vector<std::string>& args, std::ostream& out, std::ostream&
         Params loaded;
         LoadParamsFile(path, &loaded, diagnostics);
         if (verbose && !diagnostics.HasErrors()) summary << ParamsToYaml(loaded);
+        break;
+      }
+      case FileKind::kProtocol: {
+        const std::optional<Protocol> protocol = LoadProtocol(path, MethodNames(), diagnostics);
+        if (protocol && verbose) summary << ProtocolYaml(*protocol, 2);
         break;
       }
       case FileKind::kUnknown:

@@ -1,6 +1,6 @@
 # One target per stage; the allowed edges are listed in lib/README.md.
 graspsynth_stage(core
-  SOURCES core/diagnostics.cc core/yaml_reader.cc core/pose.cc core/files.cc
+  SOURCES core/diagnostics.cc core/yaml_reader.cc core/pose.cc core/files.cc core/number.cc
   DEPS Eigen3::Eigen yaml-cpp)
 graspsynth_stage(geometry
   SOURCES geometry/mesh.cc geometry/primitive.cc geometry/mesh_io.cc geometry/sampling.cc
@@ -33,23 +33,28 @@ graspsynth_stage(planner
 graspsynth_stage(validate
   SOURCES validate/controller.cc validate/validate.cc
   DEPS graspsynth::hand graspsynth::world graspsynth::forceclosure)
-graspsynth_stage(baselines
-  SOURCES baselines/baselines.cc
-  DEPS graspsynth::validate graspsynth::scene Threads::Threads)
+graspsynth_stage(io
+  SOURCES io/raw_rows.cc io/grasp_file.cc io/grasp_table_file.cc io/protocol_file.cc io/bench_context.cc
+  DEPS graspsynth::core nlohmann_json::nlohmann_json)
+# Every method: the interface, the registry and one file per method.
+graspsynth_stage(methods
+  SOURCES methods/scene_models.cc methods/registry.cc methods/snap_top.cc methods/placement.cc
+          methods/ga.cc methods/random_sampling.cc methods/seeds.cc methods/grasp_table.cc methods/primitive_rules.cc
+  DEPS graspsynth::planner graspsynth::scene graspsynth::validate graspsynth::io Threads::Threads)
 graspsynth_stage(run
   SOURCES run/run.cc
-  DEPS graspsynth::planner graspsynth::scene graspsynth::validate graspsynth::baselines Threads::Threads)
-graspsynth_stage(bench
-  SOURCES bench/bench.cc bench/tables.cc
-  DEPS graspsynth::run)
+  DEPS graspsynth::methods graspsynth::io)
+graspsynth_stage(protocol
+  SOURCES protocol/bench.cc protocol/tables.cc
+  DEPS graspsynth::run graspsynth::io)
 # The context every bench records: tool version, git commit (at build time), build type,
 # dependency versions.
 add_custom_target(graspsynth_git_hash
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_hash.h
           -P ${PROJECT_SOURCE_DIR}/cmake/git_hash.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_hash.h)
-add_dependencies(graspsynth_bench graspsynth_git_hash)
-target_include_directories(graspsynth_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_compile_definitions(graspsynth_bench PRIVATE
+add_dependencies(graspsynth_protocol graspsynth_git_hash)
+target_include_directories(graspsynth_protocol PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(graspsynth_protocol PRIVATE
   GRASPSYNTH_VERSION="${PROJECT_VERSION}" GRASPSYNTH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   GRASPSYNTH_DEPENDENCIES="Eigen ${Eigen3_VERSION}, Bullet ${BULLET_VERSION}, Ipopt ${IPOPT_VERSION}, assimp ${assimp_VERSION}, yaml-cpp ${yaml-cpp_VERSION}")

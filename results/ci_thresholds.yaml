@@ -1,6 +1,6 @@
-# Success-rate floors for the CI regression (tests/bench/regression_test.cc), written by
+# Success-rate floors for the CI regression (tests/protocol/regression_test.cc), written by
 # scripts/ci_thresholds.py from the committed tables in results/full/ (see results/README.md).
-# The CI regression (tests/bench/regression_test.cc) reruns Table I for the objects named here and
+# The CI regression (tests/protocol/regression_test.cc) reruns Table I for the objects named here and
 # the grasp tables in scenes 1-3 and in the first REGRESSION_SCENES generated scenes of the 4X
 # groups named here, with the bench seed of the full run (so its Table I and its scenes are the
 # full run's own). Each floor is the committed percent minus 3 standard errors of the cell the

@@ -10,5 +10,5 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRASPSYNTH_BUILD_TESTS=OFF -DGRASPSYNTH_BUILD_BENCHMARKS=ON >/dev/null
 fi
 cmake --build "$build" -j"$(nproc)" --target graspsynth_microbench
-"$build/bench/graspsynth_microbench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+"$build/benchmarks/graspsynth_microbench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_out="$out" --benchmark_out_format=json

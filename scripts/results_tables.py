@@ -5,10 +5,17 @@ Barrett hand's only in the paper).
 
     scripts/results_tables.py results/full        # the Barrett hand's rows
     scripts/results_tables.py DIR shadow          # the Shadow hand's rows of DIR
+
+Table I's caption gives the paper's protocol: the runs of each method from --protocol FILE's
+table1.methods (default configs/protocol.yaml) and random sampling's seeds (ga.population x
+random.seed_multiplier) from the parameters of DIR's bench (DIR/bench/bench.yaml or the first
+DIR/bench/*/bench.yaml), else configs/paper.yaml.
 """
+import argparse
 import csv
-import sys
 from pathlib import Path
+
+from protocol import PROTOCOL, bench_params, load_protocol
 
 # The paper's Tables I, II and IV per hand; Table III (the baselines) for the Barrett hand only.
 PAPER = {
@@ -33,9 +40,16 @@ OBJECTS = {"A": "A (T)", "B": "B (small mug)", "C": "C (large mug)", "D": "D (do
 
 
 def main():
-    d = Path(sys.argv[1] if len(sys.argv) > 1 else "results/full")
-    hand = sys.argv[2] if len(sys.argv) > 2 else "barrett"
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--protocol", default=str(PROTOCOL), metavar="FILE", help="the protocol Table I's caption gives")
+    ap.add_argument("dir", nargs="?", default="results/full", metavar="DIR")
+    ap.add_argument("hand", nargs="?", default="barrett", choices=sorted(PAPER))
+    args = ap.parse_intermixed_args()
+    d, hand = Path(args.dir), args.hand
     paper = PAPER[hand]
+    runs = load_protocol(args.protocol)["table1"]["methods"]
+    params = bench_params(d)
+    seeds = int(params["ga.population"]) * int(params["random.seed_multiplier"])
 
     def rows(name):
         with open(d / name) as f:
@@ -44,7 +58,7 @@ def main():
     t1 = {(r["object"], r["method"]): r for r in rows("table1_ga_vs_random.csv")}
     validated = sorted({r["validated"] for r in t1.values()})
     print(f"Table I (percent valid of {' or '.join(validated)} validated each; the fixed scene `scenes/4X-seed7.yaml`;")
-    print("the paper: GA × 63 against random sampling × 1 with 10,080 seeds):\n")
+    print(f"the paper: GA × {runs['ga']} against random sampling × {runs['random']} with {seeds:,} seeds):\n")
     print("| object | paper, GA | here | paper, random sampling | here |")
     print("|---|---|---|---|---|")
     for o, name in OBJECTS.items():

@@ -40,6 +40,7 @@ graspsynth_test(cli_test SOURCES apps/cli_test.cc DEPS graspsynth_cli)
 graspsynth_test(clearance_test SOURCES clearance/clearance_test.cc DEPS graspsynth::clearance graspsynth::scene)
 graspsynth_test(planner_test SOURCES planner/planner_test.cc DEPS graspsynth::planner)
 graspsynth_test(run_test SOURCES run/run_test.cc DEPS graspsynth::run)
+graspsynth_test(io_test SOURCES io/io_test.cc DEPS graspsynth::io GTest::gmock)
 graspsynth_test(forceclosure_backends_test SOURCES forceclosure/backends_test.cc DEPS graspsynth::forceclosure)
 graspsynth_test(validate_controller_test SOURCES validate/controller_test.cc DEPS graspsynth::validate)
 
@@ -56,10 +57,10 @@ graspsynth_test(validate_independent_check_test SOURCES validate/independent_che
   DEPS graspsynth_independent_check graspsynth::scene graspsynth::world graspsynth::forceclosure graspsynth::hand yaml-cpp)
 graspsynth_test(validate_test SOURCES validate/validate_test.cc DEPS graspsynth::validate)
 graspsynth_test(validate_end_to_end_test SOURCES validate/end_to_end_test.cc DEPS graspsynth_cli graspsynth_independent_check)
-graspsynth_test(baselines_test SOURCES baselines/baselines_test.cc DEPS graspsynth::baselines graspsynth::run)
+graspsynth_test(methods_baselines_test SOURCES methods/baselines_test.cc DEPS graspsynth::methods graspsynth::run)
 graspsynth_test(paper_scenes_test SOURCES scene/paper_scenes_test.cc DEPS graspsynth::run)
-graspsynth_test(bench_test SOURCES bench/bench_test.cc DEPS graspsynth_cli graspsynth::bench graspsynth::scene yaml-cpp)
+graspsynth_test(protocol_bench_test SOURCES protocol/bench_test.cc DEPS graspsynth_cli graspsynth::protocol graspsynth::scene yaml-cpp)
 # The reduced bench is the longest test (~6 min on 2 cores): a high COST makes a fresh
 # `ctest -j` start it first instead of last, which cuts the suite's wall time by ~3 min.
-graspsynth_test(bench_regression_test SOURCES bench/regression_test.cc DEPS graspsynth_cli graspsynth::bench yaml-cpp
+graspsynth_test(protocol_regression_test SOURCES protocol/regression_test.cc DEPS graspsynth_cli graspsynth::protocol yaml-cpp
   PROPERTIES COST 10000)

@@ -34,13 +34,6 @@ Eigen::Matrix3d RotationZTo(const Eigen::Vector3d& z) {
   return R;
 }
 
-std::string FormatDouble(double x) {
-  if (x == 0.0) return "0";  // also folds -0 into 0
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), x);
-  return std::string(buffer, result.ptr);
-}
-
 namespace {
 
 uint64_t SplitMix64(uint64_t& state) {

@@ -22,10 +22,6 @@ Eigen::Quaterniond CanonicalQuat(const Eigen::Isometry3d& X);
 /// A rotation that takes +z to the unit vector `z`, with no particular roll.
 Eigen::Matrix3d RotationZTo(const Eigen::Vector3d& z);
 
-/// Formats a number so that it reads back bit-exactly and prints the same on every machine
-/// (shortest round-trip form, as std::to_chars gives it).
-std::string FormatDouble(double x);
-
 /// A seeded pseudo-random generator (xoshiro256**, seeded through splitmix64). Its outputs are
 /// defined by this code alone, not by the standard library, so a seed gives the same numbers on
 /// every platform. Every random draw in graspsynth comes from one of these, passed explicitly.

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/number.h"
 #include "core/pose.h"
 
 namespace graspsynth {

@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/number.h"
 #include "core/pose.h"
 #include "core/yaml_reader.h"
 

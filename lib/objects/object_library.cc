@@ -5,6 +5,7 @@
 #include <functional>
 #include <sstream>
 
+#include "core/number.h"
 #include "core/pose.h"
 #include "geometry/convex_hull.h"
 #include "geometry/mesh_io.h"

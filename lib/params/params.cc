@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "core/number.h"
 #include "core/pose.h"
 
 namespace graspsynth {

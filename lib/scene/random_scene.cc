@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/number.h"
 #include "core/pose.h"
 #include "geometry/convex_hull.h"
 #include "geometry/mesh_io.h"

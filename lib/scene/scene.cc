@@ -3,6 +3,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/number.h"
 #include "core/pose.h"
 #include "core/yaml_reader.h"
 #include "geometry/convex_hull.h"

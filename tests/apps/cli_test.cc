@@ -1,6 +1,7 @@
 // The command line: check on the bundled files, corrupted copies, URDFs without a sidecar, the
 // scene generator's determinism, usage errors and exit statuses.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sstream>
 
@@ -213,9 +214,9 @@ std::string MaskTimings(const std::string& text) {
   std::string out;
   size_t at = 0;
   while (true) {
-    const size_t key = text.find("_s\": ", at);
+    const size_t key = text.find("_s\":", at);
     if (key == std::string::npos) break;
-    const size_t value = key + 5;
+    const size_t value = key + (text.compare(key + 4, 1, " ") == 0 ? 5 : 4);
     size_t end = value;
     while (end < text.size() && text[end] != ',' && text[end] != '}') ++end;
     out += text.substr(at, value - at) + "T";
@@ -233,15 +234,25 @@ TEST(RunCommand, SameSeedSameFileForOneAndTwoThreads) {
   ASSERT_EQ(two.status, 0) << two.err;
   const std::string a = testing::ReadText(dir / "one.json"), b = testing::ReadText(dir / "two.json");
   EXPECT_EQ(MaskTimings(a), MaskTimings(b));
-  EXPECT_NE(a.find("\"cylcm_s\": "), std::string::npos);
-  EXPECT_NE(MaskTimings(a).find("\"cylcm_s\": T"), std::string::npos);
-  // The file's fixed keys (SPEC §8).
-  for (const char* key : {"\"scene\": ", "\"hand\": \"barrett\"", "\"urdf\": ", "\"preshape\": \"mug\"", "\"method\": \"ga\"",
-                          "\"seed\": 5", "\"params\": {", "\"object\": {", "\"centroid\": ", "\"max_radius\": ", "\"timings\": {",
-                          "\"grasps\": [", "\"rank\": 16", "\"hpo\": ", "\"root_pose\": ", "\"joints\": {\"f1_spread\": 0",
-                          "\"cost_terms\": {\"F\": "}) {
-    EXPECT_NE(a.find(key), std::string::npos) << key;
+  EXPECT_NE(a.find("\"cylcm_s\":"), std::string::npos);
+  EXPECT_NE(MaskTimings(a).find("\"cylcm_s\":T"), std::string::npos);
+  // The file's fixed keys (SPEC §8), read as JSON by a reader of its own.
+  const nlohmann::json j = nlohmann::json::parse(a);
+  for (const char* key : {"scene", "hand", "urdf", "preshape", "method", "seed", "params", "object", "timings", "grasps"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
   }
+  EXPECT_EQ(j["hand"], "barrett");
+  EXPECT_EQ(j["preshape"], "mug");
+  EXPECT_EQ(j["method"], "ga");
+  EXPECT_EQ(j["seed"], 5);
+  EXPECT_TRUE(j["object"].contains("centroid") && j["object"].contains("max_radius"));
+  ASSERT_EQ(j["grasps"].size(), 16u);
+  EXPECT_EQ(j["grasps"][15]["rank"], 16);
+  for (const char* key : {"cost", "cost_terms", "hpo", "root_pose", "joints", "valid", "reason", "epsilon", "contacts"}) {
+    EXPECT_TRUE(j["grasps"][0].contains(key)) << key;
+  }
+  EXPECT_TRUE(j["grasps"][0]["joints"].contains("f1_spread"));
+  EXPECT_TRUE(j["grasps"][0]["cost_terms"].contains("F"));
   EXPECT_NE(one.out.find("search: 160 seeds"), std::string::npos) << one.out;
   // A different seed, a different file.
   const Result other = Cli({"run", scene, "--seed", "6", "--out", (dir / "other.json").string()});

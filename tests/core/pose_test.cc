@@ -1,4 +1,5 @@
 // Poses, quaternions, number formatting and the seeded generator.
+#include "core/number.h"
 #include "core/pose.h"
 
 #include <gtest/gtest.h>

@@ -86,19 +86,21 @@ TEST(GaVersusRandom, PaperBudgets) {
 TEST(Run, ASeedDeterminesTheRun) {
   auto scene = Load(testing::SourceDir() / "scenes/4B-seed7.yaml");
   ASSERT_TRUE(scene.has_value());
-  const RunResult a = RunPlanner(*scene, {Method::kGa, 3, 1});
-  const RunResult b = RunPlanner(*scene, {Method::kGa, 3, 2});
-  const RunResult c = RunPlanner(*scene, {Method::kGa, 4, 1});
-  ASSERT_EQ(a.grasps.size(), 16u);
-  ASSERT_EQ(a.grasps.size(), b.grasps.size());
-  for (size_t i = 0; i < a.grasps.size(); ++i) {
-    EXPECT_EQ(a.grasps[i].candidate.terms.cost, b.grasps[i].candidate.terms.cost);
-    EXPECT_EQ(a.grasps[i].snapped.p, b.grasps[i].snapped.p);
-    EXPECT_EQ(a.grasps[i].snapped.q.coeffs(), b.grasps[i].snapped.q.coeffs());
+  const RunResult a = RunMethod(*scene, {"ga", 3, 1});
+  const RunResult b = RunMethod(*scene, {"ga", 3, 2});
+  const RunResult c = RunMethod(*scene, {"ga", 4, 1});
+  const auto& ga = a.proposal.grasps;
+  ASSERT_EQ(ga.size(), 16u);
+  ASSERT_EQ(ga.size(), b.proposal.grasps.size());
+  for (size_t i = 0; i < ga.size(); ++i) {
+    EXPECT_EQ(ga[i].candidate.terms.cost, b.proposal.grasps[i].candidate.terms.cost);
+    EXPECT_EQ(ga[i].start.p, b.proposal.grasps[i].start.p);
+    EXPECT_EQ(ga[i].start.q.coeffs(), b.proposal.grasps[i].start.q.coeffs());
+    EXPECT_EQ(a.validations[i].reason, b.validations[i].reason);
   }
-  EXPECT_NE(a.grasps[0].candidate.hpo.p, c.grasps[0].candidate.hpo.p);
-  EXPECT_EQ(a.to_validate, 16);
-  EXPECT_GE(a.generations, scene->params.ga.convergence_generations);
+  EXPECT_NE(ga[0].candidate.hpo.p, c.proposal.grasps[0].candidate.hpo.p);
+  EXPECT_EQ(a.proposal.to_validate, 16);
+  EXPECT_GE(a.proposal.stats.generations, scene->params.ga.convergence_generations);
 }
 
 }  // namespace

@@ -67,9 +67,9 @@ TEST(PaperScenes, TheGaFindsValidGraspsInEachScene) {
     for (uint64_t seed = 1; seed <= 4; ++seed) {
       RunOptions options;
       options.seed = seed;
-      const RunResult r = RunPlanner(*scene, options);
-      for (const PlannedGrasp& g : r.grasps) valid += g.validation.valid;
-      validated += r.to_validate;
+      const RunResult r = RunMethod(*scene, options);
+      for (const Validation& v : r.validations) valid += v.valid;
+      validated += r.proposal.to_validate;
     }
     std::printf("%s, GA seeds 1-4: %d of %d valid\n", name, valid, validated);
     EXPECT_GE(valid, 1) << name;

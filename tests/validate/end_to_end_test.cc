@@ -4,6 +4,7 @@
 // surface and on the links they name, every touching link with a contact, force closure by the
 // qhull hull, the written ε.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <set>
 #include <sstream>
@@ -42,11 +43,10 @@ void ExpectReasonsFromTheList(const std::filesystem::path& file) {
   const std::string text = testing::ReadText(file);
   const std::set<std::string> allowed = {"ok", "obstacle_collision", "not_force_closure", "too_few_contacts",
                                          "start_in_collision", "no_candidate"};
-  size_t at = 0;
   int seen = 0;
-  while ((at = text.find("\"reason\": \"", at)) != std::string::npos) {
-    at += 11;
-    const std::string reason = text.substr(at, text.find('"', at) - at);
+  const nlohmann::json file_json = nlohmann::json::parse(text);
+  for (const auto& grasp : file_json.at("grasps")) {
+    const std::string reason = grasp["reason"];
     EXPECT_TRUE(allowed.count(reason)) << reason;
     ++seen;
   }

@@ -15,9 +15,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "bench/bench.h"
+#include "protocol/bench.h"
 #include "cli.h"
 #include "core/diagnostics.h"
+#include "scene/random_scene.h"
 #include "scene/scene.h"
 #include "util/test_util.h"
 
@@ -124,9 +125,51 @@ TEST_F(Bench, AKilledBenchResumesToTheSameTablesWithoutDuplicates) {
 TEST_F(Bench, AnIndependentScriptRecomputesTheTablesFromTheRawRows) {
   const auto written = dir_ / "tables";
   ASSERT_EQ(Cli({"tables", (dir_ / "one").string(), "--out", written.string()}), 0);
-  const std::string command = "python3 " + (testing::SourceDir() / "tests/bench/recompute_tables.py").string() + " " +
+  const std::string command = "python3 " + (testing::SourceDir() / "tests/protocol/recompute_tables.py").string() + " " +
                               written.string() + " " + (dir_ / "one").string();
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
+}
+
+// A protocol of one's own, run with --protocol: its counts are what runs, and the test split's
+// Table I scene is generated from the split's seed (not the dev split's committed file); the
+// context records the split and the protocol as run.
+TEST(Protocol, ACustomProtocolRunsWhatItSaysOnTheTestSplit) {
+  const auto dir = testing::FreshTempDir("protocol");
+  const auto params = testing::WriteText(dir / "glpk.yaml", "force_closure:\n  solver: glpk\n");
+  std::string text = testing::ReadText(testing::SourceDir() / "configs/protocol.yaml");
+  text.replace(text.find("objects: [A, B, C, D]"), 21, "objects: [A]");
+  text.replace(text.find("{ga: 63, random: 1}"), 19, "{ga: 1}");
+  text.replace(text.find("generated: 100"), 14, "generated: 0");
+  text.replace(text.find("seeds: 20000"), 12, "seeds: 0");
+  const auto protocol = testing::WriteText(dir / "mine.yaml", text);
+  ASSERT_EQ(Cli({"bench", "--protocol", protocol.string(), "--split", "test", "--no-handmade", "--params", params.string(),
+                 "--out", (dir / "out").string()}),
+            0);
+  const std::vector<RawRow> rows = ReadRawRows(dir / "out" / "raw-1-of-1.csv");
+  ASSERT_EQ(rows.size(), 16u);  // one GA run of Table I, its top 16
+  for (const RawRow& r : rows) {
+    EXPECT_EQ(r.experiment, "table1");
+    EXPECT_EQ(r.scene, "4A-t1");
+    EXPECT_EQ(r.scene_seed, DerivedSceneSeed(2, "table1/A", 0));
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "scenes" / "4A-t1.yaml"));
+  const std::string context = testing::ReadText(dir / "out" / "bench.yaml");
+  EXPECT_NE(context.find("seed: 2\nsplit: test\n"), std::string::npos) << context;
+  EXPECT_NE(context.find("methods: {ga: 1}"), std::string::npos) << context;
+  EXPECT_NE(context.find("handmade: []"), std::string::npos) << context;
+  // A split and a contradicting seed, an unknown split, a broken protocol: usage errors.
+  std::ostringstream out, err;
+  EXPECT_EQ(cli::Main({"bench", "--protocol", protocol.string(), "--split", "test", "--seed", "1", "--out", (dir / "x").string()}, out, err), 2);
+  EXPECT_NE(err.str().find("--split test runs seed 2, not --seed 1"), std::string::npos) << err.str();
+  EXPECT_EQ(cli::Main({"bench", "--protocol", protocol.string(), "--split", "final", "--out", (dir / "x").string()}, out, err), 2);
+  text.replace(text.find("{ga: 1}"), 7, "{gaa: 1}");
+  const auto broken = testing::WriteText(dir / "broken.yaml", text);
+  std::ostringstream out2, err2;
+  EXPECT_EQ(cli::Main({"bench", "--protocol", broken.string(), "--out", (dir / "x").string()}, out2, err2), 2);
+  EXPECT_NE(err2.str().find("broken.yaml:16:"), std::string::npos) << err2.str();
+  EXPECT_NE(err2.str().find("unknown method 'gaa'"), std::string::npos) << err2.str();
+  EXPECT_FALSE(std::filesystem::exists(dir / "x"));
+  std::filesystem::remove_all(dir);
 }
 
 // The generated scenes committed beside the raw rows of results/ name their meshes and hand by

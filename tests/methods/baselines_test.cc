@@ -4,7 +4,8 @@
 // walled-off object; tables are cached under a key that changes with their parameters.
 #include <gtest/gtest.h>
 
-#include "baselines/baselines.h"
+#include "methods/grasp_table.h"
+#include "methods/primitive_rules.h"
 #include "run/run.h"
 #include "util/test_util.h"
 
@@ -100,8 +101,9 @@ TEST(GraspTable, EveryGraspIsInForceClosureByTheOtherBackendAndTheCacheFollowsIt
   // The file round-trips exactly, a second run reuses it, and the same build gives the same table.
   const GraspTable again = CachedGraspTable(*scene, scene->params, dir / "cache", 1, &rebuilt);
   EXPECT_FALSE(rebuilt);
-  EXPECT_EQ(FormatGraspTable(again, *scene->hand), FormatGraspTable(table, *scene->hand));
-  EXPECT_EQ(FormatGraspTable(BuildGraspTable(*scene, scene->params, 1), *scene->hand), FormatGraspTable(table, *scene->hand));
+  auto text = [&](const GraspTable& t) { return WriteGraspTableFile(ToTableFile(t, *scene->hand)); };
+  EXPECT_EQ(text(again), text(table));
+  EXPECT_EQ(text(BuildGraspTable(*scene, scene->params, 1)), text(table));
   // A parameter the table depends on changes its key: rebuilt.
   Params changed = scene->params;
   changed.baselines.table_rolls = 4;

@@ -8,42 +8,78 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "bench/bench.h"
+#include "core/number.h"
+#include "io/bench_context.h"
+#include "methods/method.h"
+#include "protocol/bench.h"
 
 namespace graspsynth {
 namespace {
 
-std::string F(double x, int digits = 4) {
-  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : "inf";
-  char b[64];
-  std::snprintf(b, sizeof(b), "%.*f", digits, x);
-  return b;
-}
 
-// Two-sided 95 % Student t quantiles for 1..30 degrees of freedom, then the normal's.
+// Two-sided 95 % Student t quantiles: exact for 1..30 degrees of freedom, above that the
+// Cornish-Fisher expansion about the normal's 1.95996 (within 1e-4 of the exact value).
 double T95(int df) {
   static const double t[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
                              2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
                              2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
-  return df >= 1 && df <= 30 ? t[df - 1] : 1.960;
+  if (df >= 1 && df <= 30) return t[df - 1];
+  const double z = 1.959964, n = df;
+  return z + (z * z * z + z) / (4 * n) + (5 * std::pow(z, 5) + 16 * z * z * z + 3 * z) / (96 * n * n);
 }
 
-// Mean and 95 % half-width of values (0 half-width for fewer than two).
-std::pair<double, double> MeanCi(const std::vector<double>& v) {
-  if (v.empty()) return {std::nan(""), std::nan("")};
-  double mean = 0;
-  for (double x : v) mean += x;
-  mean /= v.size();
-  if (v.size() < 2) return {mean, 0.0};
-  double ss = 0;
-  for (double x : v) ss += (x - mean) * (x - mean);
-  const double sd = std::sqrt(ss / (v.size() - 1));
-  return {mean, T95(static_cast<int>(v.size()) - 1) * sd / std::sqrt(static_cast<double>(v.size()))};
+// A percent with its standard error, the unit being a run or a scene (SPEC §10): from two or
+// more units, the mean of their percents and the between-unit SE; from a single unit (random
+// sampling's one run, a baseline in one scene), its pooled percent and the binomial SE of its
+// grasps (independent draws for random sampling, distinct table or rule grasps for a baseline).
+struct Estimate {
+  double percent{std::nan("")}, se{std::nan("")}, ci95{std::nan("")};
+  int units{0};
+};
+
+Estimate Estimated(const std::vector<double>& unit_percents, int validated, int valid) {
+  Estimate e;
+  e.units = static_cast<int>(unit_percents.size());
+  if (unit_percents.size() >= 2) {
+    double mean = 0;
+    for (double x : unit_percents) mean += x;
+    mean /= unit_percents.size();
+    double ss = 0;
+    for (double x : unit_percents) ss += (x - mean) * (x - mean);
+    e.percent = mean;
+    e.se = std::sqrt(ss / (unit_percents.size() - 1) / unit_percents.size());
+    e.ci95 = T95(e.units - 1) * e.se;
+  } else if (validated > 0) {
+    const double p = static_cast<double>(valid) / validated;
+    e.percent = 100 * p;
+    e.se = 100 * std::sqrt(p * (1 - p) / validated);
+    e.ci95 = 1.959964 * e.se;
+  }
+  return e;
 }
 
-std::string JobKey(const RawRow& r) {
-  return r.hand + "|" + r.experiment + "|" + r.scene + "|" + r.method + "|" + std::to_string(r.run);
+// z of a − b for two independent estimates (nan when both SEs are 0).
+double Z(const Estimate& a, const Estimate& b) {
+  const double se = std::hypot(a.se, b.se);
+  return se > 0 ? (a.percent - b.percent) / se : std::nan("");
 }
+
+// z of the mean paired difference a − b over the keys both have (scenes), nan for fewer than two.
+double PairedZ(const std::map<std::string, double>& a, const std::map<std::string, double>& b) {
+  std::vector<double> d;
+  for (const auto& [key, x] : a)
+    if (const auto it = b.find(key); it != b.end()) d.push_back(x - it->second);
+  if (d.size() < 2) return std::nan("");
+  double mean = 0, ss = 0;
+  for (double x : d) mean += x;
+  mean /= d.size();
+  for (double x : d) ss += (x - mean) * (x - mean);
+  const double se = std::sqrt(ss / (d.size() - 1) / d.size());
+  return se > 0 ? mean / se : std::nan("");
+}
+
+// A z (or an se) for a CSV cell: empty when there is none.
+std::string Cell(double x, int digits) { return std::isnan(x) ? std::string() : FormatFixed(x, digits); }
 
 // "4A-012" → "4A"; "1" → "1".
 std::string SceneGroup(const std::string& scene) { return scene.size() > 2 && scene[0] == '4' ? scene.substr(0, 2) : scene; }
@@ -66,6 +102,10 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     if (context.empty()) context = text;
     else if (text != context) throw std::runtime_error((dir / "bench.yaml").string() + " differs from " + (dirs[0] / "bench.yaml").string() + ": not shards of one bench");
   }
+  Diagnostics diagnostics;
+  const std::optional<BenchContext> bench = ReadBenchContext(dirs[0] / "bench.yaml", MethodNames(), diagnostics);
+  if (!bench) throw std::runtime_error(diagnostics.FormatAll());
+  const int fig8_grasps = bench->protocol.fig8_grasps;
   std::string header;
   std::istringstream lines(context);
   for (std::string line; std::getline(lines, line);) header += "# " + line + "\n";
@@ -79,17 +119,7 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
       if (e.path().filename().string().rfind("raw-", 0) == 0 && e.path().extension() == ".csv") files.push_back(e.path());
     std::sort(files.begin(), files.end());
     for (const auto& file : files) {
-      std::vector<RawRow> got = ReadRawRows(file);
-      std::map<std::string, int> count;
-      for (const RawRow& r : got) ++count[JobKey(r)];
-      std::set<std::string> here;
-      for (RawRow& r : got) {
-        const std::string key = JobKey(r);
-        if (count[key] != r.rows_in_run || seen_jobs.count(key)) continue;
-        here.insert(key);
-        rows.push_back(std::move(r));
-      }
-      seen_jobs.insert(here.begin(), here.end());
+      for (RawRow& r : CompleteJobs(ReadRawRows(file), &seen_jobs)) rows.push_back(std::move(r));
     }
   }
   // A canonical order: the tables must not depend on sharding or on the order jobs finished.
@@ -99,19 +129,38 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
   });
 
   std::vector<std::pair<std::string, std::string>> out;
-  // Table I.
+  // Table I: the run is the unit (a GA run's 16 grasps succeed or fail together).
   {
-    std::map<std::tuple<std::string, std::string, std::string>, Count> c;
+    struct Cell1 {
+      Count total;
+      std::map<int, Count> per_run;
+    };
+    std::map<std::tuple<std::string, std::string, std::string>, Cell1> c;
     for (const RawRow& r : rows) {
       if (r.experiment != "table1") continue;
-      Count& k = c[{r.hand, r.object, r.method}];
-      ++k.validated;
-      k.valid += r.valid;
+      Cell1& k = c[{r.hand, r.object, r.method}];
+      ++k.total.validated;
+      k.total.valid += r.valid;
+      ++k.per_run[r.run].validated;
+      k.per_run[r.run].valid += r.valid;
     }
-    std::string t = header + "hand,object,method,validated,valid,percent\n";
+    std::map<std::tuple<std::string, std::string, std::string>, Estimate> estimates;
     for (const auto& [key, k] : c) {
-      t += std::get<0>(key) + "," + std::get<1>(key) + "," + std::get<2>(key) + "," + std::to_string(k.validated) + "," +
-           std::to_string(k.valid) + "," + F(k.Percent(), 2) + "\n";
+      std::vector<double> runs;
+      for (const auto& [run, n] : k.per_run) runs.push_back(n.Percent());
+      estimates[key] = Estimated(runs, k.total.validated, k.total.valid);
+    }
+    std::string t = header +
+                    "# percent: valid of validated; runs, se, ci95: the run is the unit (between-run SE; a single run's is"
+                    " binomial over its grasps); z_vs_random: (percent - random's) / the SE of the difference\n";
+    t += "hand,object,method,validated,valid,percent,runs,se,ci95,z_vs_random\n";
+    for (const auto& [key, k] : c) {
+      const Estimate& e = estimates[key];
+      const auto random = estimates.find({std::get<0>(key), std::get<1>(key), "random"});
+      const double z = std::get<2>(key) != "random" && random != estimates.end() ? Z(e, random->second) : std::nan("");
+      t += std::get<0>(key) + "," + std::get<1>(key) + "," + std::get<2>(key) + "," + std::to_string(k.total.validated) + "," +
+           std::to_string(k.total.valid) + "," + FormatFixed(k.total.Percent(), 2) + "," + std::to_string(e.units) + "," +
+           Cell(e.se, 2) + "," + Cell(e.ci95, 2) + "," + Cell(z, 2) + "\n";
     }
     out.emplace_back("table1_ga_vs_random.csv", t);
   }
@@ -129,11 +178,13 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     ++s.per_run[r.run].validated;
     s.per_run[r.run].valid += r.valid;
   }
-  // Groups: scenes 1, 2, 3 alone (CI over runs), 4X over their scenes (CI over scenes).
+  // Groups: scenes 1, 2, 3 alone (the run is the unit), 4X over their scenes (the scene is).
   struct GroupStats {
     int runs{0};
     Count total;
-    std::vector<double> percents;  // per scene (4X) or per run (1–3)
+    std::vector<double> percents;              // per scene (4X) or per run (1–3)
+    std::map<std::string, double> per_scene;   // 4X: scene → percent, for paired comparisons
+    Estimate estimate;
   };
   std::map<std::tuple<std::string, std::string, std::string>, GroupStats> groups;  // (hand, method, group)
   for (const auto& [key, s] : per_scene) {
@@ -146,27 +197,40 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
       for (const auto& [run, k] : s.per_run) g.percents.push_back(k.Percent());
     } else {
       g.percents.push_back(s.total.Percent());
+      g.per_scene[scene] = s.total.Percent();
     }
   }
+  for (auto& [key, g] : groups) g.estimate = Estimated(g.percents, g.total.validated, g.total.valid);
+  // z of group a minus group b: paired over scenes for 4X, independent for scenes 1-3.
+  auto z_between = [&](const GroupStats& a, const GroupStats& b) {
+    return a.per_scene.empty() ? Z(a.estimate, b.estimate) : PairedZ(a.per_scene, b.per_scene);
+  };
   {
-    std::string t = header + "# percent: mean over scenes of each scene's percent (4X), over runs (scenes 1-3); ci95: Student t half-width\n";
-    t += "hand,scene,runs,validated,valid,percent,ci95\n";
+    std::string t = header +
+                    "# percent: mean over scenes of each scene's percent (4X), over runs (scenes 1-3); se and ci95 (Student t"
+                    " half-width) over the same units; z_vs_table: GA minus the grasp tables, paired over scenes (4X)\n";
+    t += "hand,scene,runs,validated,valid,percent,ci95,se,z_vs_table\n";
     for (const auto& [key, g] : groups) {
       if (std::get<1>(key) != "ga") continue;
-      const auto [mean, ci] = MeanCi(g.percents);
+      const auto table = groups.find({std::get<0>(key), "table", std::get<2>(key)});
+      const double z = table != groups.end() ? z_between(g, table->second) : std::nan("");
       t += std::get<0>(key) + "," + std::get<2>(key) + "," + std::to_string(g.runs) + "," + std::to_string(g.total.validated) + "," +
-           std::to_string(g.total.valid) + "," + F(mean, 2) + "," + F(ci, 2) + "\n";
+           std::to_string(g.total.valid) + "," + FormatFixed(g.estimate.percent, 2) + "," + FormatFixed(g.estimate.ci95, 2) + "," +
+           Cell(g.estimate.se, 2) + "," + Cell(z, 2) + "\n";
     }
     out.emplace_back("table2_scenes.csv", t);
   }
   {
-    std::string t = header + "# percent: as in table2 (mean over scenes for 4X)\n";
-    t += "hand,scene,method,validated,valid,percent\n";
+    std::string t = header +
+                    "# percent: as in table2 (mean over scenes for 4X); se, ci95 over scenes (4X) or runs (a single run:"
+                    " binomial over its grasps); z_vs_ga: the GA minus this method, paired over scenes (4X)\n";
+    t += "hand,scene,method,validated,valid,percent,se,ci95,z_vs_ga\n";
     for (const auto& [key, g] : groups) {
-      const auto [mean, ci] = MeanCi(g.percents);
-      (void)ci;
+      const auto ga = groups.find({std::get<0>(key), "ga", std::get<2>(key)});
+      const double z = std::get<1>(key) != "ga" && ga != groups.end() ? z_between(ga->second, g) : std::nan("");
       t += std::get<0>(key) + "," + std::get<2>(key) + "," + std::get<1>(key) + "," + std::to_string(g.total.validated) + "," +
-           std::to_string(g.total.valid) + "," + F(mean, 2) + "\n";
+           std::to_string(g.total.valid) + "," + FormatFixed(g.estimate.percent, 2) + "," + Cell(g.estimate.se, 2) + "," +
+           Cell(g.estimate.ci95, 2) + "," + Cell(z, 2) + "\n";
     }
     out.emplace_back("table3_baselines.csv", t);
   }
@@ -194,8 +258,8 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
       for (const auto& [scene, m] : v.maps) cyl += m.first, con += m.second;
       for (const auto& [job, c] : v.cost) cost += c;
       cyl /= v.maps.size(), con /= v.maps.size(), cost /= v.cost.size();
-      t += key.first + "," + key.second + "," + F(cyl, 4) + "," + F(con, 4) + "," + F(cost, 4) + "," + F(cyl + con + cost, 4) + "," +
-           F(v.grasps ? v.validation / v.grasps : std::nan(""), 5) + "\n";
+      t += key.first + "," + key.second + "," + FormatFixed(cyl, 4) + "," + FormatFixed(con, 4) + "," + FormatFixed(cost, 4) + "," + FormatFixed(cyl + con + cost, 4) + "," +
+           FormatFixed(v.grasps ? v.validation / v.grasps : std::nan(""), 5) + "\n";
     }
     out.emplace_back("table4_runtimes.csv", t);
   }
@@ -215,13 +279,13 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
         if (hi <= lo) continue;
         int valid = 0;
         for (size_t i = lo; i < hi; ++i) valid += finite[i].second;
-        t += key.first + "," + key.second + "," + std::to_string(b + 1) + "," + F(finite[lo].first, 6) + "," + F(finite[hi - 1].first, 6) +
-             "," + std::to_string(hi - lo) + "," + F(100.0 * valid / (hi - lo), 2) + "\n";
+        t += key.first + "," + key.second + "," + std::to_string(b + 1) + "," + FormatFixed(finite[lo].first, 6) + "," + FormatFixed(finite[hi - 1].first, 6) +
+             "," + std::to_string(hi - lo) + "," + FormatFixed(100.0 * valid / (hi - lo), 2) + "\n";
       }
       int valid = 0;
       for (const auto& s : infinite) valid += s.second;
       t += key.first + "," + key.second + ",inf,inf,inf," + std::to_string(infinite.size()) + "," +
-           F(infinite.empty() ? std::nan("") : 100.0 * valid / infinite.size(), 2) + "\n";
+           FormatFixed(infinite.empty() ? std::nan("") : 100.0 * valid / infinite.size(), 2) + "\n";
     }
     out.emplace_back("fig9_cost_vs_success.csv", t);
   }
@@ -231,18 +295,18 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     for (const RawRow& r : rows) {
       if (r.experiment != "table1" || r.method != "random" || !r.valid) continue;
       auto& [grasps, contacts, unsafe] = c[{r.hand, r.object}];
-      if (grasps >= 1000) continue;
+      if (grasps >= fig8_grasps) continue;
       ++grasps;
       contacts += r.contacts;
       unsafe += r.contacts_unsafe;
     }
-    std::string t = header + "# contacts of valid random-sampling grasps (Table I scenes, best-ranked first, at most 1000)\n";
+    std::string t = header + "# contacts of valid random-sampling grasps (Table I scenes, best-ranked first, at most " + std::to_string(fig8_grasps) + ")\n";
     t += "hand,object,grasps,contacts,contacts_safe,contacts_unsafe,fraction_unsafe\n";
     for (const auto& [key, v] : c) {
       const auto& [grasps, contacts, unsafe] = v;
       t += key.first + "," + key.second + "," + std::to_string(grasps) + "," + std::to_string(contacts) + "," +
            std::to_string(contacts - unsafe) + "," + std::to_string(unsafe) + "," +
-           F(contacts ? static_cast<double>(unsafe) / contacts : std::nan(""), 4) + "\n";
+           FormatFixed(contacts ? static_cast<double>(unsafe) / contacts : std::nan(""), 4) + "\n";
     }
     out.emplace_back("fig8_contact_safety.csv", t);
   }

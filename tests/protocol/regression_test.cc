@@ -1,5 +1,5 @@
-// The CI regression: a reduced bench (Table I for the objects results/ci_thresholds.yaml names,
-// A and D, and the grasp tables in scenes 1-3 and five generated scenes of each; ~4 minutes) must not fall below
+// The CI regression: a reduced bench (configs/regression.yaml: Table I for objects A and D, and
+// the grasp tables in scenes 1-3 and five generated scenes of each; ~4 minutes) must not fall below
 // the floors of results/ci_thresholds.yaml, derived by scripts/ci_thresholds.py from the
 // committed results, and the GA must still beat random sampling where the committed results
 // show it ahead.
@@ -9,7 +9,7 @@
 #include <map>
 #include <sstream>
 
-#include "bench/bench.h"
+#include "protocol/bench.h"
 #include "cli.h"
 #include "util/test_util.h"
 
@@ -42,11 +42,9 @@ TEST(Regression, SuccessRatesStayAboveTheirFloors) {
   const auto dir = testing::FreshTempDir("regression");
   const auto params = testing::WriteText(dir / "glpk.yaml", "force_closure:\n  solver: glpk\n");
   const YAML::Node floors = YAML::LoadFile((testing::SourceDir() / "results/ci_thresholds.yaml").string());
-  std::string objects;  // the objects whose cells the thresholds name
-  for (const auto& object : floors["table1"]) objects += (objects.empty() ? "" : ",") + object.first.as<std::string>();
   std::ostringstream out, err;
-  ASSERT_EQ(cli::Main({"bench", "--objects", objects, "--scenes", "5", "--runs", "0", "--fig9-seeds", "0", "--methods",
-                       "ga,random,table", "--threads", "2", "--params", params.string(), "--out", (dir / "bench").string()},
+  ASSERT_EQ(cli::Main({"bench", "--protocol", (testing::SourceDir() / "configs/regression.yaml").string(), "--threads", "2",
+                       "--params", params.string(), "--out", (dir / "bench").string()},
                       out, err),
             0)
       << err.str();

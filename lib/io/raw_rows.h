@@ -1,0 +1,47 @@
+// Raw rows: one CSV row per validated grasp of a bench (SPEC §7), the source of truth every table
+// is derived from. A job (one run of one method in one scene) writes all its rows at once, each
+// carrying the job's row count, so that a reader can tell complete jobs from one cut off by a kill.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace graspsynth {
+
+/// One validated grasp (or a failed job) of a bench.
+struct RawRow {
+  std::string hand, experiment, scene, object, method;  ///< experiment: table1, table2, fig9
+  uint64_t scene_seed{0};  ///< generated scenes: the scene's seed; 0 for files
+  int run{0};
+  int rows_in_run{0};      ///< every row of a job carries the job's row count
+  int rank{0};
+  double cost{0};          ///< planner cost (inf for X = 0, nan for baselines)
+  bool valid{false};
+  std::string reason;      ///< SPEC §8's, or "error"
+  double epsilon{0};
+  int contacts{0}, contacts_unsafe{0};  ///< contacts on samples with point safety cost 1 (valid grasps)
+  double cylcm_s{0}, concm_s{0}, cost_s{0}, validation_s{0};  ///< timing columns
+  std::string error;       ///< what a failed job threw
+};
+
+/// The CSV header line (without its newline).
+std::string RawHeader();
+/// One row as a CSV line (without its newline); numbers in shortest round-trip form.
+std::string FormatRawRow(const RawRow& row);
+/// Every row of a raw-row file. A last line without its newline (cut off by a kill) is dropped.
+/// Throws std::runtime_error with file:line on a wrong header, field count or number.
+std::vector<RawRow> ReadRawRows(const std::filesystem::path& file);
+
+/// The identity of a job: hand, experiment, scene, method and run.
+std::string JobKey(const std::string& hand, const std::string& experiment, const std::string& scene, const std::string& method,
+                   int run);
+std::string JobKey(const RawRow& row);
+
+/// The rows of complete jobs only (as many rows as each carries in rows_in_run), in the order
+/// given, skipping jobs whose key is already in `*seen`; the kept jobs' keys are added to it.
+std::vector<RawRow> CompleteJobs(std::vector<RawRow> rows, std::set<std::string>* seen);
+
+}  // namespace graspsynth

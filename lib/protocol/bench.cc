@@ -1,0 +1,313 @@
+#include "protocol/bench.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+#include "core/files.h"
+#include "io/bench_context.h"
+#include "run/run.h"
+#include "scene/random_scene.h"
+
+#include "git_hash.h"  // generated at build time: GRASPSYNTH_GIT_HASH
+#ifndef GRASPSYNTH_BUILD_TYPE
+#define GRASPSYNTH_BUILD_TYPE "unknown"
+#endif
+#ifndef GRASPSYNTH_DEPENDENCIES
+#define GRASPSYNTH_DEPENDENCIES "unknown"
+#endif
+#ifndef GRASPSYNTH_VERSION
+#define GRASPSYNTH_VERSION "unknown"
+#endif
+
+namespace graspsynth {
+namespace {
+
+bool Has(const std::vector<std::string>& list, const std::string& x) {
+  return std::find(list.begin(), list.end(), x) != list.end();
+}
+
+// One job of a unit.
+struct Job {
+  std::string method;
+  int run{1};
+};
+
+// A scene of the bench and what runs in it.
+struct Unit {
+  std::string hand, experiment, scene, object;
+  uint64_t scene_seed{0};       // generated scenes
+  std::filesystem::path file;   // hand-made and fixed Table I scenes
+  std::vector<Job> jobs;
+  std::string Id() const { return hand + "/" + experiment + "/" + scene; }
+};
+
+// Table I's (and Fig. 9's) scene of an object: the split's file, or a scene generated from the
+// bench seed. A file named <id>-seed<N>.yaml is a generated scene kept as a file: its rows carry N.
+Unit Table1Scene(const BenchOptions& o, const std::string& hand, const std::string& experiment, const std::string& object) {
+  const ProtocolSplit* split = o.protocol.SplitOfSeed(o.seed);
+  Unit u{hand, experiment, "", object, 0, {}, {}};
+  if (split && split->table1_scene != "generated") {
+    std::string file = split->table1_scene;
+    file.replace(file.find("{object}"), 8, object);
+    u.file = o.data_dir / file;
+    u.scene = u.file.stem().string();
+    if (const size_t at = u.scene.rfind("-seed"); at != std::string::npos) {
+      try {
+        u.scene_seed = std::stoull(u.scene.substr(at + 5));
+      } catch (const std::exception&) {
+        u.scene_seed = 0;
+      }
+    }
+  } else {
+    u.scene = "4" + object + "-t1";
+    u.scene_seed = DerivedSceneSeed(o.seed, "table1/" + object, 0);
+  }
+  return u;
+}
+
+std::vector<Unit> PlanUnits(const BenchOptions& o) {
+  const Protocol& p = o.protocol;
+  std::vector<Unit> units;
+  for (const std::string& hand : p.hands) {
+    // Table I: one scene per object, every method its runs.
+    for (const std::string& object : p.objects) {
+      Unit u = Table1Scene(o, hand, "table1", object);
+      for (const auto& [method, runs] : p.table1_methods)
+        for (int r = 1; r <= runs; ++r) u.jobs.push_back({method, r});
+      if (!u.jobs.empty()) units.push_back(u);
+    }
+    // Tables II and III: scenes 1–3 and the generated scenes.
+    std::vector<Unit> scenes;
+    for (const ProtocolScene& s : p.handmade) scenes.push_back({hand, "table2", s.id, s.object, 0, o.data_dir / s.file, {}});
+    for (const std::string& object : p.objects) {
+      for (int k = 0; k < p.generated; ++k) {
+        char id[32];
+        std::snprintf(id, sizeof(id), "4%s-%03d", object.c_str(), k);
+        scenes.push_back({hand, "table2", id, object, DerivedSceneSeed(o.seed, object, k), {}, {}});
+      }
+    }
+    for (Unit& u : scenes) {
+      for (const auto& [method, runs] : p.table2_methods)
+        for (int r = 1; r <= runs; ++r) u.jobs.push_back({method, r});
+      if (!u.jobs.empty()) units.push_back(u);
+    }
+    // Fig. 9: seeds validated without the GA, in Table I's scenes.
+    if (p.fig9_seeds > 0) {
+      for (const std::string& object : p.objects) {
+        Unit u = Table1Scene(o, hand, "fig9", object);
+        u.jobs = {{"seed", 1}};
+        units.push_back(u);
+      }
+    }
+  }
+  return units;
+}
+
+BenchContext ContextOf(const BenchOptions& o) {
+  BenchContext c;
+  c.tool = std::string("graspsynth ") + GRASPSYNTH_VERSION;
+  c.git = GRASPSYNTH_GIT_HASH;
+  c.build_type = GRASPSYNTH_BUILD_TYPE;
+  c.dependencies = GRASPSYNTH_DEPENDENCIES;
+  c.seed = o.seed;
+  const ProtocolSplit* split = o.protocol.SplitOfSeed(o.seed);
+  c.split = split ? split->name : "none";
+  c.protocol = o.protocol;
+  c.params = FlattenParams(o.params);
+  return c;
+}
+
+// Loads (or generates, into out/scenes) the unit's scene with the unit's hand.
+Scene LoadUnitScene(const BenchOptions& o, const Unit& u) {
+  std::filesystem::path path = u.file;
+  const std::filesystem::path hand = o.data_dir / "hands" / u.hand / (u.hand + ".yaml");
+  if (path.empty()) {
+    RandomSceneOptions r;
+    r.object = u.object;
+    r.seed = u.scene_seed;
+    r.objects_dir = o.data_dir / "scenes" / "objects";
+    r.scene_dir = std::filesystem::absolute(o.out / "scenes");
+    r.hand = hand;
+    path = o.out / "scenes" / (u.scene + ".yaml");
+    std::filesystem::create_directories(path.parent_path());
+    const std::string text = RandomSceneYaml(r);
+    if (!std::filesystem::exists(path) || ReadFile(path) != text) WriteFileAtomically(path, text);
+  }
+  Diagnostics d;
+  std::optional<Scene> scene = LoadScene(path, o.params, d);
+  if (scene && u.hand != scene->hand->name()) {
+    scene->hand = Hand::Load(hand, d);
+    if (scene->hand) scene->preshape = DefaultPreshapeFor(LibraryObjectName(u.object));
+  }
+  if (!scene || !scene->hand || d.HasErrors()) throw std::runtime_error(path.string() + ": " + d.FormatAll());
+  return std::move(*scene);
+}
+
+// The nearest object sample's point safety cost, for each contact of a valid grasp.
+int UnsafeContacts(const SceneModels& m, const std::vector<GraspContact>& contacts) {
+  int unsafe = 0;
+  for (const GraspContact& c : contacts) {
+    const int best = NearestSample(m.samples.combined, c.position);
+    unsafe += best >= 0 && m.maps.unsafe[best] != 0;
+  }
+  return unsafe;
+}
+
+// The rows of one job: one RunMethod, one row per grasp it owed.
+std::vector<RawRow> RunJob(const BenchOptions& o, const Unit& u, const Job& job, const Scene& scene, const SceneModels& m) {
+  RawRow base;
+  base.hand = u.hand, base.experiment = u.experiment, base.scene = u.scene, base.object = u.object, base.method = job.method;
+  base.scene_seed = u.scene_seed;
+  base.run = job.run;
+  base.cylcm_s = m.maps.cylinder_seconds, base.concm_s = m.maps.cone_seconds;
+  RunOptions run;
+  run.method = job.method;
+  // The run's seed: from the bench seed, the unit and the job only.
+  run.seed = DerivedSceneSeed(o.seed, u.Id() + "/" + job.method, job.run);
+  run.threads = o.threads;
+  run.validate = job.method == "seed" ? o.protocol.fig9_seeds : -1;
+  run.table_cache = o.table_cache.empty() ? o.out / "tables-cache" : o.table_cache;
+  const RunResult result = RunMethod(scene, m, run);
+  base.cost_s = result.timings.cost_s;
+  std::vector<RawRow> rows;
+  for (int k = 0; k < result.proposal.to_validate; ++k) {
+    RawRow r = base;
+    r.rank = k + 1;
+    if (k < static_cast<int>(result.proposal.grasps.size())) {
+      const Validation& v = result.validations[k];
+      r.cost = result.proposal.grasps[k].candidate.terms.cost;
+      r.valid = v.valid, r.reason = v.reason, r.epsilon = v.epsilon;
+      r.contacts = static_cast<int>(v.contacts.size());
+      r.contacts_unsafe = r.valid ? UnsafeContacts(m, v.contacts) : 0;
+      r.validation_s = v.timings.total_s;
+    } else {
+      r.cost = std::numeric_limits<double>::quiet_NaN();
+      r.reason = "no_candidate";
+    }
+    rows.push_back(r);
+  }
+  for (RawRow& r : rows) r.rows_in_run = static_cast<int>(rows.size());
+  return rows;
+}
+
+}  // namespace
+
+Protocol ApplyOverrides(Protocol p, const ProtocolOverrides& v) {
+  auto set_runs = [](MethodRuns* runs, const std::string& method, int count) {
+    for (auto& [name, n] : *runs)
+      if (name == method) n = count;
+  };
+  if (v.scenes) p.generated = *v.scenes;
+  if (v.runs) set_runs(&p.table2_methods, "ga", *v.runs);
+  if (v.table1_runs) set_runs(&p.table1_methods, "ga", *v.table1_runs);
+  if (v.fig9_seeds) p.fig9_seeds = *v.fig9_seeds;
+  if (v.hands) p.hands = *v.hands;
+  if (v.objects) p.objects = *v.objects;
+  if (v.methods) {
+    auto keep = [&](MethodRuns* runs) {
+      runs->erase(std::remove_if(runs->begin(), runs->end(), [&](const auto& m) { return !Has(*v.methods, m.first); }), runs->end());
+    };
+    keep(&p.table1_methods);
+    keep(&p.table2_methods);
+  }
+  if (v.no_handmade) p.handmade.clear();
+  return p;
+}
+
+std::filesystem::path DefaultProtocolFile(const std::filesystem::path& data_dir) { return data_dir / "configs" / "protocol.yaml"; }
+
+void RunBench(const BenchOptions& o, const std::function<void(const BenchProgress&)>& progress) {
+  if (o.shards < 1 || o.shard < 1 || o.shard > o.shards) throw std::runtime_error("--shard K/N needs 1 <= K <= N");
+  for (const std::string& hand : o.protocol.hands) {
+    if (!std::filesystem::exists(o.data_dir / "hands" / hand / (hand + ".yaml"))) {
+      throw std::runtime_error("unknown hand '" + hand + "' (no " + (o.data_dir / "hands" / hand / (hand + ".yaml")).string() + ")");
+    }
+  }
+  std::filesystem::create_directories(o.out);
+  const std::filesystem::path raw = o.out / ("raw-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards) + ".csv");
+  const std::filesystem::path context = o.out / "bench.yaml";
+  const std::string context_text = WriteBenchContext(ContextOf(o));
+
+  // What is already done (resume): complete jobs only; the file is rewritten without the rest.
+  std::set<std::string> done;
+  if (std::filesystem::exists(raw)) {
+    if (!o.resume) throw std::runtime_error(raw.string() + " exists: pass --resume to continue it, or choose another --out");
+    std::ifstream in(context, std::ios::binary);
+    if (std::string(std::istreambuf_iterator<char>(in), {}) != context_text) {
+      throw std::runtime_error(context.string() + " differs from this bench's options: --resume continues the same bench only");
+    }
+    const std::vector<RawRow> kept = CompleteJobs(ReadRawRows(raw), &done);
+    std::string text = RawHeader() + "\n";
+    for (const RawRow& r : kept) text += FormatRawRow(r) + "\n";
+    WriteFileAtomically(raw, text);
+  } else {
+    WriteFileAtomically(context, context_text);
+    WriteFileAtomically(raw, RawHeader() + "\n");
+  }
+
+  std::vector<Unit> units = PlanUnits(o);
+  std::vector<Unit> mine;
+  for (size_t i = 0; i < units.size(); ++i)
+    if (static_cast<int>(i % o.shards) == o.shard - 1) mine.push_back(units[i]);
+  BenchProgress p;
+  p.units_total = static_cast<int>(mine.size());
+  for (const Unit& u : mine) p.jobs_total += static_cast<int>(u.jobs.size());
+
+  FILE* file = std::fopen(raw.c_str(), "ab");
+  if (!file) throw std::runtime_error(raw.string() + ": cannot be appended to");
+  auto append = [&](const std::vector<RawRow>& rows) {
+    std::string text;
+    for (const RawRow& r : rows) text += FormatRawRow(r) + "\n";
+    std::fwrite(text.data(), 1, text.size(), file);
+    std::fflush(file);
+    ::fsync(::fileno(file));
+  };
+  for (const Unit& u : mine) {
+    std::vector<const Job*> todo;
+    for (const Job& j : u.jobs)
+      if (!done.count(JobKey(u.hand, u.experiment, u.scene, j.method, j.run))) todo.push_back(&j);
+    p.jobs_done += static_cast<int>(u.jobs.size() - todo.size());
+    p.jobs_resumed += static_cast<int>(u.jobs.size() - todo.size());
+    if (!todo.empty()) {
+      // The one try/catch of the batch sits at the job boundary: a failed job becomes a row.
+      std::optional<Scene> scene;
+      std::unique_ptr<SceneModels> models;
+      std::string unit_error;
+      try {
+        scene = LoadUnitScene(o, u);
+        models = std::make_unique<SceneModels>(PrepareScene(*scene, o.threads));
+      } catch (const std::exception& e) {
+        unit_error = e.what();
+      }
+      for (const Job* j : todo) {
+        std::vector<RawRow> rows;
+        try {
+          if (!unit_error.empty()) throw std::runtime_error(unit_error);
+          rows = RunJob(o, u, *j, *scene, *models);
+        } catch (const std::exception& e) {
+          RawRow r;
+          r.hand = u.hand, r.experiment = u.experiment, r.scene = u.scene, r.object = u.object, r.method = j->method;
+          r.scene_seed = u.scene_seed, r.run = j->run, r.rows_in_run = 1, r.rank = 0;
+          r.cost = std::numeric_limits<double>::quiet_NaN();
+          r.reason = "error";
+          r.error = e.what();
+          rows = {r};
+        }
+        append(rows);
+        ++p.jobs_done;
+      }
+    }
+    ++p.units_done;
+    p.unit = u.Id();
+    if (progress) progress(p);
+  }
+  std::fclose(file);
+}
+
+}  // namespace graspsynth

@@ -1,0 +1,308 @@
+// The file formats of lib/io, each against a committed golden file (tests/data/io/): the writer's
+// text is the golden text byte for byte, the reader gets every value back, and a broken file gets
+// a message that says where. GRASPSYNTH_UPDATE_GOLDEN=1 rewrites the golden files (review the diff).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include "core/number.h"
+#include "core/pose.h"
+#include "io/bench_context.h"
+#include "io/grasp_file.h"
+#include "io/grasp_table_file.h"
+#include "io/protocol_file.h"
+#include "io/raw_rows.h"
+#include "util/test_util.h"
+
+namespace graspsynth {
+namespace {
+
+using ::testing::HasSubstr;
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kInf = std::numeric_limits<double>::infinity();
+const std::vector<std::string> kMethods{"ga", "random", "table", "primitives", "seed"};
+
+std::filesystem::path Golden(const std::string& name) { return testing::SourceDir() / "tests/data/io" / name; }
+
+// The golden text, or (with GRASPSYNTH_UPDATE_GOLDEN=1) `text` written as the new golden text.
+std::string GoldenText(const std::string& name, const std::string& text) {
+  if (const char* update = std::getenv("GRASPSYNTH_UPDATE_GOLDEN"); update && std::string(update) == "1") {
+    testing::WriteText(Golden(name), text);
+  }
+  return testing::ReadText(Golden(name));
+}
+
+void ExpectSameDouble(double a, double b, const std::string& what) {
+  if (std::isnan(a)) EXPECT_TRUE(std::isnan(b)) << what;
+  else EXPECT_EQ(a, b) << what;
+}
+
+void ExpectSamePose(const FilePose& a, const FilePose& b, const std::string& what) {
+  EXPECT_TRUE(a.position == b.position) << what;
+  EXPECT_TRUE(a.orientation.coeffs() == b.orientation.coeffs()) << what;
+}
+
+TEST(Number, FormatsRoundTripAndSpellNonFiniteValues) {
+  for (double x : {0.1, 1e-5, -2.5e300, 123456.789, 1.0 / 3.0, 5e-324}) EXPECT_EQ(ParseDouble(FormatDouble(x)), x) << x;
+  EXPECT_EQ(FormatDouble(-0.0), "0");
+  EXPECT_EQ(FormatDouble(kNaN), "nan");
+  EXPECT_EQ(FormatDouble(kInf), "inf");
+  EXPECT_EQ(FormatDouble(-kInf), "-inf");
+  EXPECT_TRUE(std::isnan(ParseDouble("nan")));
+  EXPECT_EQ(ParseDouble("-inf"), -kInf);
+  EXPECT_EQ(FormatFixed(33.125, 2), "33.12");  // round half to even on the binary value
+  EXPECT_EQ(FormatFixed(kInf, 2), "inf");
+  EXPECT_THROW(ParseDouble("1.5x"), std::invalid_argument);
+  EXPECT_THROW(ParseDouble(""), std::invalid_argument);
+}
+
+std::vector<RawRow> SomeRows() {
+  RawRow a;
+  a.hand = "barrett", a.experiment = "table2", a.scene = "4A-003", a.object = "A", a.method = "ga";
+  a.scene_seed = 12345678901234567890ull, a.run = 2, a.rows_in_run = 2, a.rank = 1;
+  a.cost = 0.0123456789, a.valid = true, a.reason = "ok", a.epsilon = 0.1697, a.contacts = 7, a.contacts_unsafe = 2;
+  a.cylcm_s = 0.25, a.concm_s = 0.5, a.cost_s = 0.75, a.validation_s = 1e-3;
+  RawRow b = a;
+  b.rank = 2, b.cost = kInf, b.valid = false, b.reason = "start_in_collision", b.epsilon = 0, b.contacts = 0, b.contacts_unsafe = 0;
+  RawRow c = a;
+  c.method = "table", c.run = 1, c.rows_in_run = 1, c.rank = 0, c.cost = kNaN, c.valid = false, c.reason = "error";
+  c.error = "scene.yaml:3: bad, \"quoted\"\nline";
+  return {a, b, c};
+}
+
+TEST(RawRows, TheGoldenFileIsWhatTheWriterWritesAndReadsBackExactly) {
+  const std::vector<RawRow> rows = SomeRows();
+  std::string text = RawHeader() + "\n";
+  for (const RawRow& r : rows) text += FormatRawRow(r) + "\n";
+  EXPECT_EQ(text, GoldenText("raw-rows.csv", text));
+  const std::vector<RawRow> read = ReadRawRows(Golden("raw-rows.csv"));
+  ASSERT_EQ(read.size(), rows.size());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(FormatRawRow(read[k]), FormatRawRow(rows[k]));
+    EXPECT_EQ(read[k].scene_seed, rows[k].scene_seed);
+    ExpectSameDouble(read[k].cost, rows[k].cost, "cost");
+  }
+  EXPECT_EQ(read[2].error, "scene.yaml:3: bad   quoted  line");  // one CSV field
+}
+
+TEST(RawRows, ACutOffLastLineIsDroppedAndBrokenFilesSayWhere) {
+  const auto dir = testing::FreshTempDir("raw_rows");
+  const std::string good = testing::ReadText(Golden("raw-rows.csv"));
+  const auto cut = testing::WriteText(dir / "cut.csv", good + "barrett,table2,4A-003,A,ga,1,3,16");
+  EXPECT_EQ(ReadRawRows(cut).size(), 3u);
+  const auto header = testing::WriteText(dir / "header.csv", "hand,experiment\n");
+  EXPECT_THAT([&] { ReadRawRows(header); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("header.csv:1: expected the raw-row header")));
+  const auto fields = testing::WriteText(dir / "fields.csv", RawHeader() + "\nbarrett,table2\n");
+  EXPECT_THAT([&] { ReadRawRows(fields); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("fields.csv:2: expected 20 fields, found 2")));
+  std::string bad = FormatRawRow(SomeRows()[0]);
+  bad.replace(bad.find("0.0123456789"), 12, "zero");
+  const auto number = testing::WriteText(dir / "number.csv", RawHeader() + "\n" + bad + "\n");
+  EXPECT_THAT([&] { ReadRawRows(number); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("number.csv:2: a field is not a number")));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RawRows, CompleteJobsKeepsWholeJobsOnceAcrossFiles) {
+  std::vector<RawRow> rows = SomeRows();  // ga run 2 (2 rows), table run 1 (1 row)
+  std::set<std::string> seen;
+  std::vector<RawRow> cut(rows.begin() + 1, rows.end());  // ga run 2 lost a row
+  const std::vector<RawRow> kept = CompleteJobs(cut, &seen);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].method, "table");
+  EXPECT_EQ(CompleteJobs(rows, &seen).size(), 2u);  // the table job was already seen
+  EXPECT_EQ(seen.size(), 2u);
+  EXPECT_EQ(JobKey(rows[0]), "barrett|table2|4A-003|ga|2");
+}
+
+GraspFile SomeGraspFile() {
+  GraspFile f;
+  f.validated = true;
+  f.scene = "scenes/4B-seed7.yaml", f.hand = "barrett", f.urdf = "hands/barrett/barrett.urdf", f.preshape = "mug";
+  f.method = "ga", f.seed = 7;
+  f.params = {{"cost.zeta", "0.02"}, {"force_closure.rho", "8"}, {"force_closure.solver", "glpk"}, {"ga.population", "160"}};
+  f.object.mesh = "objects/mug_small.obj";
+  f.object.X_WO = FilePose::Of(MakePose({0.01, -0.02, 0.03}, Eigen::Quaterniond(0.92, 0, 0, 0.39).normalized()));
+  f.object.centroid_W = {0.01, -0.02, 0.07};
+  f.object.max_radius = 0.0625;
+  f.planner = {160, 1200, 4321, 98, 14, false, 2400, 567890, 0.0125, 0.03, 3};
+  f.timings = {0.01, 0.2, 0.3, 0.9, 0.004, 1.6, 0.2};
+  const std::vector<std::pair<std::string, double>> joints{{"j_spread", 0.1}, {"j_f1_prox", 1.25}, {"j_f1_dist", 0.5}};
+  GraspFileEntry valid;
+  valid.rank = 1, valid.cost = 0.0125, valid.F = 0.01, valid.S = 2, valid.X = 1, valid.fit_set = "distal";
+  valid.planner_hpo = FilePose::Of(MakePose({0.1, 0.2, 0.3}, Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5)));
+  valid.snapped_hpo = FilePose::Of(MakePose({0.1, 0.2, 0.31}, Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5)));
+  valid.preshape = "mug";
+  valid.X_WH = FilePose::Of(MakePose({0.1, 0.2, 0.305}, Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5)));
+  valid.X_WR = FilePose::Of(MakePose({0.1, 0.2, 0.225}, Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5)));
+  valid.joints = joints;
+  valid.validated = true, valid.valid = true, valid.reason = "ok", valid.epsilon = 0.083;
+  valid.backoff = 0.004, valid.controller_steps = 61, valid.validation_s = 0.021;
+  valid.contacts = {{{0.02, 0.03, 0.05}, {0, 1, 0}, "f1_dist"}, {{0.02, -0.03, 0.05}, {0, -1, 0}, "f2_dist"}};
+  GraspFileEntry touching = valid;
+  touching.rank = 2, touching.valid = false, touching.reason = "obstacle_collision", touching.epsilon = 0, touching.cost = 0.02;
+  touching.obstacle_touches = {{"f3_prox", "big_box_1"}};
+  GraspFileEntry baseline = valid;
+  baseline.rank = 3, baseline.cost = kNaN, baseline.F = baseline.S = kNaN, baseline.fit_set = "all";
+  baseline.rule = "face +x ray 1/3,2/3 roll 0/8 preshape box standoff 0.02", baseline.cylcm_score = 0.21;
+  GraspFileEntry missing;
+  missing.rank = 4, missing.has_candidate = missing.has_cost_terms = false, missing.joints = joints;
+  missing.validated = true, missing.reason = "no_candidate";
+  f.grasps = {valid, touching, baseline, missing};
+  f.planner.to_validate = 4;
+  return f;
+}
+
+TEST(GraspFile, TheJsonGoldenFileIsWhatTheWriterWritesAndReadsBackExactly) {
+  const GraspFile f = SomeGraspFile();
+  const std::string text = WriteGraspJson(f);
+  EXPECT_EQ(text, GoldenText("grasps.json", text));
+  const GraspFile read = ReadGraspJson(testing::ReadText(Golden("grasps.json")), "grasps.json");
+  EXPECT_EQ(WriteGraspJson(read), text);  // every value came back
+  EXPECT_EQ(read.params, f.params);
+  ASSERT_EQ(read.grasps.size(), 4u);
+  ExpectSamePose(read.grasps[0].X_WH, f.grasps[0].X_WH, "hpo");
+  ExpectSamePose(read.object.X_WO, f.object.X_WO, "object pose");
+  EXPECT_EQ(read.grasps[0].joints, f.grasps[0].joints);
+  EXPECT_EQ(read.grasps[0].contacts[1].n_W, Eigen::Vector3d(0, -1, 0));
+  EXPECT_EQ(read.grasps[1].obstacle_touches[0].body, "big_box_1");
+  EXPECT_TRUE(std::isnan(read.grasps[2].cost));
+  EXPECT_EQ(*read.grasps[2].cylcm_score, 0.21);
+  EXPECT_FALSE(read.grasps[3].has_candidate);
+  EXPECT_EQ(read.grasps[3].reason, "no_candidate");
+}
+
+TEST(GraspFile, ABrokenJsonFileSaysWhatWasExpectedWhere) {
+  std::string text = testing::ReadText(Golden("grasps.json"));
+  auto expect_error = [](const std::string& broken, const std::string& message) {
+    EXPECT_THAT([&] { ReadGraspJson(broken, "g.json"); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr(message)));
+  };
+  std::string normal = text;
+  normal.replace(normal.find("\"normal\":[0.0,1.0,0.0]"), 22, "\"normal\":[0.0,1.0]");
+  expect_error(normal, "g.json: grasps[0].contacts[0].normal: expected 3 numbers");
+  std::string missing = text;
+  missing.replace(missing.find("\"reason\":\"ok\""), 13, "\"reasons\":\"ok\"");
+  expect_error(missing, "g.json: grasps[0]: missing key 'reason'");
+  expect_error("{\"schema\": ", "g.json: not JSON");
+  expect_error("{\"schema\": \"other/1\"}", "g.json: schema: expected graspsynth.grasps/1");
+}
+
+TEST(GraspFile, TheCsvGoldenFileIsWhatTheWriterWritesAndReadsBack) {
+  const GraspFile f = SomeGraspFile();
+  const std::string text = WriteGraspCsv(f);
+  EXPECT_EQ(text, GoldenText("grasps.csv", text));
+  const std::vector<GraspCsvRow> rows = ReadGraspCsv(text, "grasps.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].cost, 0.0125);
+  EXPECT_EQ(rows[0].contacts, 2);
+  ExpectSamePose(rows[0].X_WH, f.grasps[0].X_WH, "csv pose");
+  EXPECT_TRUE(std::isnan(rows[2].cost));
+  EXPECT_FALSE(rows[3].has_candidate);
+  EXPECT_EQ(rows[3].reason, "no_candidate");
+  EXPECT_THAT([&] { ReadGraspCsv(text + "5,1\n", "g.csv"); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("g.csv:6: expected 24 fields")));
+}
+
+TEST(GraspTableFile, TheGoldenFileIsWhatTheWriterWritesAndReadsBackExactly) {
+  GraspTableFile t;
+  t.key = "0123456789abcdef", t.tried = 4096;
+  GraspTableFileEntry g;
+  g.p_OH = {0.1, -0.2, 1.0 / 3.0};
+  g.q_OH = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);
+  g.preshape = "box", g.epsilon = 0.1697;
+  g.contacts = {{{0.025, 0, 0.01}, {1, 0, 0}, "f1_dist"}, {{-0.025, 0, 0.01}, {-1, 0, 0}, "f2_dist"}};
+  g.rule = "face +z ray 0/2,1/2 roll 3/8 preshape box standoff 0.02";
+  t.grasps = {g, g};
+  t.grasps[1].contacts.clear();
+  const std::string text = WriteGraspTableFile(t);
+  EXPECT_EQ(text, GoldenText("grasp-table.table", text));
+  const std::optional<GraspTableFile> read = ReadGraspTableFile(testing::ReadText(Golden("grasp-table.table")));
+  ASSERT_TRUE(read);
+  EXPECT_EQ(WriteGraspTableFile(*read), text);
+  EXPECT_EQ(read->grasps[0].p_OH.z(), 1.0 / 3.0);
+  EXPECT_EQ(read->grasps[0].rule, g.rule);
+  // A file cut short, or of another version, is not a table (a cache rebuilds it).
+  EXPECT_FALSE(ReadGraspTableFile(text.substr(0, text.rfind("grasp "))));
+  std::string other = text;
+  other.replace(other.find("v1"), 2, "v0");
+  EXPECT_FALSE(ReadGraspTableFile(other));
+}
+
+TEST(ContentHash, IsFnv1a64) {
+  ContentHash empty;
+  EXPECT_EQ(empty.Hex(), "cbf29ce484222325");  // FNV-1a's published test vectors
+  ContentHash a;
+  a.Bytes("a", 1);
+  EXPECT_EQ(a.Hex(), "af63dc4c8601ec8c");
+  ContentHash ab, a_b;
+  ab.Text("ab"), ab.Text("c");
+  a_b.Text("a"), a_b.Text("bc");
+  EXPECT_NE(ab.Hex(), a_b.Hex());
+}
+
+TEST(Protocol, ThePapersProtocolFileSaysThePapersProtocol) {
+  Diagnostics d;
+  const std::optional<Protocol> p = LoadProtocol(testing::SourceDir() / "configs/protocol.yaml", kMethods, d);
+  ASSERT_TRUE(p) << d.FormatAll();
+  EXPECT_EQ(p->hands, std::vector<std::string>{"barrett"});
+  EXPECT_EQ(p->objects, (std::vector<std::string>{"A", "B", "C", "D"}));
+  EXPECT_EQ(p->table1_methods, (MethodRuns{{"ga", 63}, {"random", 1}}));
+  ASSERT_EQ(p->handmade.size(), 3u);
+  EXPECT_EQ(p->handmade[2].file, "scenes/3-shelf.yaml");
+  EXPECT_EQ(p->generated, 100);
+  EXPECT_EQ(p->table2_methods, (MethodRuns{{"ga", 30}, {"table", 1}, {"primitives", 1}}));
+  EXPECT_EQ(p->fig9_seeds, 20000);
+  EXPECT_EQ(p->fig8_grasps, 1000);
+  ASSERT_TRUE(p->FindSplit("dev") && p->FindSplit("test"));
+  EXPECT_EQ(p->SplitOfSeed(1)->name, "dev");
+  EXPECT_EQ(p->FindSplit("dev")->tune_scenes, 20);
+  EXPECT_EQ(p->SplitOfSeed(2)->table1_scene, "generated");
+  EXPECT_EQ(p->SplitOfSeed(3), nullptr);
+  // Written and read back, it is the same protocol.
+  const std::optional<Protocol> again = ParseProtocol(ProtocolYaml(*p), "written.yaml", kMethods, d);
+  ASSERT_TRUE(again) << d.FormatAll();
+  EXPECT_EQ(ProtocolYaml(*again), ProtocolYaml(*p));
+}
+
+TEST(Protocol, ABrokenProtocolSaysWhereAndWhatWasExpected) {
+  std::string text = testing::ReadText(testing::SourceDir() / "configs/protocol.yaml");
+  text.replace(text.find("{ga: 30,"), 8, "{gaa: 30,");
+  text.replace(text.find("  seeds: 20000"), 14, "  seed: 20000");
+  Diagnostics d;
+  EXPECT_FALSE(ParseProtocol(text, "p.yaml", kMethods, d));
+  const std::string all = d.FormatAll();
+  EXPECT_THAT(all, HasSubstr("p.yaml:26:18:"));
+  EXPECT_THAT(all, HasSubstr("unknown method 'gaa' (expected one of: ga, random, table, primitives, seed)"));
+  EXPECT_THAT(all, HasSubstr("seeds"));
+}
+
+TEST(BenchContext, ReadsWhatItWritesAndTheFirstVersionAsThePapersProtocol) {
+  const auto dir = testing::FreshTempDir("context");
+  Diagnostics d;
+  const std::optional<Protocol> p = LoadProtocol(testing::SourceDir() / "configs/protocol.yaml", kMethods, d);
+  ASSERT_TRUE(p) << d.FormatAll();
+  BenchContext c;
+  c.tool = "graspsynth 0.1.0", c.git = "abc123", c.build_type = "Release", c.dependencies = "Eigen 3.4.0, Bullet 3.24";
+  c.seed = 2, c.split = "test", c.protocol = *p;
+  c.params = {{"cost.zeta", "0.02"}, {"force_closure.solver", "glpk"}};
+  const std::string text = WriteBenchContext(c);
+  EXPECT_EQ(text, GoldenText("bench.yaml", text));
+  const std::optional<BenchContext> read = ReadBenchContext(Golden("bench.yaml"), kMethods, d);
+  ASSERT_TRUE(read) << d.FormatAll();
+  EXPECT_EQ(WriteBenchContext(*read), text);
+  // The committed full run's context (the first version) is the paper's protocol.
+  const std::optional<BenchContext> legacy =
+      ReadBenchContext(testing::SourceDir() / "results/full/bench/1-of-2/bench.yaml", kMethods, d);
+  ASSERT_TRUE(legacy) << d.FormatAll();
+  EXPECT_EQ(legacy->seed, 1u);
+  EXPECT_EQ(ProtocolYaml(legacy->protocol), ProtocolYaml([&] {
+              Protocol paper = *p;
+              paper.splits.clear();
+              return paper;
+            }()));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace graspsynth
