@@ -10,6 +10,7 @@
 #include "core/files.h"
 #include "methods/method.h"
 #include "protocol/bench.h"
+#include "scene/random_scene.h"
 
 namespace graspsynth::cli {
 namespace {
@@ -118,7 +119,7 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
   if (options.Has("objects")) {
     overrides.objects = SplitList(options.values.at("objects"));
     for (const std::string& o : *overrides.objects)
-      if (o != "A" && o != "B" && o != "C" && o != "D") return usage_error("unknown object '" + o + "' in --objects (expected A, B, C, D)");
+      if (LibraryObjectName(o).empty()) return usage_error("unknown object '" + o + "' in --objects (expected A, B, C, D or a library object)");
   }
   if (options.Has("methods")) {
     overrides.methods = SplitList(options.values.at("methods"));
@@ -154,6 +155,9 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
       b.seed = split->seed;
     }
     b.protocol = ApplyOverrides(*protocol, overrides);
+    for (const std::string& o : b.protocol.objects) {
+      if (LibraryObjectName(o).empty()) return usage_error("unknown object '" + o + "' in " + b.protocol_file + " (expected A, B, C, D or a library object)");
+    }
   }
 
   const bool terminal = ::isatty(2);

@@ -14,7 +14,7 @@
 namespace graspsynth::cli {
 namespace {
 
-const char kHelp[] =
+const char kHelpHead[] =
     "usage: graspsynth run SCENE.yaml [--hand FILE] [--preshape NAME] [--method NAME]\n"
     "                      [--seed N] [--threads N] [--validate N] [--params FILE] [--table-cache DIR]\n"
     "                      [--out FILE.json|FILE.csv]\n"
@@ -27,11 +27,10 @@ const char kHelp[] =
     "\n"
     "  --hand FILE       a hand sidecar to use instead of the scene's\n"
     "  --preshape NAME   a preshape to use instead of the scene's\n"
-    "  --method M        ga (default), random (random sampling), table (grasp tables: built once\n"
-    "                    per object and hand, cached, the best 16 by CylCM replayed) or primitives\n"
-    "                    (shape-primitive rule grasps, all tested); the baselines use no snap and\n"
-    "                    no refinement; seed (Fig. 9's: --validate seeds of Eq. 1, each snapped\n"
-    "                    and validated, unranked)\n"
+    "  --method NAME     how to propose grasps (default ga); the registered methods:\n";
+
+const char kHelpTail[] =
+    "                    (the baselines, table and primitives, use no snap and no refinement)\n"
     "  --seed N          the run's random seed (default 1)\n"
     "  --threads N       threads for the clearance maps and validation (default 1; results do\n"
     "                    not depend on it)\n"
@@ -43,6 +42,8 @@ const char kHelp[] =
     "                    params: block applies on top\n"
     "  --out FILE        the grasp file (.json or .csv); nothing is written on bad input\n";
 
+std::string Help() { return kHelpHead + MethodHelp() + kHelpTail; }
+
 }  // namespace
 
 int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -50,12 +51,12 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
                                                     {"seed", true}, {"threads", true}, {"validate", true},
                                                     {"params", true}, {"table-cache", true}, {"out", true}});
   auto usage_error = [&](const std::string& message) {
-    err << "graspsynth run: " << message << "\n\n" << kHelp;
+    err << "graspsynth run: " << message << "\n\n" << Help();
     return 2;
   };
   if (!options.error.empty()) return usage_error(options.error);
   if (options.Has("help")) {
-    out << kHelp;
+    out << Help();
     return 0;
   }
   if (options.positional.size() != 1) return usage_error("expected exactly one SCENE.yaml");

@@ -35,7 +35,8 @@ fig8:
   grasps: 1000
 
 # The dev/test split (SPEC section 10). Preshapes and parameters are chosen on the dev split
-# only (its generated scenes 0 .. tune_scenes - 1 and its Table I / Fig. 9 scenes) and frozen;
+# only (its generated scenes 0 .. tune_scenes - 1 and its Table I / Fig. 9 scenes; tune_scenes is
+# optional and only records that) and frozen;
 # reported tables come from the test split, whose scenes no choice saw. A bench's split is the
 # one whose seed it runs with (`--split NAME` sets that seed); any other seed is split "none".
 # table1_scene: a file per object ({object} is replaced by its letter), or `generated`: a fresh

@@ -36,10 +36,10 @@ graspsynth_stage(validate
 graspsynth_stage(io
   SOURCES io/raw_rows.cc io/grasp_file.cc io/grasp_table_file.cc io/protocol_file.cc io/bench_context.cc
   DEPS graspsynth::core nlohmann_json::nlohmann_json)
-# Every method: the interface, the registry and one file per method.
+# Every method: the interface, the registry and one file per method (listed in methods/sources.cmake).
+include(methods/sources.cmake)
 graspsynth_stage(methods
-  SOURCES methods/scene_models.cc methods/registry.cc methods/snap_top.cc methods/placement.cc
-          methods/ga.cc methods/random_sampling.cc methods/seeds.cc methods/grasp_table.cc methods/primitive_rules.cc
+  SOURCES ${GRASPSYNTH_METHODS_SOURCES}
   DEPS graspsynth::planner graspsynth::scene graspsynth::validate graspsynth::io Threads::Threads)
 graspsynth_stage(run
   SOURCES run/run.cc
@@ -57,4 +57,4 @@ add_dependencies(graspsynth_protocol graspsynth_git_hash)
 target_include_directories(graspsynth_protocol PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(graspsynth_protocol PRIVATE
   GRASPSYNTH_VERSION="${PROJECT_VERSION}" GRASPSYNTH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  GRASPSYNTH_DEPENDENCIES="Eigen ${Eigen3_VERSION}, Bullet ${BULLET_VERSION}, Ipopt ${IPOPT_VERSION}, assimp ${assimp_VERSION}, yaml-cpp ${yaml-cpp_VERSION}")
+  GRASPSYNTH_DEPENDENCIES="Eigen ${Eigen3_VERSION}, Bullet ${BULLET_VERSION}, Ipopt ${IPOPT_VERSION}, assimp ${assimp_VERSION}, yaml-cpp ${yaml-cpp_VERSION}, nlohmann-json ${nlohmann_json_VERSION}")

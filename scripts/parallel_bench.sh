@@ -7,7 +7,7 @@ shards=${1:?usage: parallel_bench.sh N [parallel options]}
 shift
 root=$(cd "$(dirname "$0")/.." && pwd)
 seq 1 "$shards" | parallel "$@" --line-buffer \
-  "$root/build/apps/graspsynth bench --scenes 100 --runs 30 --hands barrett --threads 1 --shard {}/$shards \
+  "$root/build/apps/graspsynth bench --protocol $root/configs/protocol.yaml --threads 1 --shard {}/$shards \
    --params $root/configs/glpk.yaml \
    --out $root/results/shards/{}-of-$shards \$( [ -f $root/results/shards/{}-of-$shards/raw-{}-of-$shards.csv ] && echo --resume )"
 "$root/build/apps/graspsynth" tables "$root"/results/shards/*-of-"$shards" --out "$root/results/full"

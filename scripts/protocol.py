@@ -1,5 +1,5 @@
-"""The benchmark protocol (configs/protocol.yaml, the paper's; configs/regression.yaml, the CI
-regression's slice) and the parameters (configs/paper.yaml, or a bench's bench.yaml), read from
+"""The benchmark protocol (configs/protocol.yaml, the paper's; configs/golden.yaml, the golden
+slice of the regression) and the parameters (configs/paper.yaml, or a bench's bench.yaml), read from
 their files by the scripts that would otherwise retype their counts. Needs PyYAML (python3-yaml)."""
 import glob
 import sys
@@ -9,7 +9,6 @@ import yaml
 
 ROOT = Path(__file__).resolve().parent.parent  # the repository root
 PROTOCOL = ROOT / "configs" / "protocol.yaml"
-REGRESSION = ROOT / "configs" / "regression.yaml"
 PAPER_PARAMS = ROOT / "configs" / "paper.yaml"
 SCHEMA = "graspsynth.protocol/1"
 # Every key of a protocol file (graspsynth bench --protocol requires them all).

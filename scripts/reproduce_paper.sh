@@ -7,7 +7,7 @@
 # Environment: SHARDS (default nproc), OUT (default results/full/bench), BUILD (default build).
 # The committed raw rows are xz-compressed (their CSV is ~70 MB): `xz -dk results/full/bench/*/*.xz`
 # before resuming or re-tabulating them.
-# Full size (--scenes 100 --runs 30) takes hours on 2 cores; scripts/slurm_bench.sh and
+# The full protocol (configs/protocol.yaml) takes hours on 2 cores; scripts/slurm_bench.sh and
 # scripts/parallel_bench.sh spread the same shards over machines, merged by `graspsynth tables`.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -21,7 +21,7 @@ for k in $(seq 1 "$shards"); do
   dir="$out/$k-of-$shards"
   resume=()
   [ -f "$dir/raw-$k-of-$shards.csv" ] && resume=(--resume)
-  "$build/apps/graspsynth" bench --scenes 100 --runs 30 --hands barrett --threads 1 --shard "$k/$shards" \
+  "$build/apps/graspsynth" bench --protocol "$root/configs/protocol.yaml" --threads 1 --shard "$k/$shards" \
     --params "$root/configs/glpk.yaml" --table-cache "$out/tables-cache" --out "$dir" "${resume[@]}" "$@" \
     2> >(sed "s/^/[shard $k] /" >&2) &
   pids+=($!)

@@ -47,7 +47,8 @@ def main():
     args = ap.parse_intermixed_args()
     d, hand = Path(args.dir), args.hand
     paper = PAPER[hand]
-    runs = load_protocol(args.protocol)["table1"]["methods"]
+    protocol = load_protocol(args.protocol)
+    runs = protocol["table1"]["methods"]
     params = bench_params(d)
     seeds = int(params["ga.population"]) * int(params["random.seed_multiplier"])
 
@@ -57,13 +58,21 @@ def main():
 
     t1 = {(r["object"], r["method"]): r for r in rows("table1_ga_vs_random.csv")}
     validated = sorted({r["validated"] for r in t1.values()})
-    print(f"Table I (percent valid of {' or '.join(validated)} validated each; the fixed scene `scenes/4X-seed7.yaml`;")
-    print(f"the paper: GA × {runs['ga']} against random sampling × {runs['random']} with {seeds:,} seeds):\n")
-    print("| object | paper, GA | here | paper, random sampling | here |")
-    print("|---|---|---|---|---|")
+    scene = protocol["splits"]["dev"]["table1_scene"].replace("{object}", "X")
+    print(f"Table I (percent valid of {' or '.join(validated)} validated each; the dev split's scene `{scene}`;")
+    print(f"the protocol, the paper's: GA × {runs['ga']} against random sampling × {runs['random']} with {seeds:,} seeds):\n")
+    print("Here ± the 95 % interval with the run as the unit (the GA's between-run SE over its runs; random")
+    print("sampling's single run: binomial over its grasps); z: the GA's lead over random sampling in SEs.\n")
+    print("| object | paper, GA | here, GA | paper, random sampling | here, random sampling | z |")
+    print("|---|---|---|---|---|---|")
+
+    def pm(r):
+        return f"{float(r['percent']):.2f} ± {float(r['ci95']):.2f}" if r.get("ci95") else f"{float(r['percent']):.2f}"
+
     for o, name in OBJECTS.items():
         ga, rs = paper["table1"][o]
-        print(f"| {name} | {ga} | {float(t1[(o, 'ga')]['percent']):.2f} | {rs} | {float(t1[(o, 'random')]['percent']):.2f} |")
+        z = t1[(o, "ga")].get("z_vs_random") or ""
+        print(f"| {name} | {ga} | {pm(t1[(o, 'ga')])} | {rs} | {pm(t1[(o, 'random')])} | {z} |")
 
     t2 = {r["scene"]: r for r in rows("table2_scenes.csv")}
     print("\nTable II (GA; percent valid ± 95 % interval: over runs for 1-3, over scenes for 4X):\n")
@@ -72,6 +81,8 @@ def main():
     print("| paper | " + " | ".join(f"{paper['table2'][s]}" for s in SCENES) + " |")
     print("| here | " + " | ".join(f"{float(t2[s]['percent']):.1f} ± {float(t2[s]['ci95']):.1f}" for s in SCENES) + " |")
     print("| runs | " + " | ".join(t2[s]["runs"] for s in SCENES) + " |")
+    if all(t2[s].get("z_vs_table") is not None for s in SCENES):
+        print("| z, GA − grasp tables | " + " | ".join(t2[s]["z_vs_table"] or "–" for s in SCENES) + " |")
 
     t3 = {(r["scene"], r["method"]): r for r in rows("table3_baselines.csv")}
     print("\nTable III (percent valid; each baseline once per scene, mean over scenes for 4X):\n")

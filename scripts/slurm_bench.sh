@@ -13,5 +13,5 @@ root=${GRASPSYNTH_ROOT:-$(cd "$(dirname "$0")/.." && pwd)}
 out="$root/results/shards/$k-of-$shards"
 resume=()
 [ -f "$out/raw-$k-of-$shards.csv" ] && resume=(--resume)
-"$root/build/apps/graspsynth" bench --scenes 100 --runs 30 --hands barrett --threads "${SLURM_CPUS_PER_TASK:-1}" \
+"$root/build/apps/graspsynth" bench --protocol "$root/configs/protocol.yaml" --threads "${SLURM_CPUS_PER_TASK:-1}" \
   --shard "$k/$shards" --params "$root/configs/glpk.yaml" --out "$out" "${resume[@]}"

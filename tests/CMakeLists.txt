@@ -60,7 +60,7 @@ graspsynth_test(validate_end_to_end_test SOURCES validate/end_to_end_test.cc DEP
 graspsynth_test(methods_baselines_test SOURCES methods/baselines_test.cc DEPS graspsynth::methods graspsynth::run)
 graspsynth_test(paper_scenes_test SOURCES scene/paper_scenes_test.cc DEPS graspsynth::run)
 graspsynth_test(protocol_bench_test SOURCES protocol/bench_test.cc DEPS graspsynth_cli graspsynth::protocol graspsynth::scene yaml-cpp)
-# The reduced bench is the longest test (~6 min on 2 cores): a high COST makes a fresh
-# `ctest -j` start it first instead of last, which cuts the suite's wall time by ~3 min.
-graspsynth_test(protocol_regression_test SOURCES protocol/regression_test.cc DEPS graspsynth_cli graspsynth::protocol yaml-cpp
+# The golden rows are among the longest tests (~2 min on 2 cores): a high COST makes a fresh
+# `ctest -j` start it first instead of last.
+graspsynth_test(protocol_golden_rows_test SOURCES protocol/golden_rows_test.cc DEPS graspsynth_cli graspsynth::io
   PROPERTIES COST 10000)

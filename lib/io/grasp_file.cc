@@ -164,7 +164,6 @@ GraspFileEntry ReadEntry(const Json& j, const std::string& origin, const std::st
   g.epsilon = GetNum(j, "epsilon", origin, path);
   if (Get(j, "hpo", origin, path).is_null()) {
     g.has_candidate = false;
-    g.has_cost_terms = false;
     g.cost = g.F = g.S = g.X = kNaN;
     return g;
   }

@@ -48,7 +48,6 @@ struct GraspFileEntry {
   /// are meaningful.
   bool has_candidate{true};
   double cost{0};                          ///< C (NaN: none, e.g. a baseline)
-  bool has_cost_terms{true};               ///< false for no_candidate
   double F{0}, S{0}, X{1};                 ///< the cost's parts (NaN for baselines)
   std::string fit_set;                     ///< "distal" or "all": the sample set F came from
   FilePose planner_hpo;  ///< the pose the method ranked

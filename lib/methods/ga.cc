@@ -13,7 +13,7 @@ class GaMethod final : public GraspMethod {
  public:
   std::string name() const override { return "ga"; }
   std::string description() const override {
-    return "the paper's planner: seeds from the CylCM, the genetic algorithm on the cost, the top 10 % snapped and refined";
+    return "the paper's planner: CylCM seeds, the GA on the cost, its top share snapped, refined";
   }
   Proposal Propose(const Scene& scene, const SceneModels& models, const RunOptions& options, Rng& rng) const override {
     const auto start = std::chrono::steady_clock::now();

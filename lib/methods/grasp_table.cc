@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "core/files.h"
@@ -150,6 +151,13 @@ GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads
   return table;
 }
 
+std::filesystem::path DefaultTableCache() {
+  if (const char* dir = std::getenv("GRASPSYNTH_CACHE"); dir && *dir) return dir;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "graspsynth";
+  if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "graspsynth";
+  return std::filesystem::temp_directory_path() / "graspsynth-cache";
+}
+
 GraspTableFile ToTableFile(const GraspTable& table, const Hand& hand) {
   GraspTableFile file;
   file.key = table.key;
@@ -236,7 +244,7 @@ class GraspTableMethod final : public GraspMethod {
  public:
   std::string name() const override { return "table"; }
   std::string description() const override {
-    return "grasp tables: built once per object and hand, cached, the best 16 by CylCM replayed, no snap or refinement";
+    return "grasp tables: built once per object and hand, cached, the best by CylCM replayed";
   }
   Proposal Propose(const Scene& scene, const SceneModels& models, const RunOptions& options, Rng&) const override {
     const auto start = std::chrono::steady_clock::now();

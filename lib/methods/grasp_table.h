@@ -21,6 +21,10 @@
 
 namespace graspsynth {
 
+/// The default grasp-table cache: $GRASPSYNTH_CACHE, else $XDG_CACHE_HOME/graspsynth, else
+/// ~/.cache/graspsynth.
+std::filesystem::path DefaultTableCache();
+
 /// A grasp table for one object and hand.
 struct GraspTable {
   std::string key;   ///< hash of everything the table depends on

@@ -7,9 +7,10 @@
 // The methods: ga (the paper's planner, §IV), random (random sampling, §VII-B), table (grasp
 // tables, §VII-D), primitives (shape primitives, §VII-D) and seed (Fig. 9: seeds of Eq. 1 each
 // snapped and validated unranked). Adding one: a .cc in this folder with a class derived from
-// GraspMethod, and one line in registry.cc (see docs/architecture.md). A two-handed planner fits
-// the same interface: its hand is the virtual gripper (both hands as fingers on virtual prismatic
-// joints), its poses are the virtual wrist's, its q0 every joint of both hands.
+// GraspMethod, listed in sources.cmake, and its line in registry.cc (docs/architecture.md). The
+// planned two-handed planner (not built yet) is meant to fit the same interface: its hand the
+// virtual gripper (both hands as fingers on virtual prismatic joints), its poses the virtual
+// wrist's, its q0 every joint of both hands.
 #pragma once
 
 #include <Eigen/Core>
@@ -29,12 +30,8 @@ struct RunOptions {
   uint64_t seed{1};          ///< the run's seed; every random draw of the run derives from it
   int threads{1};            ///< for the clearance maps and validation; results do not depend on it
   int validate{-1};          ///< how many candidates to validate; -1: the method's share (SPEC §3), 0: none
-  std::filesystem::path table_cache;  ///< where grasp tables are kept (empty: DefaultTableCache())
+  std::filesystem::path table_cache;  ///< where grasp tables are kept (empty: DefaultTableCache(), grasp_table.h)
 };
-
-/// The default grasp-table cache: $GRASPSYNTH_CACHE, else $XDG_CACHE_HOME/graspsynth, else
-/// ~/.cache/graspsynth.
-std::filesystem::path DefaultTableCache();
 
 /// A grasp a method hands to validation.
 struct ProposedGrasp {
@@ -72,7 +69,7 @@ class GraspMethod {
   virtual ~GraspMethod() = default;
   /// The name on the command line, in raw rows and grasp files.
   virtual std::string name() const = 0;
-  /// One line for --help.
+  /// One line for `run --help` (which lists every registered method).
   virtual std::string description() const = 0;
   /// Why the method cannot run on this scene (e.g. no primitive decomposition); empty when it can.
   virtual std::string Unsupported(const Scene& scene) const;
@@ -86,5 +83,7 @@ const GraspMethod* FindMethod(const std::string& name);
 std::vector<std::string> MethodNames();
 /// The names joined for messages: "ga, random, table, primitives, seed".
 std::string MethodList();
+/// Every method as "  name  description" lines, for --help.
+std::string MethodHelp();
 
 }  // namespace graspsynth

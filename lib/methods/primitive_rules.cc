@@ -149,7 +149,7 @@ class PrimitivesMethod final : public GraspMethod {
  public:
   std::string name() const override { return "primitives"; }
   std::string description() const override {
-    return "shape primitives: the rule grasps of the object's primitive decomposition, all tested, no snap or refinement";
+    return "shape primitives: the object decomposition's rule grasps, all tested";
   }
   std::string Unsupported(const Scene& scene) const override {
     return scene.object.decomposition.empty() ? "the object has no primitive decomposition (give 'decomposition:' in the scene)"

@@ -13,7 +13,7 @@ class RandomSamplingMethod final : public GraspMethod {
  public:
   std::string name() const override { return "random"; }
   std::string description() const override {
-    return "random sampling: 63 x the GA's seeds ranked by the cost, the top 10 % snapped and refined";
+    return "random sampling: seeds ranked by the cost, the top share snapped and refined";
   }
   Proposal Propose(const Scene& scene, const SceneModels& models, const RunOptions& options, Rng& rng) const override {
     const auto start = std::chrono::steady_clock::now();

@@ -1,6 +1,6 @@
-// The registered methods. A new method: its .cc in this folder (added to the folder's sources in
-// lib/CMakeLists.txt), its factory declared here, and one line in kFactories.
-#include <cstdlib>
+// The registered methods. A new method: its .cc in this folder, listed in sources.cmake beside it,
+// its factory declared here, and one line in kFactories.
+#include <algorithm>
 
 #include "methods/method.h"
 
@@ -44,17 +44,20 @@ std::vector<std::string> MethodNames() {
   return names;
 }
 
+std::string MethodHelp() {
+  std::string text;
+  for (const auto& m : Registry()) {
+    std::string name = m->name();
+    name.resize(std::max<size_t>(name.size() + 1, 12), ' ');
+    text += "    " + name + m->description() + "\n";
+  }
+  return text;
+}
+
 std::string MethodList() {
   std::string list;
   for (const std::string& name : MethodNames()) list += (list.empty() ? "" : ", ") + name;
   return list;
-}
-
-std::filesystem::path DefaultTableCache() {
-  if (const char* dir = std::getenv("GRASPSYNTH_CACHE"); dir && *dir) return dir;
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "graspsynth";
-  if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "graspsynth";
-  return std::filesystem::temp_directory_path() / "graspsynth-cache";
 }
 
 }  // namespace graspsynth

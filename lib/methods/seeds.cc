@@ -13,7 +13,7 @@ class SeedMethod final : public GraspMethod {
  public:
   std::string name() const override { return "seed"; }
   std::string description() const override {
-    return "Fig. 9's seeds: drawn by Eq. 1 (--validate of them, default the GA's population), each snapped and refined, unranked";
+    return "Fig. 9: --validate N seeds of Eq. 1, each snapped and refined, unranked";
   }
   Proposal Propose(const Scene& scene, const SceneModels& models, const RunOptions& options, Rng& rng) const override {
     Proposal p;

@@ -54,7 +54,7 @@ Unit Table1Scene(const BenchOptions& o, const std::string& hand, const std::stri
   Unit u{hand, experiment, "", object, 0, {}, {}};
   if (split && split->table1_scene != "generated") {
     std::string file = split->table1_scene;
-    file.replace(file.find("{object}"), 8, object);
+    if (const size_t at = file.find("{object}"); at != std::string::npos) file.replace(at, 8, object);
     u.file = o.data_dir / file;
     u.scene = u.file.stem().string();
     if (const size_t at = u.scene.rfind("-seed"); at != std::string::npos) {
@@ -238,8 +238,7 @@ void RunBench(const BenchOptions& o, const std::function<void(const BenchProgres
   std::set<std::string> done;
   if (std::filesystem::exists(raw)) {
     if (!o.resume) throw std::runtime_error(raw.string() + " exists: pass --resume to continue it, or choose another --out");
-    std::ifstream in(context, std::ios::binary);
-    if (std::string(std::istreambuf_iterator<char>(in), {}) != context_text) {
+    if (!std::filesystem::exists(context) || ReadFile(context) != context_text) {
       throw std::runtime_error(context.string() + " differs from this bench's options: --resume continues the same bench only");
     }
     const std::vector<RawRow> kept = CompleteJobs(ReadRawRows(raw), &done);

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/files.h"
 #include "core/number.h"
 #include "io/bench_context.h"
 #include "methods/method.h"
@@ -31,7 +32,8 @@ double T95(int df) {
 // A percent with its standard error, the unit being a run or a scene (SPEC §10): from two or
 // more units, the mean of their percents and the between-unit SE; from a single unit (random
 // sampling's one run, a baseline in one scene), its pooled percent and the binomial SE of its
-// grasps (independent draws for random sampling, distinct table or rule grasps for a baseline).
+// grasps (independent draws for random sampling, distinct table or rule grasps for a baseline),
+// none when all or none are valid.
 struct Estimate {
   double percent{std::nan("")}, se{std::nan("")}, ci95{std::nan("")};
   int units{0};
@@ -52,16 +54,18 @@ Estimate Estimated(const std::vector<double>& unit_percents, int validated, int 
   } else if (validated > 0) {
     const double p = static_cast<double>(valid) / validated;
     e.percent = 100 * p;
-    e.se = 100 * std::sqrt(p * (1 - p) / validated);
-    e.ci95 = 1.959964 * e.se;
+    if (valid > 0 && valid < validated) {  // at 0 or 100 % the normal approximation gives no SE
+      e.se = 100 * std::sqrt(p * (1 - p) / validated);
+      e.ci95 = 1.959964 * e.se;
+    }
   }
   return e;
 }
 
-// z of a − b for two independent estimates (nan when both SEs are 0).
+// z of a − b for two independent estimates (nan when either has no SE, or both are 0).
 double Z(const Estimate& a, const Estimate& b) {
   const double se = std::hypot(a.se, b.se);
-  return se > 0 ? (a.percent - b.percent) / se : std::nan("");
+  return std::isfinite(se) && se > 0 ? (a.percent - b.percent) / se : std::nan("");
 }
 
 // z of the mean paired difference a − b over the keys both have (scenes), nan for fewer than two.
@@ -96,9 +100,10 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
   // The context, the same for every shard of one bench.
   std::string context;
   for (const auto& dir : dirs) {
-    std::ifstream in(dir / "bench.yaml", std::ios::binary);
-    if (!in) throw std::runtime_error((dir / "bench.yaml").string() + ": missing (not a bench directory?)");
-    const std::string text(std::istreambuf_iterator<char>(in), {});
+    if (!std::filesystem::exists(dir / "bench.yaml")) {
+      throw std::runtime_error((dir / "bench.yaml").string() + ": missing (not a bench directory?)");
+    }
+    const std::string text = ReadFile(dir / "bench.yaml");
     if (context.empty()) context = text;
     else if (text != context) throw std::runtime_error((dir / "bench.yaml").string() + " differs from " + (dirs[0] / "bench.yaml").string() + ": not shards of one bench");
   }
@@ -128,6 +133,12 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
            std::tie(b.hand, b.experiment, b.scene, b.method, b.run, b.rank);
   });
 
+  // A job that threw wrote one `error` row: it is no validated grasp. Tables I-III leave such rows
+  // out (so they neither dilute a run-level mean nor count as a failed grasp) and say how many.
+  int failed_jobs = 0;
+  for (const RawRow& r : rows) failed_jobs += r.reason == "error";
+  const std::string failed_note = "# jobs that failed (reason error, left out): " + std::to_string(failed_jobs) + "\n";
+  auto counted = [](const RawRow& r) { return r.reason != "error"; };
   std::vector<std::pair<std::string, std::string>> out;
   // Table I: the run is the unit (a GA run's 16 grasps succeed or fail together).
   {
@@ -137,7 +148,7 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     };
     std::map<std::tuple<std::string, std::string, std::string>, Cell1> c;
     for (const RawRow& r : rows) {
-      if (r.experiment != "table1") continue;
+      if (r.experiment != "table1" || !counted(r)) continue;
       Cell1& k = c[{r.hand, r.object, r.method}];
       ++k.total.validated;
       k.total.valid += r.valid;
@@ -150,7 +161,7 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
       for (const auto& [run, n] : k.per_run) runs.push_back(n.Percent());
       estimates[key] = Estimated(runs, k.total.validated, k.total.valid);
     }
-    std::string t = header +
+    std::string t = header + failed_note +
                     "# percent: valid of validated; runs, se, ci95: the run is the unit (between-run SE; a single run's is"
                     " binomial over its grasps); z_vs_random: (percent - random's) / the SE of the difference\n";
     t += "hand,object,method,validated,valid,percent,runs,se,ci95,z_vs_random\n";
@@ -171,7 +182,7 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
   };
   std::map<std::tuple<std::string, std::string, std::string>, SceneStats> per_scene;  // (hand, method, scene)
   for (const RawRow& r : rows) {
-    if (r.experiment != "table2") continue;
+    if (r.experiment != "table2" || !counted(r)) continue;
     SceneStats& s = per_scene[{r.hand, r.method, r.scene}];
     ++s.total.validated;
     s.total.valid += r.valid;
@@ -206,7 +217,7 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     return a.per_scene.empty() ? Z(a.estimate, b.estimate) : PairedZ(a.per_scene, b.per_scene);
   };
   {
-    std::string t = header +
+    std::string t = header + failed_note +
                     "# percent: mean over scenes of each scene's percent (4X), over runs (scenes 1-3); se and ci95 (Student t"
                     " half-width) over the same units; z_vs_table: GA minus the grasp tables, paired over scenes (4X)\n";
     t += "hand,scene,runs,validated,valid,percent,ci95,se,z_vs_table\n";
@@ -215,16 +226,17 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
       const auto table = groups.find({std::get<0>(key), "table", std::get<2>(key)});
       const double z = table != groups.end() ? z_between(g, table->second) : std::nan("");
       t += std::get<0>(key) + "," + std::get<2>(key) + "," + std::to_string(g.runs) + "," + std::to_string(g.total.validated) + "," +
-           std::to_string(g.total.valid) + "," + FormatFixed(g.estimate.percent, 2) + "," + FormatFixed(g.estimate.ci95, 2) + "," +
+           std::to_string(g.total.valid) + "," + FormatFixed(g.estimate.percent, 2) + "," + Cell(g.estimate.ci95, 2) + "," +
            Cell(g.estimate.se, 2) + "," + Cell(z, 2) + "\n";
     }
     out.emplace_back("table2_scenes.csv", t);
   }
   {
-    std::string t = header +
+    std::string t = header + failed_note +
                     "# percent: as in table2 (mean over scenes for 4X); se, ci95 over scenes (4X) or runs (a single run:"
-                    " binomial over its grasps); z_vs_ga: the GA minus this method, paired over scenes (4X)\n";
-    t += "hand,scene,method,validated,valid,percent,se,ci95,z_vs_ga\n";
+                    " binomial over its grasps, none at 0 or 100 %); z_ga_lead: the GA's percent minus this method's in"
+                    " SEs of the difference, paired over scenes (4X)\n";
+    t += "hand,scene,method,validated,valid,percent,se,ci95,z_ga_lead\n";
     for (const auto& [key, g] : groups) {
       const auto ga = groups.find({std::get<0>(key), "ga", std::get<2>(key)});
       const double z = std::get<1>(key) != "ga" && ga != groups.end() ? z_between(ga->second, g) : std::nan("");

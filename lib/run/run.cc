@@ -40,6 +40,9 @@ RunResult RunMethod(const Scene& scene, const SceneModels& models, const RunOpti
   const auto start = std::chrono::steady_clock::now();
   const GraspMethod* method = FindMethod(options.method);
   if (!method) throw std::invalid_argument("unknown method '" + options.method + "' (expected one of: " + MethodList() + ")");
+  if (const std::string why = method->Unsupported(scene); !why.empty()) {
+    throw std::invalid_argument("method " + method->name() + " cannot run on this scene: " + why);
+  }
   RunResult result;
   result.method = method->name();
   result.facts = FactsOf(scene, models);
@@ -50,6 +53,12 @@ RunResult RunMethod(const Scene& scene, const SceneModels& models, const RunOpti
   // Propose, then validate what was proposed: the same validation for every method.
   Rng rng(options.seed);
   result.proposal = method->Propose(scene, models, options, rng);
+  // The interface's invariant: a method proposes at most what it owes (what is not validated
+  // would vanish from the rows and the grasp file).
+  if (static_cast<int>(result.proposal.grasps.size()) > result.proposal.to_validate) {
+    throw std::logic_error("method " + method->name() + " proposed " + std::to_string(result.proposal.grasps.size()) +
+                           " grasps but owes only " + std::to_string(result.proposal.to_validate));
+  }
   result.timings.cost_s = result.proposal.stats.search_s;
   result.timings.snap_s = result.proposal.stats.snap_s;
   if (options.validate != 0) {
@@ -118,7 +127,7 @@ GraspFile MakeGraspFile(const Scene& scene, const std::string& scene_path, const
     GraspFileEntry e;
     e.rank = k + 1;
     if (k >= static_cast<int>(r.proposal.grasps.size())) {
-      e.has_candidate = e.has_cost_terms = false;
+      e.has_candidate = false;
       e.joints = joints(facts.preshape_q);
       e.validated = r.validated;
       e.reason = "no_candidate";

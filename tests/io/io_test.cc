@@ -148,7 +148,7 @@ GraspFile SomeGraspFile() {
   baseline.rank = 3, baseline.cost = kNaN, baseline.F = baseline.S = kNaN, baseline.fit_set = "all";
   baseline.rule = "face +x ray 1/3,2/3 roll 0/8 preshape box standoff 0.02", baseline.cylcm_score = 0.21;
   GraspFileEntry missing;
-  missing.rank = 4, missing.has_candidate = missing.has_cost_terms = false, missing.joints = joints;
+  missing.rank = 4, missing.has_candidate = false, missing.joints = joints;
   missing.validated = true, missing.reason = "no_candidate";
   f.grasps = {valid, touching, baseline, missing};
   f.planner.to_validate = 4;

@@ -203,5 +203,64 @@ TEST(CommittedResults, EveryScenePointsAtFilesOfTheTree) {
   }
 }
 
+// The rows of a written table (its '#' context lines skipped) as column name → value.
+std::vector<std::map<std::string, std::string>> TableRows(const std::filesystem::path& file) {
+  std::istringstream in(testing::ReadText(file));
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    std::map<std::string, std::string> row;
+    for (size_t k = 0; k < header.size() && k < cells.size(); ++k) row[header[k]] = cells[k];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// Every cell of the committed Tables I-III (results/full) has a floor in results/ci_thresholds.yaml
+// (written by scripts/ci_thresholds.py) and is at or above it. This guards the committed data, not
+// the code (the golden rows do that): committing lower success rates, or tables with cells the
+// floors do not cover, needs a visible change of the floors.
+TEST(CommittedResults, EveryTableCellIsAtOrAboveItsFloor) {
+  const auto results = testing::SourceDir() / "results";
+  const YAML::Node floors = YAML::LoadFile((results / "ci_thresholds.yaml").string());
+  int cells = 0;
+  auto check = [&](const YAML::Node& node, const std::map<std::string, std::string>& row, const std::string& what) {
+    ++cells;
+    ASSERT_TRUE(node && node["floor"]) << what << ": no floor in results/ci_thresholds.yaml (run scripts/ci_thresholds.py)";
+    EXPECT_GE(std::stod(row.at("percent")), node["floor"].as<double>()) << what << " fell below its floor";
+  };
+  for (const auto& row : TableRows(results / "full/table1_ga_vs_random.csv")) {
+    check(floors[row.at("hand")]["table1"][row.at("object")][row.at("method")], row,
+          "Table I, " + row.at("object") + ", " + row.at("method"));
+  }
+  for (const auto& row : TableRows(results / "full/table2_scenes.csv")) {
+    check(floors[row.at("hand")]["table2"][row.at("scene")], row, "Table II, scene " + row.at("scene"));
+  }
+  for (const auto& row : TableRows(results / "full/table3_baselines.csv")) {
+    if (row.at("method") == "ga") continue;  // Table II's
+    check(floors[row.at("hand")]["table3"][row.at("scene")][row.at("method")], row,
+          "Table III, scene " + row.at("scene") + ", " + row.at("method"));
+  }
+  EXPECT_EQ(cells, 8 + 7 + 14);
+}
+
+// `graspsynth tables` on the committed raw rows of results/reduced writes the committed tables byte
+// for byte (the full run's raw rows are xz-compressed; results/README.md says how to check those).
+TEST(CommittedResults, TheReducedRunsTablesAreWhatTablesWritesFromItsRawRows) {
+  const auto results = testing::SourceDir() / "results/reduced";
+  for (const auto& [name, text] : MakeTables({results / "bench"})) {
+    EXPECT_EQ(text, testing::ReadText(results / name)) << name << " differs from what tables writes (rerun graspsynth tables)";
+  }
+}
+
 }  // namespace
 }  // namespace graspsynth

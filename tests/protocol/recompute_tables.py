@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Recomputes Tables I-III and Figs. 8-9 from a bench's raw rows, independently of
+"""Recomputes Tables I-III and Fig. 8 from a bench's raw rows, independently of
 lib/protocol/tables.cc, and compares them with the written CSVs (their '#' lines aside).
 
 usage: recompute_tables.py [--protocol FILE] TABLES_DIR BENCH_DIR...   (exit 0 when every table matches)
@@ -37,13 +37,15 @@ def estimate(unit_percents, n, valid):
         se = math.sqrt(sum((v - m) ** 2 for v in unit_percents) / (k - 1) / k)
         return m, se, t95(k - 1) * se
     p = valid / n
+    if valid == 0 or valid == n:
+        return 100 * p, float("nan"), float("nan")
     se = 100 * math.sqrt(p * (1 - p) / n)
     return 100 * p, se, 1.959964 * se
 
 
 def z_of(a, b):
     se = math.hypot(a[1], b[1])
-    return (a[0] - b[0]) / se if se > 0 else float("nan")
+    return (a[0] - b[0]) / se if math.isfinite(se) and se > 0 else float("nan")
 
 
 def paired_z(a, b):
@@ -92,7 +94,7 @@ def tables(rows, fig8_grasps):
     out = {}
     t1 = defaultdict(lambda: defaultdict(lambda: [0, 0]))
     for r in rows:
-        if r["experiment"] == "table1":
+        if r["experiment"] == "table1" and r["reason"] != "error":
             c = t1[(r["hand"], r["object"], r["method"])][int(r["run"])]
             c[0] += 1
             c[1] += r["valid"] == "1"
@@ -109,7 +111,7 @@ def tables(rows, fig8_grasps):
     # Per (hand, method, scene) and per run.
     per = defaultdict(lambda: defaultdict(lambda: [0, 0]))
     for r in rows:
-        if r["experiment"] == "table2":
+        if r["experiment"] == "table2" and r["reason"] != "error":
             c = per[(r["hand"], r["method"], r["scene"])][int(r["run"])]
             c[0] += 1
             c[1] += r["valid"] == "1"
@@ -133,13 +135,13 @@ def tables(rows, fig8_grasps):
         return paired_z(a["scenes"], b["scenes"]) if a["scenes"] else z_of(a["e"], b["e"])
 
     t2 = ["hand,scene,runs,validated,valid,percent,ci95,se,z_vs_table"]
-    t3 = ["hand,scene,method,validated,valid,percent,se,ci95,z_vs_ga"]
+    t3 = ["hand,scene,method,validated,valid,percent,se,ci95,z_ga_lead"]
     for (hand, method, g), v in sorted(groups.items()):
         m, se, ci = v["e"]
         if method == "ga":
             table = groups.get((hand, "table", g))
             z = between(v, table) if table else float("nan")
-            t2.append("%s,%s,%d,%d,%d,%s,%s,%s,%s" % (hand, g, v["runs"], v["n"], v["valid"], fmt(m, 2), fmt(ci, 2), cell(se), cell(z)))
+            t2.append("%s,%s,%d,%d,%d,%s,%s,%s,%s" % (hand, g, v["runs"], v["n"], v["valid"], fmt(m, 2), cell(ci), cell(se), cell(z)))
         ga = groups.get((hand, "ga", g))
         z = between(ga, v) if method != "ga" and ga else float("nan")
         t3.append("%s,%s,%s,%d,%d,%s,%s,%s,%s" % (hand, g, method, v["n"], v["valid"], fmt(m, 2), cell(se), cell(ci), cell(z)))

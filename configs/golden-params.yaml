@@ -1,0 +1,15 @@
+# Parameters of the golden slice (configs/golden.yaml): the paper's (configs/paper.yaml) but for
+# GLPK as the LP backend and smaller random-sampling and baseline sets (two standoffs each, so the
+# standoff steps run), so that the slice is quick. Ipopt is the other backend's tests' business.
+force_closure:
+  solver: glpk
+random:
+  seed_multiplier: 2          # 320 seeds, the top 32 validated
+baselines:
+  table_ray_spacing: 0.04     # m; a coarser grid of approach rays
+  table_rolls: 4
+  table_standoffs: 2
+  primitive_side_angles: 4
+  primitive_heights: 2
+  primitive_cap_rolls: 2
+  primitive_standoffs: 2
