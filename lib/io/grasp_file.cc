@@ -69,6 +69,8 @@ Json EntryJson(const GraspFileEntry& g) {
   if (g.backoff) j["backoff"] = Num(*g.backoff);
   if (g.controller_steps) j["controller_steps"] = *g.controller_steps;
   if (g.validation_s) j["validation_s"] = Num(*g.validation_s);
+  if (g.validated) j["reason_detail"] = g.reason_detail;
+  j["diagnostics"] = Json{{"hull_share", Num(g.hull_share)}, {"snap_mm", Num(g.snap_mm)}, {"snap_deg", Num(g.snap_deg)}};
   if (g.validated) {
     Json touches = Json::array();
     for (const GraspFileTouch& t : g.obstacle_touches) touches.push_back({{"link", t.link}, {"body", t.body}});
@@ -183,6 +185,13 @@ GraspFileEntry ReadEntry(const Json& j, const std::string& origin, const std::st
   if (j.contains("backoff")) g.backoff = GetNum(j, "backoff", origin, path);
   if (j.contains("controller_steps")) g.controller_steps = static_cast<int>(GetInt(j, "controller_steps", origin, path));
   if (j.contains("validation_s")) g.validation_s = GetNum(j, "validation_s", origin, path);
+  if (j.contains("reason_detail")) g.reason_detail = GetString(j, "reason_detail", origin, path);
+  if (j.contains("diagnostics")) {
+    const Json& d = Get(j, "diagnostics", origin, path);
+    const std::string p = path + ".diagnostics";
+    g.hull_share = GetNum(d, "hull_share", origin, p), g.snap_mm = GetNum(d, "snap_mm", origin, p);
+    g.snap_deg = GetNum(d, "snap_deg", origin, p);
+  }
   if (j.contains("obstacle_touches")) {
     const Json& touches = Get(j, "obstacle_touches", origin, path);
     if (!touches.is_array()) Fail(origin, path + ".obstacle_touches", "expected an array");

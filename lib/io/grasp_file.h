@@ -61,6 +61,9 @@ struct GraspFileEntry {
   bool validated{false};
   bool valid{false};
   std::string reason;                      ///< SPEC §8's reasons, or not_validated
+  std::string reason_detail;               ///< more about the reason (validated grasps; empty for ok)
+  double hull_share{0};                    ///< diagnostics: fit-set matches on convex-hull samples (NaN: none)
+  double snap_mm{0}, snap_deg{0};          ///< diagnostics: how far snap moved and turned the hand
   double epsilon{0};                       ///< Ferrari–Canny quality (0 when not in force closure)
   std::optional<double> backoff;           ///< m the refinement backed the hand off (validated grasps)
   std::optional<int> controller_steps;

@@ -10,10 +10,13 @@
 namespace graspsynth {
 namespace {
 
-constexpr char kHeader[] =
+constexpr char kHeaderV1[] =
     "hand,experiment,scene,object,method,scene_seed,run,rows_in_run,rank,cost,valid,reason,epsilon,contacts,"
     "contacts_unsafe,cylcm_s,concm_s,cost_s,validation_s,error";
-constexpr size_t kFields = 20;
+constexpr char kHeaderV2Tail[] =
+    ",split,F,S,X,fit_set,hull_share,snap_mm,snap_deg,backoff_mm,reason_detail,touch_link,touch_body,"
+    "px,py,pz,qw,qx,qy,qz,joints";
+constexpr size_t kFieldsV1 = 20, kFieldsV2 = 40;
 
 // Error messages go in one CSV field: no commas, quotes or newlines.
 std::string Field(std::string s) {
@@ -24,7 +27,7 @@ std::string Field(std::string s) {
 
 }  // namespace
 
-std::string RawHeader() { return kHeader; }
+std::string RawHeader() { return std::string(kHeaderV1) + kHeaderV2Tail; }
 
 std::string FormatRawRow(const RawRow& r) {
   std::ostringstream out;
@@ -33,6 +36,12 @@ std::string FormatRawRow(const RawRow& r) {
       << r.reason << "," << FormatDouble(r.epsilon) << "," << r.contacts << "," << r.contacts_unsafe << ","
       << FormatDouble(r.cylcm_s) << "," << FormatDouble(r.concm_s) << "," << FormatDouble(r.cost_s) << ","
       << FormatDouble(r.validation_s) << "," << Field(r.error);
+  out << "," << r.split << "," << FormatDouble(r.F) << "," << FormatDouble(r.S) << "," << FormatDouble(r.X) << "," << r.fit_set
+      << "," << FormatDouble(r.hull_share) << "," << FormatDouble(r.snap_mm) << "," << FormatDouble(r.snap_deg) << ","
+      << FormatDouble(r.backoff_mm) << "," << Field(r.reason_detail) << "," << Field(r.touch_link) << "," << Field(r.touch_body);
+  for (double x : r.pose) out << "," << FormatDouble(x);
+  out << ",";
+  for (size_t k = 0; k < r.joints.size(); ++k) out << (k ? ";" : "") << FormatDouble(r.joints[k]);
   return out.str();
 }
 
@@ -42,10 +51,14 @@ std::vector<RawRow> ReadRawRows(const std::filesystem::path& file) {
   std::vector<RawRow> rows;
   std::string line;
   int number = 0;
+  size_t fields = 0;
+  const std::string v2 = RawHeader();
   while (std::getline(in, line)) {
     ++number;
     if (number == 1) {
-      if (line != kHeader) throw std::runtime_error(file.string() + ":1: expected the raw-row header '" + std::string(kHeader) + "'");
+      if (line == kHeaderV1) fields = kFieldsV1;
+      else if (line == v2) fields = kFieldsV2;
+      else throw std::runtime_error(file.string() + ":1: expected the raw-row header '" + v2 + "' (or version 1's '" + kHeaderV1 + "')");
       continue;
     }
     if (in.eof() && !line.empty()) break;  // a last line without its newline: cut off by a kill
@@ -54,8 +67,8 @@ std::vector<RawRow> ReadRawRows(const std::filesystem::path& file) {
     std::string cell;
     while (std::getline(ss, cell, ',')) f.push_back(cell);
     if (!line.empty() && line.back() == ',') f.push_back("");
-    if (f.size() != kFields) {
-      throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": expected " + std::to_string(kFields) +
+    if (f.size() != fields) {
+      throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": expected " + std::to_string(fields) +
                                " fields, found " + std::to_string(f.size()));
     }
     try {
@@ -71,6 +84,17 @@ std::vector<RawRow> ReadRawRows(const std::filesystem::path& file) {
       r.cylcm_s = ParseDouble(f[15]), r.concm_s = ParseDouble(f[16]), r.cost_s = ParseDouble(f[17]);
       r.validation_s = ParseDouble(f[18]);
       r.error = f[19];
+      if (fields == kFieldsV2) {
+        r.split = f[20];
+        r.F = ParseDouble(f[21]), r.S = ParseDouble(f[22]), r.X = ParseDouble(f[23]);
+        r.fit_set = f[24];
+        r.hull_share = ParseDouble(f[25]), r.snap_mm = ParseDouble(f[26]), r.snap_deg = ParseDouble(f[27]);
+        r.backoff_mm = ParseDouble(f[28]);
+        r.reason_detail = f[29], r.touch_link = f[30], r.touch_body = f[31];
+        for (int k = 0; k < 7; ++k) r.pose[k] = ParseDouble(f[32 + k]);
+        std::stringstream joints(f[39]);
+        for (std::string value; std::getline(joints, value, ';');) r.joints.push_back(ParseDouble(value));
+      }
       rows.push_back(std::move(r));
     } catch (const std::exception&) {
       throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": a field is not a number where one is expected");

@@ -1,9 +1,17 @@
 // Raw rows: one CSV row per validated grasp of a bench (SPEC §7), the source of truth every table
 // is derived from. A job (one run of one method in one scene) writes all its rows at once, each
 // carrying the job's row count, so that a reader can tell complete jobs from one cut off by a kill.
+//
+// Version 2 adds, after the first version's 20 columns, the split and each grasp's diagnostics
+// (SPEC §10): the cost's terms, the fit set, the share of hull matches, the snap's displacement,
+// the refinement's back-off, the reason's detail, the link and obstacle of a collision, and the
+// final hand pose and joints, so that a grasp can be rebuilt and re-checked from its row. The
+// reader reads both versions (the first's new fields are NaN or empty).
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <limits>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -13,6 +21,7 @@ namespace graspsynth {
 
 /// One validated grasp (or a failed job) of a bench.
 struct RawRow {
+  static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
   std::string hand, experiment, scene, object, method;  ///< experiment: table1, table2, fig9
   uint64_t scene_seed{0};  ///< generated scenes: the scene's seed; 0 for files
   int run{0};
@@ -25,14 +34,25 @@ struct RawRow {
   int contacts{0}, contacts_unsafe{0};  ///< contacts on samples with point safety cost 1 (valid grasps)
   double cylcm_s{0}, concm_s{0}, cost_s{0}, validation_s{0};  ///< timing columns
   std::string error;       ///< what a failed job threw
+  // Version 2.
+  std::string split;       ///< the bench's split (dev, test, none)
+  double F{kUnset}, S{kUnset}, X{kUnset};  ///< the cost's terms (NaN for baselines and missing grasps)
+  std::string fit_set;     ///< distal or all (empty without a fit)
+  double hull_share{kUnset};  ///< of the fit set's matches, the share on convex-hull samples
+  double snap_mm{kUnset}, snap_deg{kUnset};  ///< snap's displacement of the hand frame
+  double backoff_mm{kUnset};  ///< refinement (c)'s back-off
+  std::string reason_detail;  ///< e.g. clutter_at_start, cannot_back_out, rank_deficient
+  std::string touch_link, touch_body;  ///< the first (link, obstacle) touch of a collision
+  std::array<double, 7> pose{kUnset, kUnset, kUnset, kUnset, kUnset, kUnset, kUnset};  ///< final X_WH: p, q (w, x, y, z)
+  std::vector<double> joints;  ///< every URDF joint at the end of the controller, in the grasp file's order
 };
 
 /// The CSV header line (without its newline).
 std::string RawHeader();
 /// One row as a CSV line (without its newline); numbers in shortest round-trip form.
 std::string FormatRawRow(const RawRow& row);
-/// Every row of a raw-row file. A last line without its newline (cut off by a kill) is dropped.
-/// Throws std::runtime_error with file:line on a wrong header, field count or number.
+/// Every row of a raw-row file of either version. A last line without its newline (cut off by a
+/// kill) is dropped. Throws std::runtime_error with file:line on a wrong header, field count or number.
 std::vector<RawRow> ReadRawRows(const std::filesystem::path& file);
 
 /// The identity of a job: hand, experiment, scene, method and run.

@@ -135,6 +135,18 @@ std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> CostModel::Matches(cons
   return matches;
 }
 
+std::vector<int> CostModel::MatchIndices(const Hpo& hpo, bool distal_set) const {
+  const Eigen::Isometry3d X_WH = hpo.Pose();
+  std::vector<int> indices;
+  const DirectedPoints& h = hand_samples_.points;
+  for (size_t i = 0; i < h.size(); ++i) {
+    if (distal_set && !hand_samples_.distal[i]) continue;
+    double distance = 0;
+    indices.push_back(Nearest(X_WH * h[i].p, -(X_WH.linear() * h[i].n), &distance));
+  }
+  return indices;
+}
+
 // ---- Seeds ----
 
 std::vector<Hpo> DrawSeeds(const DirectedPoints& samples, const std::vector<double>& cylcm, double cylinder_length,

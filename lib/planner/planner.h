@@ -63,6 +63,9 @@ class CostModel {
 
   /// (hand sample in world, its nearest object sample's position) for the chosen sample set.
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> Matches(const Hpo& hpo, bool distal_set) const;
+  /// The index (into the object samples) of each hand sample's nearest object sample, for the
+  /// chosen sample set: for diagnostics, not the search.
+  std::vector<int> MatchIndices(const Hpo& hpo, bool distal_set) const;
 
   const DirectedPoints& object_samples() const { return object_samples_; }
   const HandSamples& hand_samples() const { return hand_samples_; }

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/files.h"
+#include "core/pose.h"
 #include "io/bench_context.h"
 #include "run/run.h"
 #include "scene/random_scene.h"
@@ -109,6 +111,12 @@ std::vector<Unit> PlanUnits(const BenchOptions& o) {
   return units;
 }
 
+// The split of the bench's seed, as the context and every row record it.
+std::string SplitName(const BenchOptions& o) {
+  const ProtocolSplit* split = o.protocol.SplitOfSeed(o.seed);
+  return split ? split->name : "none";
+}
+
 BenchContext ContextOf(const BenchOptions& o) {
   BenchContext c;
   c.tool = std::string("graspsynth ") + GRASPSYNTH_VERSION;
@@ -116,8 +124,7 @@ BenchContext ContextOf(const BenchOptions& o) {
   c.build_type = GRASPSYNTH_BUILD_TYPE;
   c.dependencies = GRASPSYNTH_DEPENDENCIES;
   c.seed = o.seed;
-  const ProtocolSplit* split = o.protocol.SplitOfSeed(o.seed);
-  c.split = split ? split->name : "none";
+  c.split = SplitName(o);
   c.protocol = o.protocol;
   c.params = FlattenParams(o.params);
   return c;
@@ -166,6 +173,7 @@ std::vector<RawRow> RunJob(const BenchOptions& o, const Unit& u, const Job& job,
   base.scene_seed = u.scene_seed;
   base.run = job.run;
   base.cylcm_s = m.maps.cylinder_seconds, base.concm_s = m.maps.cone_seconds;
+  base.split = SplitName(o);
   RunOptions run;
   run.method = job.method;
   // The run's seed: from the bench seed, the unit and the job only.
@@ -186,6 +194,22 @@ std::vector<RawRow> RunJob(const BenchOptions& o, const Unit& u, const Job& job,
       r.contacts = static_cast<int>(v.contacts.size());
       r.contacts_unsafe = r.valid ? UnsafeContacts(m, v.contacts) : 0;
       r.validation_s = v.timings.total_s;
+      // The diagnostics (SPEC §10): what the cost said, what snap and refinement did, why it failed.
+      const CostTerms& terms = result.proposal.grasps[k].candidate.terms;
+      r.F = terms.fit, r.S = terms.safety, r.X = terms.approach;
+      r.fit_set = std::isfinite(terms.fit) ? (terms.distal_set ? "distal" : "all") : "";
+      const GraspDiagnostics& d = result.diagnostics[k];
+      r.hull_share = d.hull_share, r.snap_mm = d.snap_mm, r.snap_deg = d.snap_deg;
+      r.backoff_mm = 1e3 * v.backoff;
+      r.reason_detail = v.reason_detail;
+      if (!v.obstacle_touches.empty()) {
+        r.touch_link = scene.hand->model().links()[v.obstacle_touches[0].link].name;
+        r.touch_body = result.facts.body_names[v.obstacle_touches[0].body];
+      }
+      const Eigen::Quaterniond q = CanonicalQuat(v.X_WH);
+      const Eigen::Vector3d& p = v.X_WH.translation();
+      r.pose = {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
+      r.joints.assign(v.q.data(), v.q.data() + v.q.size());
     } else {
       r.cost = std::numeric_limits<double>::quiet_NaN();
       r.reason = "no_candidate";
@@ -296,6 +320,7 @@ void RunBench(const BenchOptions& o, const std::function<void(const BenchProgres
           r.cost = std::numeric_limits<double>::quiet_NaN();
           r.reason = "error";
           r.error = e.what();
+          r.split = SplitName(o);
           rows = {r};
         }
         append(rows);

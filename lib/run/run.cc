@@ -1,6 +1,7 @@
 #include "run/run.h"
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "core/pose.h"
@@ -25,6 +26,22 @@ SceneFacts FactsOf(const Scene& scene, const SceneModels& models) {
   f.preshape_q = models.preshape_q;
   for (int b = 0; b < models.world->num_bodies(); ++b) f.body_names.push_back(models.world->body(b).geometry->name);
   return f;
+}
+
+GraspDiagnostics Diagnose(const SceneModels& models, const ProposedGrasp& g) {
+  GraspDiagnostics d;
+  const CostTerms& terms = g.candidate.terms;
+  if (std::isfinite(terms.fit)) {
+    // The combined samples are the surface's, then the hull's.
+    const int first_hull = static_cast<int>(models.samples.surface.size());
+    const std::vector<int> matches = models.cost->MatchIndices(g.candidate.hpo, terms.distal_set);
+    int hull = 0;
+    for (int index : matches) hull += index >= first_hull;
+    if (!matches.empty()) d.hull_share = static_cast<double>(hull) / matches.size();
+  }
+  d.snap_mm = 1e3 * (g.start.p - g.candidate.hpo.p).norm();
+  d.snap_deg = g.start.q.angularDistance(g.candidate.hpo.q) * 180.0 / M_PI;
+  return d;
 }
 
 RunResult RunMethod(const Scene& scene, const RunOptions& options) {
@@ -59,6 +76,7 @@ RunResult RunMethod(const Scene& scene, const SceneModels& models, const RunOpti
     throw std::logic_error("method " + method->name() + " proposed " + std::to_string(result.proposal.grasps.size()) +
                            " grasps but owes only " + std::to_string(result.proposal.to_validate));
   }
+  for (const ProposedGrasp& g : result.proposal.grasps) result.diagnostics.push_back(Diagnose(models, g));
   result.timings.cost_s = result.proposal.stats.search_s;
   result.timings.snap_s = result.proposal.stats.snap_s;
   if (options.validate != 0) {
@@ -143,6 +161,8 @@ GraspFile MakeGraspFile(const Scene& scene, const std::string& scene_path, const
     e.preshape = g.preshape;
     e.rule = g.rule;
     e.cylcm_score = g.score;
+    const GraspDiagnostics& d = r.diagnostics[k];
+    e.hull_share = d.hull_share, e.snap_mm = d.snap_mm, e.snap_deg = d.snap_deg;
     if (!r.validated) {
       e.X_WH = FilePose::Of(g.start.Pose());
       e.X_WR = FilePose::Of(g.start.Pose() * X_HR);
@@ -158,6 +178,7 @@ GraspFile MakeGraspFile(const Scene& scene, const std::string& scene_path, const
     e.validated = true;
     e.valid = v.valid;
     e.reason = v.reason;
+    e.reason_detail = v.reason_detail;
     e.epsilon = v.epsilon;
     e.backoff = v.backoff;
     e.controller_steps = v.controller_steps;

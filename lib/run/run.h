@@ -4,6 +4,7 @@
 // contacts, force closure) — the same validation for every method.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,19 @@ struct SceneFacts {
 /// The facts of built models.
 SceneFacts FactsOf(const Scene& scene, const SceneModels& models);
 
+/// What helps explain a grasp's outcome beside its validation (which term of the cost failed to
+/// predict it).
+struct GraspDiagnostics {
+  /// Of the fit set's hand samples at the planner's pose, the share whose nearest object sample is
+  /// a convex-hull sample (fitting air across a concavity); NaN without a fit (baselines, X = 0).
+  double hull_share{std::numeric_limits<double>::quiet_NaN()};
+  double snap_mm{0};   ///< how far snap moved the hand frame's origin (mm)
+  double snap_deg{0};  ///< and how far it turned it (degrees)
+};
+
+/// The diagnostics of a proposed grasp.
+GraspDiagnostics Diagnose(const SceneModels& models, const ProposedGrasp& grasp);
+
 /// Where a run's time went (seconds).
 struct RunTimings {
   double sampling_s{0}, cylcm_s{0}, concm_s{0};  ///< the models (shared by a scene's runs)
@@ -43,6 +57,7 @@ struct RunResult {
   Proposal proposal;                    ///< the method's ranked grasps, denominator and counters
   bool validated{false};                ///< false with validate = 0 (plan only)
   std::vector<Validation> validations;  ///< index-aligned with proposal.grasps when validated
+  std::vector<GraspDiagnostics> diagnostics;  ///< index-aligned with proposal.grasps
   SceneFacts facts;
   RunTimings timings;
 };

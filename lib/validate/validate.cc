@@ -246,6 +246,7 @@ Validation Validator::Validate(const Eigen::Isometry3d& X_WH, const Eigen::Vecto
       }
       if (!free) {
         v.reason = "start_in_collision";
+        v.reason_detail = "cannot_back_out";
         v.timings.refine_s = v.timings.total_s = Since(start);
         return v;
       }
@@ -266,6 +267,7 @@ Validation Validator::Validate(const Eigen::Isometry3d& X_WH, const Eigen::Vecto
   // The refined hand must not touch clutter.
   if (HandAgainst(m, shapes_, v.X_WR, v.q, BodyFilter::kObstacles, query, &v.queries, &v.obstacle_touches).touching) {
     v.reason = "start_in_collision";
+    v.reason_detail = "clutter_at_start";
     v.timings.total_s = Since(start);
     return v;
   }
@@ -280,6 +282,7 @@ Validation Validator::Validate(const Eigen::Isometry3d& X_WH, const Eigen::Vecto
   if (!closed.obstacle_touches.empty() || closed.max_obstacle_penetration > 0) {
     v.obstacle_touches = closed.obstacle_touches;
     v.reason = "obstacle_collision";
+    v.reason_detail = "clutter_while_closing";
     v.timings.total_s = Since(start);
     return v;
   }
@@ -296,8 +299,10 @@ Validation Validator::Validate(const Eigen::Isometry3d& X_WH, const Eigen::Vecto
   v.timings.lp_s = Since(t);
   if (fc.reason == "too_few_contacts") {
     v.reason = "too_few_contacts";
+    v.reason_detail = "contacts_" + std::to_string(v.contacts.size());
   } else if (!fc.in_force_closure) {
     v.reason = "not_force_closure";
+    v.reason_detail = fc.reason;
   } else {
     t = Clock::now();
     v.epsilon = WrenchHullTest(WrenchMatrix(points, centroid_, max_radius_, options)).epsilon;
@@ -306,6 +311,7 @@ Validation Validator::Validate(const Eigen::Isometry3d& X_WH, const Eigen::Vecto
     // cannot build) the two may disagree, and a grasp called valid must be in force closure.
     v.valid = v.epsilon > 0;
     v.reason = v.valid ? "ok" : "not_force_closure";
+    if (!v.valid) v.reason_detail = "hull_disagrees";
   }
   v.timings.total_s = Since(start);
   return v;

@@ -45,6 +45,11 @@ struct Validation {
   Eigen::VectorXd q;                                      ///< every dof at the end of the controller
   bool valid{false};
   std::string reason;  ///< ok, start_in_collision, obstacle_collision, too_few_contacts, not_force_closure
+  /// More about the reason (empty for ok): start_in_collision: clutter_at_start (the refined hand
+  /// touches clutter) or cannot_back_out (refinement (c) found no free pose within its reach);
+  /// obstacle_collision: clutter_while_closing; too_few_contacts: contacts_<n>; not_force_closure:
+  /// rank_deficient, origin_not_interior, lp_failed, or hull_disagrees (the LP said yes, ε = 0).
+  std::string reason_detail;
   double epsilon{0};   ///< Ferrari–Canny L1 quality, 0 unless in force closure
   std::vector<GraspContact> contacts;
   std::vector<LinkTouch> obstacle_touches;  ///< the (link, obstacle) pairs that made it invalid, if any

@@ -66,11 +66,17 @@ std::vector<RawRow> SomeRows() {
   a.scene_seed = 12345678901234567890ull, a.run = 2, a.rows_in_run = 2, a.rank = 1;
   a.cost = 0.0123456789, a.valid = true, a.reason = "ok", a.epsilon = 0.1697, a.contacts = 7, a.contacts_unsafe = 2;
   a.cylcm_s = 0.25, a.concm_s = 0.5, a.cost_s = 0.75, a.validation_s = 1e-3;
+  a.split = "dev", a.F = 0.0123456789, a.S = 0, a.X = 1, a.fit_set = "distal", a.hull_share = 0.375, a.snap_mm = 4.25;
+  a.snap_deg = 3.5, a.backoff_mm = 12.5, a.pose = {0.1, -0.2, 0.3, 0.5, 0.5, -0.5, 0.5}, a.joints = {0, 1.25, 0.5, 1.0 / 3.0};
   RawRow b = a;
   b.rank = 2, b.cost = kInf, b.valid = false, b.reason = "start_in_collision", b.epsilon = 0, b.contacts = 0, b.contacts_unsafe = 0;
+  b.F = b.S = kNaN, b.X = 0, b.fit_set = "", b.hull_share = kNaN, b.reason_detail = "clutter_at_start";
+  b.touch_link = "f3_prox", b.touch_body = "big_box_1";
   RawRow c = a;
   c.method = "table", c.run = 1, c.rows_in_run = 1, c.rank = 0, c.cost = kNaN, c.valid = false, c.reason = "error";
   c.error = "scene.yaml:3: bad, \"quoted\"\nline";
+  c.F = c.S = c.X = c.hull_share = c.snap_mm = c.snap_deg = c.backoff_mm = kNaN, c.fit_set = "";
+  c.pose.fill(kNaN), c.joints.clear();
   return {a, b, c};
 }
 
@@ -87,17 +93,32 @@ TEST(RawRows, TheGoldenFileIsWhatTheWriterWritesAndReadsBackExactly) {
     ExpectSameDouble(read[k].cost, rows[k].cost, "cost");
   }
   EXPECT_EQ(read[2].error, "scene.yaml:3: bad   quoted  line");  // one CSV field
+  EXPECT_EQ(read[0].joints, rows[0].joints);
+  EXPECT_EQ(read[0].pose, rows[0].pose);
+  EXPECT_EQ(read[1].touch_body, "big_box_1");
+  EXPECT_EQ(read[1].reason_detail, "clutter_at_start");
+  EXPECT_TRUE(std::isnan(read[2].pose[3]) && read[2].joints.empty());
+}
+
+TEST(RawRows, TheFirstVersionStillReads) {
+  // results/full's raw rows are version 1: 20 columns, no diagnostics.
+  const std::vector<RawRow> read = ReadRawRows(Golden("raw-rows-v1.csv"));
+  ASSERT_EQ(read.size(), 3u);
+  EXPECT_EQ(read[0].reason, "ok");
+  EXPECT_EQ(read[0].cost, 0.0123456789);
+  EXPECT_TRUE(read[0].split.empty() && std::isnan(read[0].F) && read[0].joints.empty());
+  EXPECT_EQ(read[2].error, "scene.yaml:3: bad   quoted  line");
 }
 
 TEST(RawRows, ACutOffLastLineIsDroppedAndBrokenFilesSayWhere) {
   const auto dir = testing::FreshTempDir("raw_rows");
   const std::string good = testing::ReadText(Golden("raw-rows.csv"));
-  const auto cut = testing::WriteText(dir / "cut.csv", good + "barrett,table2,4A-003,A,ga,1,3,16");
+  const auto cut = testing::WriteText(dir / "cut.csv", good + "barrett,table2,4A-003,A,ga,1,3,16");  // no newline
   EXPECT_EQ(ReadRawRows(cut).size(), 3u);
   const auto header = testing::WriteText(dir / "header.csv", "hand,experiment\n");
   EXPECT_THAT([&] { ReadRawRows(header); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("header.csv:1: expected the raw-row header")));
   const auto fields = testing::WriteText(dir / "fields.csv", RawHeader() + "\nbarrett,table2\n");
-  EXPECT_THAT([&] { ReadRawRows(fields); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("fields.csv:2: expected 20 fields, found 2")));
+  EXPECT_THAT([&] { ReadRawRows(fields); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("fields.csv:2: expected 40 fields, found 2")));
   std::string bad = FormatRawRow(SomeRows()[0]);
   bad.replace(bad.find("0.0123456789"), 12, "zero");
   const auto number = testing::WriteText(dir / "number.csv", RawHeader() + "\n" + bad + "\n");
@@ -140,12 +161,15 @@ GraspFile SomeGraspFile() {
   valid.joints = joints;
   valid.validated = true, valid.valid = true, valid.reason = "ok", valid.epsilon = 0.083;
   valid.backoff = 0.004, valid.controller_steps = 61, valid.validation_s = 0.021;
+  valid.hull_share = 0.25, valid.snap_mm = 1.5, valid.snap_deg = 2.0;
   valid.contacts = {{{0.02, 0.03, 0.05}, {0, 1, 0}, "f1_dist"}, {{0.02, -0.03, 0.05}, {0, -1, 0}, "f2_dist"}};
   GraspFileEntry touching = valid;
   touching.rank = 2, touching.valid = false, touching.reason = "obstacle_collision", touching.epsilon = 0, touching.cost = 0.02;
   touching.obstacle_touches = {{"f3_prox", "big_box_1"}};
+  touching.reason_detail = "clutter_while_closing";
   GraspFileEntry baseline = valid;
   baseline.rank = 3, baseline.cost = kNaN, baseline.F = baseline.S = kNaN, baseline.fit_set = "all";
+  baseline.hull_share = kNaN, baseline.snap_mm = baseline.snap_deg = 0;
   baseline.rule = "face +x ray 1/3,2/3 roll 0/8 preshape box standoff 0.02", baseline.cylcm_score = 0.21;
   GraspFileEntry missing;
   missing.rank = 4, missing.has_candidate = false, missing.joints = joints;
@@ -168,6 +192,9 @@ TEST(GraspFile, TheJsonGoldenFileIsWhatTheWriterWritesAndReadsBackExactly) {
   EXPECT_EQ(read.grasps[0].joints, f.grasps[0].joints);
   EXPECT_EQ(read.grasps[0].contacts[1].n_W, Eigen::Vector3d(0, -1, 0));
   EXPECT_EQ(read.grasps[1].obstacle_touches[0].body, "big_box_1");
+  EXPECT_EQ(read.grasps[1].reason_detail, "clutter_while_closing");
+  EXPECT_EQ(read.grasps[0].hull_share, 0.25);
+  EXPECT_TRUE(std::isnan(read.grasps[2].hull_share));
   EXPECT_TRUE(std::isnan(read.grasps[2].cost));
   EXPECT_EQ(*read.grasps[2].cylcm_score, 0.21);
   EXPECT_FALSE(read.grasps[3].has_candidate);

@@ -1,6 +1,6 @@
 // The regression: the golden slice of the protocol (configs/golden.yaml on the dev split, with
 // configs/golden-params.yaml: Table I's GA and random sampling, the GA, grasp tables and primitives
-// in scenes 1-3 and two generated scenes per object, Fig. 9 seeds; ~1,500 validated grasps) must
+// in scenes 1-3 and two generated scenes per object, Fig. 9 seeds; ~2,200 validated grasps) must
 // give the committed raw rows (tests/data/golden/raw-rows.csv) row by row: the same jobs, and for
 // every grasp the same valid and reason. Cost, ε and contact counts may move within the stated
 // tolerances (reported); beyond them they fail too. A change meant to move results regenerates
