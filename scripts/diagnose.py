@@ -4,21 +4,24 @@ rows (version 2), per object and method, and why grasps failed.
 
     scripts/diagnose.py BENCH_DIR... [--experiment table2] [--methods ga,random,seed]
 
-For every (object, method) with enough grasps, and every term (the cost C, its parts F and S, the
-share of hull matches, snap's displacement and turn, refinement's back-off): the Spearman
-correlation of the term with success (negative: a lower value predicts a valid grasp, as a cost
-should), and the percent valid per decile of the term (1 = lowest). Grasps with a non-finite term
-are left out of that term's line. Then the reasons and their details. Grasps of one run are near
-copies, so these are descriptions of where success comes from, not tests.
+For every (hand, experiment, object, method) with enough grasps, and every term (the cost C, its
+parts F, S and X, the share of hull matches, snap's displacement and turn, refinement's back-off):
+the Spearman correlation of the term with success (negative: a lower value predicts a valid grasp,
+as a cost should), and the percent valid per decile of the term's value (tied values share a
+decile, so a decile may be empty: '-'). Grasps with a non-finite term are left out of that term's
+line. Then the reasons and their details. Complete jobs only, as `graspsynth tables` reads them;
+files of the first raw-row version (no diagnostics) are skipped with a message. Grasps of one run
+are near copies, and scenes differ in difficulty, so these describe where success comes from;
+they are not tests.
 """
 import argparse
 import math
 import sys
 from collections import Counter, defaultdict
 
-from raw_rows import raw_files, read_rows
+from raw_rows import complete_rows
 
-TERMS = ["cost", "F", "S", "hull_share", "snap_mm", "snap_deg", "backoff_mm"]
+TERMS = ["cost", "F", "S", "X", "hull_share", "snap_mm", "snap_deg", "backoff_mm"]
 
 
 def ranks(values):
@@ -50,7 +53,7 @@ def spearman(x, y):
 def number(text):
     try:
         x = float(text)
-    except ValueError:
+    except (TypeError, ValueError):
         return None
     return x if math.isfinite(x) else None
 
@@ -62,19 +65,26 @@ def main():
     ap.add_argument("--methods", default="ga,random,seed", help="comma-separated methods with a cost")
     args = ap.parse_args()
     methods = set(args.methods.split(","))
-    rows = [r for f in raw_files(args.dirs) for r in read_rows(f)]
-    if rows and "hull_share" not in rows[0]:
-        sys.exit("diagnose: these raw rows are version 1 (no diagnostics); rerun the bench with this build")
+    rows = complete_rows(args.dirs)
+    old = sum(1 for r in rows if r["_version"] < 2)
+    if old:
+        print(f"diagnose: {old} rows of the first raw-row version (no diagnostics) skipped", file=sys.stderr)
+    rows = [r for r in rows if r["_version"] >= 2]
+    if not rows:
+        sys.exit("diagnose: no raw rows with diagnostics in " + ", ".join(args.dirs))
     groups = defaultdict(list)
     for r in rows:
         if r["reason"] in ("error", "no_candidate") or r["method"] not in methods:
             continue
         if args.experiment and r["experiment"] != args.experiment:
             continue
-        groups[(r["object"], r["method"])].append(r)
-    for (obj, method), rs in sorted(groups.items()):
+        groups[(r["hand"], r["experiment"], r["object"], r["method"])].append(r)
+    for (hand, experiment, obj, method), rs in sorted(groups.items()):
         valid = [r["valid"] == "1" for r in rs]
-        print(f"\n## object {obj}, method {method}: {len(rs)} grasps, {100 * sum(valid) / len(rs):.1f} % valid\n")
+        print(f"\n## {hand}, {experiment}, object {obj}, method {method}: {len(rs)} grasps, "
+              f"{100 * sum(valid) / len(rs):.1f} % valid\n")
+        if all(valid) or not any(valid):
+            print("(all valid or none: nothing to correlate)")
         print("| term | n | Spearman ρ (term, valid) | % valid per decile, lowest first |")
         print("|---|---|---|---|")
         for term in TERMS:
@@ -82,15 +92,20 @@ def main():
             pairs = [(x, v) for x, v in pairs if x is not None]
             if len(pairs) < 10:
                 continue
-            pairs.sort(key=lambda p: p[0])
-            rho = spearman([p[0] for p in pairs], [1.0 if p[1] else 0.0 for p in pairs])
-            deciles = []
-            for b in range(10):
-                lo, hi = len(pairs) * b // 10, len(pairs) * (b + 1) // 10
-                if hi > lo:
-                    deciles.append(f"{100 * sum(p[1] for p in pairs[lo:hi]) / (hi - lo):.0f}")
-            shown = "– (constant)" if math.isnan(rho) else f"{rho:+.2f}"
-            print(f"| {term} | {len(pairs)} | {shown} | {' '.join(deciles)} |")
+            xs = [p[0] for p in pairs]
+            if min(xs) == max(xs):
+                print(f"| {term} | {len(pairs)} | – (constant {xs[0]:g}) | |")
+                continue
+            rho = spearman(xs, [1.0 if p[1] else 0.0 for p in pairs])
+            # Deciles by value: a value's decile from its average rank, so ties share one.
+            bins = [[0, 0] for _ in range(10)]
+            for r, (_, v) in zip(ranks(xs), pairs):
+                b = min(9, int((r - 1) * 10 / len(pairs)))
+                bins[b][0] += 1
+                bins[b][1] += v
+            deciles = " ".join(f"{100 * v / n:.0f}" if n else "-" for n, v in bins)
+            shown = "–" if math.isnan(rho) else f"{rho:+.2f}"
+            print(f"| {term} | {len(pairs)} | {shown} | {deciles} |")
         sets = Counter(r["fit_set"] or "-" for r in rs)
         print("\nfit set: " + ", ".join(f"{k} {n}" for k, n in sorted(sets.items())))
         reasons = Counter((r["reason"], r["reason_detail"]) for r in rs)

@@ -18,3 +18,36 @@ def read_rows(path):
     """The rows of a CSV (raw rows or a table), its '#' context lines skipped."""
     with open_text(path) as f:
         return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def complete_rows(dirs):
+    """The raw rows of complete jobs, each job once, as graspsynth tables reads them: a last line
+    without its newline (cut off by a kill) is dropped, and a job whose rows are not all there
+    (rows_in_run) is left out. Each row says its file's version in '_version' (1: the first 20
+    columns only; 2: with the split and the diagnostics)."""
+    rows, seen = [], set()
+    for path in raw_files(dirs):
+        with open_text(path) as f:
+            text = f.read()
+        lines = text.split("\n")
+        if not text.endswith("\n"):
+            lines = lines[:-1]
+        got = list(csv.DictReader([line for line in lines if line]))
+        version = 2 if got and "hull_share" in got[0] else 1
+
+        def key(r):
+            return (r["hand"], r["experiment"], r["scene"], r["method"], int(r["run"]))
+
+        count = {}
+        for r in got:
+            count[key(r)] = count.get(key(r), 0) + 1
+        here = set()
+        for r in got:
+            k = key(r)
+            if count[k] != int(r["rows_in_run"]) or k in seen:
+                continue
+            here.add(k)
+            r["_version"] = version
+            rows.append(r)
+        seen |= here
+    return rows

@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -62,8 +63,10 @@ struct GraspFileEntry {
   bool valid{false};
   std::string reason;                      ///< SPEC §8's reasons, or not_validated
   std::string reason_detail;               ///< more about the reason (validated grasps; empty for ok)
-  double hull_share{0};                    ///< diagnostics: fit-set matches on convex-hull samples (NaN: none)
-  double snap_mm{0}, snap_deg{0};          ///< diagnostics: how far snap moved and turned the hand
+  /// Diagnostics (NaN in files written before they existed): of the fit set's matches, the share
+  /// on convex-hull samples (NaN without a fit), and how far snap moved and turned the hand.
+  double hull_share{std::numeric_limits<double>::quiet_NaN()};
+  double snap_mm{std::numeric_limits<double>::quiet_NaN()}, snap_deg{std::numeric_limits<double>::quiet_NaN()};
   double epsilon{0};                       ///< Ferrari–Canny quality (0 when not in force closure)
   std::optional<double> backoff;           ///< m the refinement backed the hand off (validated grasps)
   std::optional<int> controller_steps;

@@ -36,7 +36,7 @@ std::string FormatRawRow(const RawRow& r) {
       << r.reason << "," << FormatDouble(r.epsilon) << "," << r.contacts << "," << r.contacts_unsafe << ","
       << FormatDouble(r.cylcm_s) << "," << FormatDouble(r.concm_s) << "," << FormatDouble(r.cost_s) << ","
       << FormatDouble(r.validation_s) << "," << Field(r.error);
-  out << "," << r.split << "," << FormatDouble(r.F) << "," << FormatDouble(r.S) << "," << FormatDouble(r.X) << "," << r.fit_set
+  out << "," << Field(r.split) << "," << FormatDouble(r.F) << "," << FormatDouble(r.S) << "," << FormatDouble(r.X) << "," << r.fit_set
       << "," << FormatDouble(r.hull_share) << "," << FormatDouble(r.snap_mm) << "," << FormatDouble(r.snap_deg) << ","
       << FormatDouble(r.backoff_mm) << "," << Field(r.reason_detail) << "," << Field(r.touch_link) << "," << Field(r.touch_body);
   for (double x : r.pose) out << "," << FormatDouble(x);
@@ -45,7 +45,7 @@ std::string FormatRawRow(const RawRow& r) {
   return out.str();
 }
 
-std::vector<RawRow> ReadRawRows(const std::filesystem::path& file) {
+std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read");
   std::vector<RawRow> rows;
@@ -59,6 +59,7 @@ std::vector<RawRow> ReadRawRows(const std::filesystem::path& file) {
       if (line == kHeaderV1) fields = kFieldsV1;
       else if (line == v2) fields = kFieldsV2;
       else throw std::runtime_error(file.string() + ":1: expected the raw-row header '" + v2 + "' (or version 1's '" + kHeaderV1 + "')");
+      if (version) *version = fields == kFieldsV2 ? kRawRowsVersion : 1;
       continue;
     }
     if (in.eof() && !line.empty()) break;  // a last line without its newline: cut off by a kill

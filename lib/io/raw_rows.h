@@ -36,15 +36,16 @@ struct RawRow {
   std::string error;       ///< what a failed job threw
   // Version 2.
   std::string split;       ///< the bench's split (dev, test, none)
-  double F{kUnset}, S{kUnset}, X{kUnset};  ///< the cost's terms (NaN for baselines and missing grasps)
+  double F{kUnset}, S{kUnset}, X{kUnset};  ///< the cost's terms (F, S NaN for baselines, whose X is 1)
   std::string fit_set;     ///< distal or all (empty without a fit)
   double hull_share{kUnset};  ///< of the fit set's matches, the share on convex-hull samples
   double snap_mm{kUnset}, snap_deg{kUnset};  ///< snap's displacement of the hand frame
   double backoff_mm{kUnset};  ///< refinement (c)'s back-off
   std::string reason_detail;  ///< e.g. clutter_at_start, cannot_back_out, rank_deficient
-  std::string touch_link, touch_body;  ///< the first (link, obstacle) touch of a collision
+  std::string touch_link, touch_body;  ///< the first (link, obstacle) touch of a collision (commas as spaces)
   std::array<double, 7> pose{kUnset, kUnset, kUnset, kUnset, kUnset, kUnset, kUnset};  ///< final X_WH: p, q (w, x, y, z)
-  std::vector<double> joints;  ///< every URDF joint at the end of the controller, in the grasp file's order
+  std::vector<double> joints;  ///< every URDF joint where validation ended (after the controller, or at the
+                               ///< refined pose for start_in_collision), in the grasp file's order
 };
 
 /// The CSV header line (without its newline).
@@ -53,7 +54,10 @@ std::string RawHeader();
 std::string FormatRawRow(const RawRow& row);
 /// Every row of a raw-row file of either version. A last line without its newline (cut off by a
 /// kill) is dropped. Throws std::runtime_error with file:line on a wrong header, field count or number.
-std::vector<RawRow> ReadRawRows(const std::filesystem::path& file);
+std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version = nullptr);
+
+/// The version FormatRawRow writes (ReadRawRows' *version says which a file is).
+constexpr int kRawRowsVersion = 2;
 
 /// The identity of a job: hand, experiment, scene, method and run.
 std::string JobKey(const std::string& hand, const std::string& experiment, const std::string& scene, const std::string& method,

@@ -188,6 +188,7 @@ std::vector<RawRow> RunJob(const BenchOptions& o, const Unit& u, const Job& job,
     RawRow r = base;
     r.rank = k + 1;
     if (k < static_cast<int>(result.proposal.grasps.size())) {
+      if (!result.validated) throw std::runtime_error("method " + job.method + " validated nothing (a bench job must validate)");
       const Validation& v = result.validations[k];
       r.cost = result.proposal.grasps[k].candidate.terms.cost;
       r.valid = v.valid, r.reason = v.reason, r.epsilon = v.epsilon;
@@ -265,7 +266,13 @@ void RunBench(const BenchOptions& o, const std::function<void(const BenchProgres
     if (!std::filesystem::exists(context) || ReadFile(context) != context_text) {
       throw std::runtime_error(context.string() + " differs from this bench's options: --resume continues the same bench only");
     }
-    const std::vector<RawRow> kept = CompleteJobs(ReadRawRows(raw), &done);
+    int version = 0;
+    std::vector<RawRow> read = ReadRawRows(raw, &version);
+    if (version != kRawRowsVersion) {
+      throw std::runtime_error(raw.string() + " holds raw rows of version " + std::to_string(version) + ", this build writes version " +
+                               std::to_string(kRawRowsVersion) + ": --resume continues the same bench only (choose another --out)");
+    }
+    const std::vector<RawRow> kept = CompleteJobs(std::move(read), &done);
     std::string text = RawHeader() + "\n";
     for (const RawRow& r : kept) text += FormatRawRow(r) + "\n";
     WriteFileAtomically(raw, text);

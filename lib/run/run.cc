@@ -140,7 +140,8 @@ GraspFile MakeGraspFile(const Scene& scene, const std::string& scene_path, const
     return out;
   };
   const Eigen::Isometry3d X_HR = hand.ApproachFrame(facts.preshape_q).inverse();
-  // Every SPEC §8 key on every grasp, so that readers of the fixed shape can load any file.
+  // Every SPEC §8 key on every grasp, so that readers of the fixed shape can load any file (the
+  // keys added since, reason_detail and diagnostics, where they apply).
   for (int k = 0; k < r.proposal.to_validate; ++k) {
     GraspFileEntry e;
     e.rank = k + 1;

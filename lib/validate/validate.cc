@@ -247,6 +247,7 @@ Validation Validator::Validate(const Eigen::Isometry3d& X_WH, const Eigen::Vecto
       if (!free) {
         v.reason = "start_in_collision";
         v.reason_detail = "cannot_back_out";
+        v.backoff = inside;  // as far as it went
         v.timings.refine_s = v.timings.total_s = Since(start);
         return v;
       }

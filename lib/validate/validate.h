@@ -53,7 +53,7 @@ struct Validation {
   double epsilon{0};   ///< Ferrari–Canny L1 quality, 0 unless in force closure
   std::vector<GraspContact> contacts;
   std::vector<LinkTouch> obstacle_touches;  ///< the (link, obstacle) pairs that made it invalid, if any
-  double backoff{0};                        ///< m the hand moved back along its approach in refinement (c)
+  double backoff{0};                        ///< m the hand moved back along its approach in refinement (c) (cannot_back_out: the furthest tried)
   int controller_steps{0};
   int queries{0};  ///< contact queries of refinement and controller
   struct Timings {

@@ -102,7 +102,11 @@ TEST(RawRows, TheGoldenFileIsWhatTheWriterWritesAndReadsBackExactly) {
 
 TEST(RawRows, TheFirstVersionStillReads) {
   // results/full's raw rows are version 1: 20 columns, no diagnostics.
-  const std::vector<RawRow> read = ReadRawRows(Golden("raw-rows-v1.csv"));
+  int version = 0;
+  const std::vector<RawRow> read = ReadRawRows(Golden("raw-rows-v1.csv"), &version);
+  EXPECT_EQ(version, 1);
+  ReadRawRows(Golden("raw-rows.csv"), &version);
+  EXPECT_EQ(version, kRawRowsVersion);
   ASSERT_EQ(read.size(), 3u);
   EXPECT_EQ(read[0].reason, "ok");
   EXPECT_EQ(read[0].cost, 0.0123456789);

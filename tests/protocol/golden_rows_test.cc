@@ -2,8 +2,9 @@
 // configs/golden-params.yaml: Table I's GA and random sampling, the GA, grasp tables and primitives
 // in scenes 1-3 and two generated scenes per object, Fig. 9 seeds; ~2,200 validated grasps) must
 // give the committed raw rows (tests/data/golden/raw-rows.csv) row by row: the same jobs, and for
-// every grasp the same valid and reason. Cost, ε and contact counts may move within the stated
-// tolerances (reported); beyond them they fail too. A change meant to move results regenerates
+// every grasp the same valid, reason, reason_detail, fit set and colliding link and obstacle. Cost
+// (and the hull-match share), ε and contact counts may move within the stated tolerances
+// (reported); beyond them they fail too. A change meant to move results regenerates
 // the rows with scripts/golden_rows.sh in the same commit.
 #include <gtest/gtest.h>
 
@@ -72,14 +73,17 @@ TEST(GoldenRows, TheGoldenSliceGivesTheCommittedRows) {
     }
     const RawRow& r = it->second;
     if (r.valid != g.valid || r.reason != g.reason || r.object != g.object || r.scene_seed != g.scene_seed ||
-        r.rows_in_run != g.rows_in_run || r.error != g.error) {
-      failures.push_back(Name(key) + ": " + (g.valid ? "valid" : "invalid") + " " + g.reason + " -> " + (r.valid ? "valid" : "invalid") +
-                         " " + r.reason + (r.error.empty() ? "" : " (" + r.error + ")"));
+        r.rows_in_run != g.rows_in_run || r.error != g.error || r.reason_detail != g.reason_detail || r.split != g.split ||
+        r.fit_set != g.fit_set || r.touch_link != g.touch_link || r.touch_body != g.touch_body) {
+      failures.push_back(Name(key) + ": " + (g.valid ? "valid" : "invalid") + " " + g.reason + "/" + g.reason_detail + " -> " +
+                         (r.valid ? "valid" : "invalid") + " " + r.reason + "/" + r.reason_detail +
+                         (r.error.empty() ? "" : " (" + r.error + ")") + (r.touch_body == g.touch_body ? "" : ", touch " + r.touch_body) +
+                         (r.fit_set == g.fit_set ? "" : ", fit set " + r.fit_set));
       continue;
     }
     const double d_eps = std::abs(r.epsilon - g.epsilon);
     const int d_contacts = std::abs(r.contacts - g.contacts) + std::abs(r.contacts_unsafe - g.contacts_unsafe);
-    if (!SameCost(r.cost, g.cost) || d_eps > kEpsilonAbsolute || d_contacts > kContacts) {
+    if (!SameCost(r.cost, g.cost) || !SameCost(r.hull_share, g.hull_share) || d_eps > kEpsilonAbsolute || d_contacts > kContacts) {
       failures.push_back(Name(key) + ": cost " + std::to_string(g.cost) + " -> " + std::to_string(r.cost) + ", epsilon " +
                          std::to_string(g.epsilon) + " -> " + std::to_string(r.epsilon) + ", contacts " + std::to_string(g.contacts) +
                          " -> " + std::to_string(r.contacts));
