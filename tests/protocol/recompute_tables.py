@@ -6,11 +6,12 @@ usage: recompute_tables.py [--protocol FILE] TABLES_DIR BENCH_DIR...   (exit 0 w
 
 FILE (default configs/protocol.yaml) gives Fig. 8's count of grasps (fig8.grasps).
 """
-import argparse, csv, glob, math, os, sys
+import argparse, math, os, sys
 from collections import defaultdict
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 from protocol import PROTOCOL, load_protocol  # noqa: E402
+from raw_rows import complete_rows  # noqa: E402
 
 T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
        2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
@@ -59,31 +60,6 @@ def paired_z(a, b):
 
 def cell(x):
     return "" if math.isnan(x) else "%.2f" % x
-
-
-def load(dirs):
-    rows, seen = [], set()
-    for d in dirs:
-        for path in sorted(glob.glob(os.path.join(d, "raw-*.csv"))):
-            with open(path, newline="") as f:
-                text = f.read()
-            lines = text.split("\n")
-            if not text.endswith("\n"):
-                lines = lines[:-1]  # a cut-off last line
-            got = list(csv.DictReader([l for l in lines if l]))
-            count = defaultdict(int)
-            key = lambda r: (r["hand"], r["experiment"], r["scene"], r["method"], int(r["run"]))
-            for r in got:
-                count[key(r)] += 1
-            here = set()
-            for r in got:
-                k = key(r)
-                if count[k] != int(r["rows_in_run"]) or k in seen:
-                    continue
-                here.add(k)
-                rows.append(r)
-            seen |= here
-    return rows
 
 
 def group(scene):
@@ -170,7 +146,7 @@ def main():
     written, dirs = args.written, args.dirs
     fig8_grasps = int(load_protocol(args.protocol)["fig8"]["grasps"])
     ok = True
-    for name, lines in tables(load(dirs), fig8_grasps).items():
+    for name, lines in tables(complete_rows(dirs), fig8_grasps).items():
         with open(os.path.join(written, name)) as f:
             have = [l.rstrip("\n") for l in f if not l.startswith("#")]
         if have != lines:

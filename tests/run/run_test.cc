@@ -40,7 +40,7 @@ double MeanTopCost(const std::vector<Candidate>& ranked, size_t k) {
 // 10,080). The GA must always improve on its own seeds. With the stopping rule watching the mean
 // cost of the top 16 (the candidates that are validated), the GA's top 16 must have a lower mean
 // cost than random sampling's. With the paper's rule (the best individual alone, the default) the
-// GA stops after about 10 generations; those numbers are printed, not asserted (see README).
+// GA stops after about 10 generations; those numbers are printed, not asserted (see docs/design.md).
 TEST(GaVersusRandom, PaperBudgets) {
   const std::vector<std::filesystem::path> scenes{testing::SourceDir() / "scenes/4B-seed7.yaml", Generated("B", 21),
                                                   Generated("D", 22)};

@@ -1,7 +1,7 @@
 // The hand-made scenes 1–3 (SPEC §6): each loads, no two bodies touch, and each meets the
 // difficulty criterion fixed before any method runs: at most 20 % of the object's samples have a
 // CylCM above the fixed cylinder's length. Scene 1 yields valid GA grasps; scenes 2 and 3 do not
-// yet (measured and printed here, asserted when they do; see the README).
+// yet (measured and printed here, asserted when they do; see docs/design.md).
 #include <gtest/gtest.h>
 
 #include <cstdio>
