@@ -51,7 +51,8 @@ const char kBenchHelp[] =
     "  --table1-runs N   GA runs in Table I's scenes (paper: 63; 0 leaves Table I's GA out)\n"
     "  --fig9-seeds N    seeds validated per object for Fig. 9 (paper: 20000; 0: none)\n"
     "  --no-handmade     leave scenes 1-3 out\n"
-    "  --params FILE     parameters under each scene's own (default built-in = configs/paper.yaml)\n"
+    "  --params FILE     parameters under each scene's own, on top of the protocol's params file\n"
+    "                    (default built-in = configs/paper.yaml)\n"
     "  --table-cache DIR grasp tables (default DIR/tables-cache)\n";
 
 const char kTablesHelp[] =
@@ -141,9 +142,11 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
   if (options.Has("table-cache")) b.table_cache = options.values.at("table-cache");
   {
     Diagnostics d;
-    if (options.Has("params")) LoadParamsFile(options.values.at("params"), &b.params, d);
     b.protocol_file = options.Has("protocol") ? options.values.at("protocol") : DefaultProtocolFile(b.data_dir).string();
     std::optional<Protocol> protocol = LoadProtocol(b.protocol_file, MethodNames(), d);
+    // The protocol's own parameter file first, then --params on top of it.
+    if (protocol && !protocol->params.empty()) LoadParamsFile(b.data_dir / protocol->params, &b.params, d);
+    if (options.Has("params")) LoadParamsFile(options.values.at("params"), &b.params, d);
     err << d.FormatAll();
     if (d.HasErrors() || !protocol) return 2;
     if (options.Has("split")) {

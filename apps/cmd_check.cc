@@ -40,8 +40,9 @@ FileKind Classify(const std::filesystem::path& path, Diagnostics& diagnostics) {
   }
   if (root->Has("object")) return FileKind::kScene;
   if (root->Has("urdf")) return FileKind::kSidecar;
-  if (root->Has("preshapes")) return FileKind::kPreshapes;
+  // A protocol may freeze preshapes too: its own keys decide first.
   if (root->Has("table1") || root->Has("splits")) return FileKind::kProtocol;
+  if (root->Has("preshapes")) return FileKind::kPreshapes;
   for (const char* section : {"sampling", "clearance", "cost", "ga", "random", "force_closure", "validation"}) {
     if (root->Has(section)) return FileKind::kParams;
   }

@@ -29,3 +29,7 @@ fig8:
 splits:
   dev:  {seed: 1, tune_scenes: 20, table1_scene: "scenes/4{object}-seed7.yaml"}
   test: {seed: 2, table1_scene: generated}
+
+# The frozen choices of configs/protocol.yaml, so that the slice runs what the protocol runs.
+preshapes:
+  barrett: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}

@@ -18,6 +18,12 @@ cost:
   match_radius: 0.02                # m; gamma, object samples within this count for S
   safety_weight: 0.02               # zeta, weight of S in C = (F + zeta S) / X
   direction_weight: 0.01            # alpha, weight of directions in the (p, alpha d) metric
+  hull_matches: any                 # which hand samples may match convex-hull samples: any (the paper's
+                                    # reading) or fixed_part (the palm only; fingers match the true surface)
+  approach_check: pose              # where X tests the fixed part's cylinder: pose (the paper's, at the HPO)
+                                    # or backoff (also backed off by the hand's estimated depth in the object)
+  fit_at: pose                      # where a candidate is evaluated: pose (the paper's) or backoff (moved back
+                                    # by that depth first, where refinement will put it; the GA keeps the move)
 ga:
   population: 160                   # individuals per generation (= seeds)
   parent_fraction: 0.5              # best 50 % kept as parents
@@ -31,9 +37,12 @@ ga:
                                     # generations far from the optimum (README, "The GA's stopping rule")
   max_generations: 200              # generation cap (reported when hit)
   validate_fraction: 0.1            # top 10 % validated (16 of 160)
+  selection_separation: 0           # m; validated candidates at least this far apart (max(|dp|, 0.1 m x angle)),
+                                    # best first, filled up by rank; 0 = the paper's top 16 by cost
 random:
   seed_multiplier: 63               # random sampling draws 63 x 160 = 10,080 seeds
   validate_fraction: 0.1            # top 10 % validated
+  selection_separation: 0           # m; the same rule for random sampling's top 10 %
 force_closure:
   friction: 0.75                    # mu
   pyramid_edges: 8                  # rho, edges of the inscribed friction pyramid

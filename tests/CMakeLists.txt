@@ -58,6 +58,7 @@ graspsynth_test(validate_independent_check_test SOURCES validate/independent_che
 graspsynth_test(validate_test SOURCES validate/validate_test.cc DEPS graspsynth::validate)
 graspsynth_test(validate_end_to_end_test SOURCES validate/end_to_end_test.cc DEPS graspsynth_cli graspsynth_independent_check)
 graspsynth_test(methods_baselines_test SOURCES methods/baselines_test.cc DEPS graspsynth::methods graspsynth::run)
+graspsynth_test(methods_selection_test SOURCES methods/selection_test.cc DEPS graspsynth::methods)
 graspsynth_test(paper_scenes_test SOURCES scene/paper_scenes_test.cc DEPS graspsynth::run)
 graspsynth_test(protocol_bench_test SOURCES protocol/bench_test.cc DEPS graspsynth_cli graspsynth::protocol graspsynth::scene yaml-cpp)
 # The golden rows are among the longest tests (~2 min on 2 cores): a high COST makes a fresh

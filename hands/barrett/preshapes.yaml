@@ -51,3 +51,31 @@ preshapes:
     f1_prox: 0.9
     f2_prox: 0.9
     f3_prox: 0.9
+  # Chosen on the dev split (bench seed 1, generated scenes 0-19 only) by scripts/preshape_sweep.py:
+  # a grid of spreads {0, pi/3, pi/2} x proximal values {0.6 .. 1.4} (all three fingers alike) run
+  # with the GA on scenes 0-9, the best three per object re-run on scenes 10-19 and the best of
+  # those kept (results/README.md, "Choosing the preshapes"). configs/protocol.yaml freezes them.
+  dev_s00_p100:   # the T: spread 0, inner links 33 deg short of vertical (outward): F1+F2 against F3
+                  # across a 50 mm bar with room to spare; fingertips bent 0.333 + 0.733 further
+    f1_spread: 0.0
+    f1_prox: 1.0
+    f2_prox: 1.0
+    f3_prox: 1.0
+  dev_s60_p120:   # the small mug: spread pi/3 (finger planes 120 deg apart, a tripod round the
+                  # body), inner links 21 deg outward of vertical
+    f1_spread: 1.0471975512
+    f1_prox: 1.2
+    f2_prox: 1.2
+    f3_prox: 1.2
+  dev_s90_p100:   # the large mug: spread pi/2 (F1 and F2 facing each other across x, F3 at right
+                  # angles), inner links 33 deg outward of vertical
+    f1_spread: 1.5707963268
+    f1_prox: 1.0
+    f2_prox: 1.0
+    f3_prox: 1.0
+  dev_s90_p080:   # the dog statue: spread pi/2 (F1 and F2 facing each other, F3 at right angles),
+                  # inner links 44 deg outward of vertical: wide open round an irregular body
+    f1_spread: 1.5707963268
+    f1_prox: 0.8
+    f2_prox: 0.8
+    f3_prox: 0.8

@@ -115,6 +115,7 @@ HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const 
       samples.points.push_back(h);
       samples.link.push_back(part.link);
       samples.distal.push_back(is_distal(part.link));
+      samples.fixed.push_back(closing[part.link].empty());
     }
   }
   return samples;

@@ -130,6 +130,7 @@ struct HandSamples {
   DirectedPoints points;      ///< direction: outward normal of the hand surface (toward the object)
   std::vector<int> link;      ///< link index of each point
   std::vector<bool> distal;   ///< whether the point is on a fingertip link
+  std::vector<bool> fixed;    ///< whether the point is on the fixed part (a link no closing joint moves)
   DirectedPoints DistalPoints() const;
 };
 

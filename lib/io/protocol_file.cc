@@ -87,6 +87,21 @@ std::optional<Protocol> ReadProtocol(const std::optional<YamlFile>& file, const 
       p.splits.push_back(split);
     }
   }
+  root->Optional("params", &p.params);
+  if (std::optional<YamlMap> preshapes = root->GetMap("preshapes")) {
+    for (const std::string& hand : preshapes->Keys()) {
+      std::optional<YamlMap> objects = preshapes->GetMap(hand, true);
+      if (!objects) continue;
+      if (std::find(p.hands.begin(), p.hands.end(), hand) == p.hands.end()) {
+        objects->value().Error("preshapes for hand '" + hand + "', which is not one of the protocol's hands");
+      }
+      for (const std::string& object : objects->Keys()) {
+        std::string name;
+        if (objects->Required(object, &name)) p.preshapes[hand][object] = name;
+      }
+      objects->Finish();
+    }
+  }
   root->Finish();
   if (diagnostics.error_count() > errors_before) return std::nullopt;
   return p;
@@ -106,6 +121,13 @@ const ProtocolSplit* Protocol::SplitOfSeed(uint64_t seed) const {
   for (const ProtocolSplit& s : splits)
     if (s.seed == seed) return &s;
   return nullptr;
+}
+
+std::string Protocol::PreshapeFor(const std::string& hand, const std::string& object) const {
+  const auto h = preshapes.find(hand);
+  if (h == preshapes.end()) return "";
+  const auto o = h->second.find(object);
+  return o == h->second.end() ? "" : o->second;
 }
 
 const ProtocolSplit* Protocol::FindSplit(const std::string& name) const {
@@ -144,6 +166,19 @@ std::string ProtocolYaml(const Protocol& p, int indent) {
   for (const ProtocolSplit& s : p.splits) {
     out << "  " << s.name << ": {seed: " << s.seed << ", tune_scenes: " << s.tune_scenes << ", table1_scene: "
         << Quoted(s.table1_scene) << "}\n";
+  }
+  if (!p.params.empty()) out << "params: " << p.params << "\n";
+  if (!p.preshapes.empty()) {
+    out << "preshapes:\n";
+    for (const auto& [hand, objects] : p.preshapes) {
+      out << "  " << hand << ": {";
+      bool first = true;
+      for (const auto& [object, name] : objects) {
+        out << (first ? "" : ", ") << object << ": " << name;
+        first = false;
+      }
+      out << "}\n";
+    }
   }
   if (indent == 0) return out.str();
   const std::string pad(indent, ' ');

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -43,10 +44,18 @@ struct Protocol {
   int fig9_seeds{0};                     ///< per object, in Table I's scene (0: no Fig. 9)
   int fig8_grasps{0};                    ///< at most this many valid random-sampling grasps for Fig. 8
   std::vector<ProtocolSplit> splits;
+  /// The frozen preshape of each hand and object (hand -> object letter -> preshape name), used
+  /// in every scene of that object, the hand-made ones included; absent: each scene's own.
+  std::map<std::string, std::map<std::string, std::string>> preshapes;
+  /// A parameter file (relative to the data folder) the protocol runs with, under the bench's
+  /// --params; empty: the built-in parameters (configs/paper.yaml).
+  std::string params;
 
   /// The split whose seed is `seed`, or nullptr.
   const ProtocolSplit* SplitOfSeed(uint64_t seed) const;
   const ProtocolSplit* FindSplit(const std::string& name) const;
+  /// The frozen preshape of `hand` for `object`, or "" when the protocol leaves it to the scene.
+  std::string PreshapeFor(const std::string& hand, const std::string& object) const;
 };
 
 /// Reads a protocol file strictly (every key required, unknown keys and methods not in

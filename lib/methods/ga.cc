@@ -31,7 +31,7 @@ class GaMethod final : public GraspMethod {
     p.to_validate = options.validate > 0 ? options.validate : static_cast<int>(std::round(ga.validate_fraction * ga.population));
     p.refine = true;
     p.stats.search_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    internal::SnapTop(scene, models, result.population, &p);
+    internal::SnapTop(scene, models, result.population, ga.selection_separation, &p);
     return p;
   }
 };

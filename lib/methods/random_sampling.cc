@@ -29,7 +29,7 @@ class RandomSamplingMethod final : public GraspMethod {
     p.to_validate = options.validate > 0 ? options.validate : static_cast<int>(std::round(params.random.validate_fraction * count));
     p.refine = true;
     p.stats.search_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    internal::SnapTop(scene, models, ranked, &p);
+    internal::SnapTop(scene, models, ranked, scene.params.random.selection_separation, &p);
     return p;
   }
 };

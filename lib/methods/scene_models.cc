@@ -23,7 +23,8 @@ SceneModels PrepareScene(const Scene& scene, int threads) {
   m.sampling_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   m.maps = ComputeClearanceMaps(*m.world, m.samples.combined, sc.cylinder.radius, sc.cylinder.length, sc.l_max,
                                 params.clearance, threads);
-  m.cost = std::make_unique<CostModel>(m.samples.combined, m.maps.unsafe, std::move(hand_samples), sc.cylinder, params.cost);
+  m.cost = std::make_unique<CostModel>(m.samples.combined, m.maps.unsafe, std::move(hand_samples), sc.cylinder, params.cost,
+                                       m.samples.surface.size());
   for (const DirectedPoint& s : m.samples.surface) m.object_centroid += s.p;
   m.object_centroid /= static_cast<double>(std::max<size_t>(1, m.samples.surface.size()));
   for (const Eigen::Vector3d& v : scene.object.geometry->surface.vertices) {

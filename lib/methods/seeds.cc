@@ -25,7 +25,7 @@ class SeedMethod final : public GraspMethod {
     const auto start = std::chrono::steady_clock::now();
     for (const Hpo& h : seeds) {
       ProposedGrasp g;
-      g.candidate = {h, models.cost->Evaluate(h, query)};
+      g.candidate = models.cost->Assess(h, query);
       g.start = Snap(*models.cost, g.candidate);
       g.preshape = scene.preshape;
       g.q0 = models.preshape_q;

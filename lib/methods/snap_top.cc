@@ -1,12 +1,36 @@
 #include "methods/snap_top.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
 namespace graspsynth::internal {
 
-void SnapTop(const Scene& scene, const SceneModels& models, const std::vector<Candidate>& ranked, Proposal* p) {
+double PoseDistance(const Hpo& a, const Hpo& b) {
+  return std::max((a.p - b.p).norm(), 0.1 * a.q.angularDistance(b.q));
+}
+
+std::vector<size_t> SelectDistinct(const std::vector<Candidate>& ranked, int count, double separation) {
+  std::vector<size_t> chosen;
+  size_t finite = 0;
+  while (finite < ranked.size() && std::isfinite(ranked[finite].terms.cost)) ++finite;
+  const size_t want = std::min<size_t>(std::max(0, count), finite);
+  std::vector<char> taken(finite, 0);
+  if (separation > 0) {
+    for (size_t i = 0; i < finite && chosen.size() < want; ++i) {
+      bool far = true;
+      for (size_t j : chosen) far = far && PoseDistance(ranked[i].hpo, ranked[j].hpo) >= separation;
+      if (far) chosen.push_back(i), taken[i] = 1;
+    }
+  }
+  for (size_t i = 0; i < finite && chosen.size() < want; ++i)
+    if (!taken[i]) chosen.push_back(i);
+  return chosen;
+}
+
+void SnapTop(const Scene& scene, const SceneModels& models, const std::vector<Candidate>& ranked, double separation,
+             Proposal* p) {
   std::vector<double> finite;
   for (const Candidate& c : ranked)
     if (std::isfinite(c.terms.cost)) finite.push_back(c.terms.cost);
@@ -18,8 +42,8 @@ void SnapTop(const Scene& scene, const SceneModels& models, const std::vector<Ca
   }
   // Snap the candidates to validate (finite cost only; the missing ones are no_candidate).
   const auto start = std::chrono::steady_clock::now();
-  for (const Candidate& c : ranked) {
-    if (static_cast<int>(p->grasps.size()) >= p->to_validate || !std::isfinite(c.terms.cost)) break;
+  for (size_t i : SelectDistinct(ranked, p->to_validate, separation)) {
+    const Candidate& c = ranked[i];
     ProposedGrasp g;
     g.candidate = c;
     g.start = Snap(*models.cost, c);

@@ -10,7 +10,15 @@ namespace graspsynth::internal {
 
 /// Sets the proposal's best and median finite cost (inf when none is finite) and adds the first
 /// `proposal->to_validate` finite-cost candidates, snapped (SPEC §3.7), closing from the scene's
-/// preshape; times the snap.
-void SnapTop(const Scene& scene, const SceneModels& models, const std::vector<Candidate>& ranked, Proposal* proposal);
+/// preshape; times the snap. With `separation` > 0 they are chosen best first among those at
+/// least that far (PoseDistance) from every one already chosen, then filled up by rank.
+void SnapTop(const Scene& scene, const SceneModels& models, const std::vector<Candidate>& ranked, double separation,
+             Proposal* proposal);
+
+/// max(|Δp|, 0.1 m × the angle between the orientations): a position-like distance of two poses.
+double PoseDistance(const Hpo& a, const Hpo& b);
+
+/// The indices of `ranked`'s first `count` finite-cost candidates, chosen as SnapTop does.
+std::vector<size_t> SelectDistinct(const std::vector<Candidate>& ranked, int count, double separation);
 
 }  // namespace graspsynth::internal

@@ -36,6 +36,11 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
   visit({"cost", "match_radius", &p.cost.match_radius, pos, {}, "m; gamma, match radius for S"});
   visit({"cost", "safety_weight", &p.cost.safety_weight, nonneg, {}, "zeta, weight of S"});
   visit({"cost", "direction_weight", &p.cost.direction_weight, nonneg, {}, "alpha, weight of directions"});
+  visit({"cost", "hull_matches", &p.cost.hull_matches, {}, {"any", "fixed_part"},
+         "which hand samples may match convex-hull samples"});
+  visit({"cost", "approach_check", &p.cost.approach_check, {}, {"pose", "backoff"},
+         "where X tests the fixed part's cylinder"});
+  visit({"cost", "fit_at", &p.cost.fit_at, {}, {"pose", "backoff"}, "where the candidate is evaluated"});
 
   visit({"ga", "population", &p.ga.population, Range{2, 1e6}, {}, "individuals per generation"});
   visit({"ga", "parent_fraction", &p.ga.parent_fraction, unit_open, {}, "fraction kept as parents"});
@@ -47,9 +52,13 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
   visit({"ga", "convergence_top", &p.ga.convergence_top, count, {}, "best individuals whose mean cost the rule watches"});
   visit({"ga", "max_generations", &p.ga.max_generations, count, {}, "generation cap"});
   visit({"ga", "validate_fraction", &p.ga.validate_fraction, unit_open, {}, "top fraction validated"});
+  visit({"ga", "selection_separation", &p.ga.selection_separation, nonneg, {},
+         "m; least pose distance between validated candidates (0: top by cost)"});
 
   visit({"random", "seed_multiplier", &p.random.seed_multiplier, count, {}, "seeds = multiplier x population"});
   visit({"random", "validate_fraction", &p.random.validate_fraction, unit_open, {}, "top fraction validated"});
+  visit({"random", "selection_separation", &p.random.selection_separation, nonneg, {},
+         "m; least pose distance between validated candidates (0: top by cost)"});
 
   visit({"force_closure", "friction", &p.force_closure.friction, Range{0.0, kInf, true, false}, {}, "mu"});
   visit({"force_closure", "pyramid_edges", &p.force_closure.pyramid_edges, Range{3, 64}, {}, "rho"});

@@ -45,6 +45,18 @@ struct CostParams {
   double match_radius{0.02};      ///< m; γ, object samples within this of a hand sample count for S
   double safety_weight{0.02};     ///< ζ, weight of the safety count S against the fit F
   double direction_weight{0.01};  ///< α, weight of directions in the (p, α·d) metric
+  /// Which hand samples may match convex-hull samples: "any" (the paper's reading: every hand
+  /// sample matches the nearest of O_dp) or "fixed_part" (only the fixed part's samples, the palm,
+  /// may rest across a concavity; the fingers match the true surface only).
+  std::string hull_matches{"any"};
+  /// Where X tests the fixed part's cylinder: "pose" (the paper's: at the HPO) or "backoff" (also
+  /// where refinement will move the hand: backed off along the approach by the deepest
+  /// penetration of a hand sample into the object, estimated from the fit's own matches).
+  std::string approach_check{"pose"};
+  /// Where the candidate is taken to be: "pose" (the paper's: where the GA put it) or "backoff"
+  /// (where refinement step (c) will put it: moved back along the approach by the estimated
+  /// depth of the hand in the object, and F, S and X evaluated there; the GA keeps the moved pose).
+  std::string fit_at{"pose"};
 };
 
 /// The genetic algorithm (SPEC §3.5).
@@ -61,12 +73,16 @@ struct GaParams {
                                        ///< individual, the paper's literal rule; README)
   int max_generations{200};            ///< generation cap (reported when hit)
   double validate_fraction{0.1};       ///< top fraction of the final population validated (16 of 160)
+  double selection_separation{0};      ///< m; the validated candidates are at least this far apart
+                                       ///< (pose distance max(|Δp|, 0.1 m × angle)), best first,
+                                       ///< filled up by rank when too few are; 0: the top by cost
 };
 
 /// The random-sampling baseline (SPEC §3.6).
 struct RandomSamplingParams {
   int seed_multiplier{63};       ///< seeds = multiplier × GA population (10,080 for 160)
   double validate_fraction{0.1};  ///< top fraction validated
+  double selection_separation{0};  ///< m; as GaParams::selection_separation, for the seeds validated
 };
 
 /// Force closure (SPEC §4).

@@ -34,26 +34,45 @@ struct CostModel::Index {
   using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>, Points, 6, uint32_t>;
   Points points;
   std::unique_ptr<Tree> tree;
+
+  Index(const DirectedPoints& samples, size_t count, double a) {
+    for (size_t i = 0; i < count; ++i) {
+      const DirectedPoint& s = samples[i];
+      points.data.push_back({s.p.x(), s.p.y(), s.p.z(), a * s.n.x(), a * s.n.y(), a * s.n.z()});
+    }
+    tree = std::make_unique<Tree>(6, points, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    tree->buildIndex();
+  }
+  int Nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double a, double* distance) const {
+    const double query[6] = {p.x(), p.y(), p.z(), a * d.x(), a * d.y(), a * d.z()};
+    uint32_t index = 0;
+    double squared = 0;
+    tree->knnSearch(query, 1, &index, &squared);
+    // nanoflann gives squared distances; the cost uses distances.
+    *distance = std::sqrt(squared);
+    return static_cast<int>(index);
+  }
 };
 
 CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, HandSamples hand_samples,
-                     BoundingCylinder cylinder, const CostParams& params)
+                     BoundingCylinder cylinder, const CostParams& params, size_t surface_count)
     : object_samples_(std::move(object_samples)),
       unsafe_(std::move(unsafe)),
       hand_samples_(std::move(hand_samples)),
       cylinder_(cylinder),
-      params_(params),
-      index_(std::make_unique<Index>()) {
+      params_(params) {
   if (object_samples_.empty() || unsafe_.size() != object_samples_.size() ||
-      hand_samples_.distal.size() != hand_samples_.points.size()) {
-    throw std::invalid_argument("CostModel: needs object samples, one safety cost per sample, one distal flag per hand sample");
+      hand_samples_.distal.size() != hand_samples_.points.size() ||
+      (!hand_samples_.fixed.empty() && hand_samples_.fixed.size() != hand_samples_.points.size())) {
+    throw std::invalid_argument(
+        "CostModel: needs object samples, one safety cost per sample, one distal (and fixed) flag per hand sample");
   }
   const double a = params_.direction_weight;
-  for (const DirectedPoint& s : object_samples_) {
-    index_->points.data.push_back({s.p.x(), s.p.y(), s.p.z(), a * s.n.x(), a * s.n.y(), a * s.n.z()});
+  index_ = std::make_unique<Index>(object_samples_, object_samples_.size(), a);
+  surface_count = std::min(surface_count, object_samples_.size());
+  if (params_.hull_matches == "fixed_part" && surface_count < object_samples_.size() && surface_count > 0) {
+    surface_index_ = std::make_unique<Index>(object_samples_, surface_count, a);
   }
-  index_->tree = std::make_unique<Index::Tree>(6, index_->points, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  index_->tree->buildIndex();
   // The fixed part's cylinder in H spans z in [-length, 0].
   CollisionGeometry g;
   Eigen::Isometry3d X_HC = Eigen::Isometry3d::Identity();
@@ -65,14 +84,14 @@ CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, Ha
 CostModel::~CostModel() = default;
 
 int CostModel::Nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double* distance) const {
-  const double a = params_.direction_weight;
-  const double query[6] = {p.x(), p.y(), p.z(), a * d.x(), a * d.y(), a * d.z()};
-  uint32_t index = 0;
-  double squared = 0;
-  index_->tree->knnSearch(query, 1, &index, &squared);
-  // nanoflann gives squared distances; the cost uses distances.
-  *distance = std::sqrt(squared);
-  return static_cast<int>(index);
+  return index_->Nearest(p, d, params_.direction_weight, distance);
+}
+
+int CostModel::Match(size_t i, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double* distance) const {
+  // The surface samples are the first of O_dp, so the surface tree's indices are O_dp's.
+  const bool fixed = !hand_samples_.fixed.empty() && hand_samples_.fixed[i];
+  if (surface_index_ && !fixed) return surface_index_->Nearest(p, d, params_.direction_weight, distance);
+  return Nearest(p, d, distance);
 }
 
 CostTerms CostModel::Fit(const Hpo& hpo) const {
@@ -81,11 +100,14 @@ CostTerms CostModel::Fit(const Hpo& hpo) const {
   double sum_all = 0, sum_distal = 0;
   int n_all = 0, n_distal = 0;
   double unsafe_all = 0, unsafe_distal = 0;
+  double depth = 0;
   const DirectedPoints& h = hand_samples_.points;
   for (size_t i = 0; i < h.size(); ++i) {
     // Hand directions are negated: a perfect fit has d_hand = -n_object.
     double distance = 0;
-    const int nn = Nearest(X_WH * h[i].p, -(R * h[i].n), &distance);
+    const Eigen::Vector3d p_W = X_WH * h[i].p;
+    const int nn = Match(i, p_W, -(R * h[i].n), &distance);
+    depth = std::max(depth, (object_samples_[nn].p - p_W).dot(object_samples_[nn].n));
     const double unsafe = distance <= params_.match_radius ? unsafe_[nn] : 0.0;
     sum_all += distance;
     unsafe_all += unsafe;
@@ -104,6 +126,7 @@ CostTerms CostModel::Fit(const Hpo& hpo) const {
   terms.safety = terms.distal_set ? unsafe_distal : unsafe_all;
   terms.approach = 1;
   terms.cost = terms.fit + params_.safety_weight * terms.safety;
+  terms.depth = depth;
   return terms;
 }
 
@@ -118,7 +141,47 @@ CostTerms CostModel::Evaluate(const Hpo& hpo, ContactQuery& query) const {
     blocked.cost = std::numeric_limits<double>::infinity();
     return blocked;
   }
-  return Fit(hpo);
+  CostTerms terms = Fit(hpo);
+  if (params_.approach_check == "backoff" && !PathClear(hpo, terms.depth, query)) return Blocked(terms.depth);
+  return terms;
+}
+
+CostTerms CostModel::Blocked(double depth) {
+  CostTerms blocked;
+  blocked.approach = 0;
+  blocked.fit = blocked.safety = std::numeric_limits<double>::quiet_NaN();
+  blocked.cost = std::numeric_limits<double>::infinity();
+  blocked.depth = depth;
+  return blocked;
+}
+
+bool CostModel::PathClear(const Hpo& hpo, double distance, ContactQuery& query) const {
+  // Placed back by at most its length at a time, the tested cylinders cover the swept path.
+  if (distance <= 0) return true;
+  const Eigen::Isometry3d X_WH = hpo.Pose();
+  const Eigen::Vector3d back = -X_WH.linear().col(2);
+  const double step = cylinder_.length;
+  for (double offset = std::min(step, distance);; offset = std::min(offset + step, distance)) {
+    Eigen::Isometry3d X = X_WH;
+    X.translation() += offset * back;
+    if (query.MaxPenetration(*cylinder_shape_, X, BodyFilter::kObstacles, Against::kPieces) > 0) return false;
+    if (offset >= distance) return true;
+  }
+}
+
+Candidate CostModel::Assess(const Hpo& hpo, ContactQuery& query) const {
+  if (params_.fit_at != "backoff") return {hpo, Evaluate(hpo, query)};
+  if (query.MaxPenetration(*cylinder_shape_, hpo.Pose(), BodyFilter::kObstacles, Against::kPieces) > 0) {
+    return {hpo, Blocked(0)};
+  }
+  const CostTerms at_pose = Fit(hpo);
+  if (at_pose.depth <= 0) return {hpo, at_pose};
+  // Refinement (c) will back the hand out of the object: evaluate it where it will be.
+  if (!PathClear(hpo, at_pose.depth, query)) return {hpo, Blocked(at_pose.depth)};
+  Hpo moved = hpo;
+  moved.p -= at_pose.depth * (hpo.q * Eigen::Vector3d::UnitZ());
+  CostTerms terms = Fit(moved);
+  return {moved, terms};
 }
 
 std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> CostModel::Matches(const Hpo& hpo, bool distal_set) const {
@@ -129,7 +192,7 @@ std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> CostModel::Matches(cons
     if (distal_set && !hand_samples_.distal[i]) continue;
     double distance = 0;
     const Eigen::Vector3d p_W = X_WH * h[i].p;
-    const int nn = Nearest(p_W, -(X_WH.linear() * h[i].n), &distance);
+    const int nn = Match(i, p_W, -(X_WH.linear() * h[i].n), &distance);
     matches.emplace_back(p_W, object_samples_[nn].p);
   }
   return matches;
@@ -142,7 +205,7 @@ std::vector<int> CostModel::MatchIndices(const Hpo& hpo, bool distal_set) const 
   for (size_t i = 0; i < h.size(); ++i) {
     if (distal_set && !hand_samples_.distal[i]) continue;
     double distance = 0;
-    indices.push_back(Nearest(X_WH * h[i].p, -(X_WH.linear() * h[i].n), &distance));
+    indices.push_back(Match(i, X_WH * h[i].p, -(X_WH.linear() * h[i].n), &distance));
   }
   return indices;
 }
@@ -236,7 +299,7 @@ void SortByCost(std::vector<Candidate>* population) {
 
 GaResult RunGa(const CostModel& model, const std::vector<Hpo>& seeds, const GaParams& params, Rng& rng, ContactQuery& query) {
   GaResult result;
-  for (const Hpo& s : seeds) result.population.push_back({s, model.Evaluate(s, query)});
+  for (const Hpo& s : seeds) result.population.push_back(model.Assess(s, query));
   result.evaluations = static_cast<long long>(seeds.size());
   SortByCost(&result.population);
   if (result.population.empty()) return result;
@@ -261,7 +324,7 @@ GaResult RunGa(const CostModel& model, const std::vector<Hpo>& seeds, const GaPa
       for (Hpo child : {a, b}) {
         if (next.size() >= size) break;
         child = Mutate(child, params, rng);
-        next.push_back({child, model.Evaluate(child, query)});
+        next.push_back(model.Assess(child, query));
         ++result.evaluations;
       }
     }
@@ -275,7 +338,7 @@ GaResult RunGa(const CostModel& model, const std::vector<Hpo>& seeds, const GaPa
 std::vector<Candidate> RankSeeds(const CostModel& model, const std::vector<Hpo>& seeds, ContactQuery& query) {
   std::vector<Candidate> ranked;
   ranked.reserve(seeds.size());
-  for (const Hpo& s : seeds) ranked.push_back({s, model.Evaluate(s, query)});
+  for (const Hpo& s : seeds) ranked.push_back(model.Assess(s, query));
   SortByCost(&ranked);
   return ranked;
 }

@@ -34,6 +34,8 @@ struct CostTerms {
   double approach{1};     ///< X, 0 when the fixed part's cylinder meets an obstacle
   double cost{0};         ///< C = (F + ζ·S) / X (+inf when X = 0)
   bool distal_set{false}; ///< F (and S) came from the fingertip samples, not all samples
+  double depth{0};        ///< m; deepest hand sample below its matched object sample's surface
+                          ///< (along that sample's normal): the back-off refinement is expected to need
 };
 
 /// One evaluated pose.
@@ -46,20 +48,30 @@ struct Candidate {
 class CostModel {
  public:
   /// `object_samples` with their safety costs `unsafe` (index-aligned), the hand samples in H,
-  /// the fixed part's bounding cylinder.
+  /// the fixed part's bounding cylinder. The first `surface_count` object samples are on the true
+  /// surface, the rest on its convex hull (ObjectSamples::combined; the default: all on the
+  /// surface); with `params.hull_matches == "fixed_part"` only fixed-part hand samples match hull
+  /// samples.
   CostModel(DirectedPoints object_samples, std::vector<char> unsafe, HandSamples hand_samples,
-            BoundingCylinder cylinder, const CostParams& params);
+            BoundingCylinder cylinder, const CostParams& params, size_t surface_count = SIZE_MAX);
   ~CostModel();
   CostModel(const CostModel&) = delete;
   CostModel& operator=(const CostModel&) = delete;
 
   /// C and its parts at the pose; `query` (this thread's) tests the cylinder against obstacles.
   CostTerms Evaluate(const Hpo& hpo, ContactQuery& query) const;
+  /// The candidate a pose makes: with `fit_at == "pose"` the pose and its Evaluate; with
+  /// "backoff" the pose moved back along -approach by the estimated depth of the hand in the
+  /// object (CostTerms::depth), evaluated there, with X also along the way back.
+  Candidate Assess(const Hpo& hpo, ContactQuery& query) const;
   /// The fit part only (no X test), for tests and snap.
   CostTerms Fit(const Hpo& hpo) const;
 
   /// Nearest object sample (6-D metric) to a directed query point; its distance in *distance.
   int Nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double* distance) const;
+  /// The object sample hand sample `i` matches at a directed point (p, d): the nearest of all
+  /// samples, or of the surface samples only when the hull is reserved for the fixed part.
+  int Match(size_t i, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double* distance) const;
 
   /// (hand sample in world, its nearest object sample's position) for the chosen sample set.
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> Matches(const Hpo& hpo, bool distal_set) const;
@@ -74,12 +86,16 @@ class CostModel {
 
  private:
   struct Index;
+  static CostTerms Blocked(double depth);
+  /// Whether the cylinder stays clear of obstacles backed off from `hpo` by up to `distance`.
+  bool PathClear(const Hpo& hpo, double distance, ContactQuery& query) const;
   DirectedPoints object_samples_;
   std::vector<char> unsafe_;
   HandSamples hand_samples_;
   BoundingCylinder cylinder_;
   CostParams params_;
-  std::unique_ptr<Index> index_;
+  std::unique_ptr<Index> index_;          ///< over every object sample
+  std::unique_ptr<Index> surface_index_;  ///< over the surface samples, when hull matches are the fixed part's
   std::unique_ptr<CollisionShape> cylinder_shape_;
 };
 

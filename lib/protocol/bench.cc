@@ -153,6 +153,13 @@ Scene LoadUnitScene(const BenchOptions& o, const Unit& u) {
     if (scene->hand) scene->preshape = DefaultPreshapeFor(LibraryObjectName(u.object));
   }
   if (!scene || !scene->hand || d.HasErrors()) throw std::runtime_error(path.string() + ": " + d.FormatAll());
+  // The protocol's frozen preshape for this hand and object wins over the scene's own.
+  if (const std::string frozen = o.protocol.PreshapeFor(u.hand, u.object); !frozen.empty()) {
+    if (!scene->hand->FindPreshape(frozen)) {
+      throw std::runtime_error(o.protocol_file + ": preshapes: hand " + u.hand + " has no preshape '" + frozen + "'");
+    }
+    scene->preshape = frozen;
+  }
   return std::move(*scene);
 }
 

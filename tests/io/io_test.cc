@@ -290,6 +290,12 @@ TEST(Protocol, ThePapersProtocolFileSaysThePapersProtocol) {
   EXPECT_EQ(p->FindSplit("dev")->tune_scenes, 20);
   EXPECT_EQ(p->SplitOfSeed(2)->table1_scene, "generated");
   EXPECT_EQ(p->SplitOfSeed(3), nullptr);
+  // The preshapes frozen on the dev split, and no parameter file (the paper's parameters).
+  EXPECT_EQ(p->PreshapeFor("barrett", "A"), "dev_s00_p100");
+  EXPECT_EQ(p->PreshapeFor("barrett", "D"), "dev_s90_p080");
+  EXPECT_EQ(p->PreshapeFor("barrett", "E"), "");
+  EXPECT_EQ(p->PreshapeFor("shadow", "A"), "");
+  EXPECT_EQ(p->params, "");
   // Written and read back, it is the same protocol.
   const std::optional<Protocol> again = ParseProtocol(ProtocolYaml(*p), "written.yaml", kMethods, d);
   ASSERT_TRUE(again) << d.FormatAll();
@@ -306,6 +312,24 @@ TEST(Protocol, ABrokenProtocolSaysWhereAndWhatWasExpected) {
   EXPECT_THAT(all, HasSubstr("p.yaml:26:18:"));
   EXPECT_THAT(all, HasSubstr("unknown method 'gaa' (expected one of: ga, random, table, primitives, seed)"));
   EXPECT_THAT(all, HasSubstr("seeds"));
+}
+
+TEST(Protocol, FrozenPreshapesAndParamsReadBackAndNameOnlyTheProtocolsHands) {
+  std::string text = testing::ReadText(testing::SourceDir() / "configs/protocol.yaml");
+  text += "params: configs/glpk.yaml\n";
+  Diagnostics d;
+  const std::optional<Protocol> p = ParseProtocol(text, "p.yaml", kMethods, d);
+  ASSERT_TRUE(p) << d.FormatAll();
+  EXPECT_EQ(p->params, "configs/glpk.yaml");
+  const std::optional<Protocol> again = ParseProtocol(ProtocolYaml(*p), "written.yaml", kMethods, d);
+  ASSERT_TRUE(again) << d.FormatAll();
+  EXPECT_EQ(again->params, "configs/glpk.yaml");
+  EXPECT_EQ(again->preshapes, p->preshapes);
+  // Preshapes for a hand the protocol does not run are a located error.
+  std::string bad = testing::ReadText(testing::SourceDir() / "configs/protocol.yaml");
+  bad.replace(bad.find("  barrett: {A: dev_s00_p100"), 10, "  shadow: ");
+  EXPECT_FALSE(ParseProtocol(bad, "p.yaml", kMethods, d));
+  EXPECT_THAT(d.FormatAll(), HasSubstr("preshapes for hand 'shadow', which is not one of the protocol's hands"));
 }
 
 TEST(BenchContext, ReadsWhatItWritesAndTheFirstVersionAsThePapersProtocol) {
@@ -330,6 +354,7 @@ TEST(BenchContext, ReadsWhatItWritesAndTheFirstVersionAsThePapersProtocol) {
   EXPECT_EQ(ProtocolYaml(legacy->protocol), ProtocolYaml([&] {
               Protocol paper = *p;
               paper.splits.clear();
+              paper.preshapes.clear();  // the first version had no frozen choices
               return paper;
             }()));
   std::filesystem::remove_all(dir);

@@ -161,6 +161,9 @@ Params Unusual() {
   p.cost.match_radius = 5e-324;  // the smallest subnormal
   p.cost.safety_weight = 1e300;
   p.cost.direction_weight = 2.0 / 7.0;
+  p.cost.hull_matches = "fixed_part";
+  p.cost.approach_check = "backoff";
+  p.cost.fit_at = "backoff";
   p.ga.population = 1000000;
   p.ga.parent_fraction = 1;
   p.ga.mutation_probability = 0;
@@ -171,8 +174,10 @@ Params Unusual() {
   p.ga.convergence_generations = 1;
   p.ga.max_generations = 999999;
   p.ga.validate_fraction = 0.0625;
+  p.ga.selection_separation = 0.0078125;
   p.random.seed_multiplier = 2;
   p.random.validate_fraction = 0.9999999999999999;
+  p.random.selection_separation = 0.015625;
   p.force_closure.friction = 1.25;
   p.force_closure.pyramid_edges = 3;
   p.force_closure.solver = "glpk";

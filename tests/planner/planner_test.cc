@@ -185,6 +185,97 @@ TEST(CostModel, ApproachIsBlockedByObstaclesButNotByTheObject) {
   EXPECT_EQ(model.Evaluate(hpo, q3).approach, 1.0);
 }
 
+// A plane of object samples z = 0 (normal +z) on a 1 cm grid, and a hand whose one sample sits
+// `below` under it at H's origin (H's +z = approach = -z of the world, looking down).
+struct PlaneCase {
+  DirectedPoints object;
+  Hpo hpo;
+  PlaneCase() {
+    for (int i = -5; i <= 5; ++i)
+      for (int j = -5; j <= 5; ++j) object.push_back(Dp({0.01 * i, 0.01 * j, 0}, {0, 0, 1}));
+    hpo.q = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  }
+};
+
+TEST(CostModel, DepthIsTheDeepestHandSampleBelowItsMatchedSurface) {
+  PlaneCase c;
+  // Hand samples (in H, whose +z is world -z) 3 mm and 12 mm in front of H: with H 5 mm above the
+  // plane, one is 2 mm above it and one 7 mm below.
+  const HandSamples hand = MakeHand({Dp({0, 0, 0.003}, {0, 0, 1}), Dp({0.02, 0, 0.012}, {0, 0, 1})}, {false, false});
+  const CostModel model(c.object, std::vector<char>(c.object.size(), 0), hand, kCylinder, CostParams{});
+  c.hpo.p = Eigen::Vector3d(0, 0, 0.005);
+  EXPECT_NEAR(model.Fit(c.hpo).depth, 0.007, 1e-12);
+  c.hpo.p.z() = 0.05;  // both above: no depth
+  EXPECT_LE(model.Fit(c.hpo).depth, 0.0);
+}
+
+TEST(CostModel, FitAtBackoffMovesTheCandidateWhereRefinementWillPutIt) {
+  PlaneCase c;
+  const HandSamples hand = MakeHand({Dp({0, 0, 0.012}, {0, 0, 1})}, {false});
+  CostParams params;
+  World empty({});
+  ContactQuery query(empty);
+  c.hpo.p = Eigen::Vector3d(0, 0, 0.005);  // the sample 7 mm below the plane
+  const CostModel paper(c.object, std::vector<char>(c.object.size(), 0), hand, kCylinder, params);
+  const Candidate same = paper.Assess(c.hpo, query);
+  EXPECT_EQ(same.hpo.p, c.hpo.p);
+  EXPECT_NEAR(same.terms.fit, 0.007, 1e-12);
+  params.fit_at = "backoff";
+  const CostModel moved(c.object, std::vector<char>(c.object.size(), 0), hand, kCylinder, params);
+  const Candidate out = moved.Assess(c.hpo, query);
+  // Backed off along -approach (world +z) by 7 mm: the sample now lies on the plane.
+  EXPECT_NEAR((out.hpo.p - Eigen::Vector3d(0, 0, 0.012)).norm(), 0, 1e-12);
+  EXPECT_NEAR(out.terms.fit, 0.0, 1e-12);
+  EXPECT_TRUE(out.hpo.q.isApprox(c.hpo.q));
+}
+
+TEST(CostModel, ApproachAtBackoffIsBlockedByWhatLiesBehindTheHand) {
+  PlaneCase c;
+  // The sample 60 mm in front of H with H 20 mm above the plane: 40 mm deep, so refinement backs
+  // the hand off 40 mm; an obstacle 100-140 mm above the plane is beyond the cylinder at the pose
+  // (z 20-100 mm) but inside it backed off (z 60-140 mm).
+  const HandSamples hand = MakeHand({Dp({0, 0, 0.060}, {0, 0, 1})}, {false});
+  auto g = std::make_shared<BodyGeometry>();
+  g->primitive = Primitive::Box({0.05, 0.05, 0.04});
+  g->surface = Tessellate(*g->primitive);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0, 0, 0.121);
+  World world({WorldBody{g, X, false}});
+  ContactQuery query(world);
+  c.hpo.p = Eigen::Vector3d(0, 0, 0.020);
+  CostParams params;
+  const CostModel paper(c.object, std::vector<char>(c.object.size(), 0), hand, kCylinder, params);
+  EXPECT_EQ(paper.Evaluate(c.hpo, query).approach, 1.0);
+  params.approach_check = "backoff";
+  const CostModel backoff(c.object, std::vector<char>(c.object.size(), 0), hand, kCylinder, params);
+  const CostTerms t = backoff.Evaluate(c.hpo, query);
+  EXPECT_EQ(t.approach, 0.0);
+  EXPECT_TRUE(std::isinf(t.cost));
+  // Higher up, out of reach of the backed-off cylinder too, nothing blocks.
+  X.translation().z() = 0.165;
+  World higher({WorldBody{g, X, false}});
+  ContactQuery q2(higher);
+  EXPECT_EQ(backoff.Evaluate(c.hpo, q2).approach, 1.0);
+}
+
+TEST(CostModel, HullSamplesAreMatchedByTheFixedPartOnlyWhenAsked) {
+  // Object: one surface sample at the origin and one hull sample 1 cm above it (same normal).
+  const DirectedPoints object{Dp({0, 0, 0}, {0, 0, 1}), Dp({0, 0, 0.01}, {0, 0, 1})};
+  // Two hand samples at the hull sample: a finger's and the palm's.
+  HandSamples hand = MakeHand({Dp({0, 0, 0}, {0, 0, -1}), Dp({0, 0, 0}, {0, 0, -1})}, {false, false});
+  hand.fixed = {false, true};
+  Hpo hpo;
+  hpo.p = Eigen::Vector3d(0, 0, 0.01);
+  CostParams params;
+  const CostModel any(object, {0, 0}, hand, kCylinder, params, 1);
+  EXPECT_EQ(any.MatchIndices(hpo, false), (std::vector<int>{1, 1}));
+  EXPECT_NEAR(any.Fit(hpo).fit, 0.0, 1e-12);
+  params.hull_matches = "fixed_part";
+  const CostModel palm_only(object, {0, 0}, hand, kCylinder, params, 1);
+  EXPECT_EQ(palm_only.MatchIndices(hpo, false), (std::vector<int>{0, 1}));
+  EXPECT_NEAR(palm_only.Fit(hpo).fit, 0.005, 1e-12);  // (1 cm + 0) / 2
+}
+
 // Kolmogorov–Smirnov statistic of samples against U[0, 1].
 double KsUniform(std::vector<double> u) {
   std::sort(u.begin(), u.end());

@@ -1,0 +1,32 @@
+# The fidelity ablation (scripts/dev_ablation.py): each change to the planner measured on the dev
+# split only (bench seed 1: generated scenes 0 .. scenes-1, Table I / Fig. 9 on scenes/4X-seed7.yaml),
+# each row compared with the row its `against:` names (default: the first; paired, the scene as the unit).
+# Each row: parameter changes on top of configs/glpk.yaml, and the preshape of each object
+# (`scene`: each scene's own, the preshapes the project had before).
+counts:
+  scenes: 20          # generated dev scenes per object (the split's tune_scenes)
+  runs: 2             # GA runs per scene
+  table1_runs: 20     # GA runs in Table I's scene (against one random-sampling run)
+  fig9_seeds: 1000    # seeds validated per object for Fig. 9
+  objects: [A, B, C, D]
+rows:
+  paper:              # the paper's letter with the preshapes of before
+    preshapes: scene
+  preshapes:          # the preshapes chosen on the dev split (hands/barrett/preshapes.yaml)
+    preshapes: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+  hull_palm:          # + hull samples matched by the fixed part only
+    against: preshapes
+    preshapes: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+    params: {cost: {hull_matches: fixed_part}}
+  hull_palm_xback:    # + X also along the estimated back-off
+    against: hull_palm
+    preshapes: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+    params: {cost: {hull_matches: fixed_part, approach_check: backoff}}
+  distinct:           # the preshapes row + validated candidates at least 1 cm apart (GA and random sampling alike)
+    against: preshapes
+    preshapes: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+    params: {ga: {selection_separation: 0.01}, random: {selection_separation: 0.01}}
+  top1:               # the preshapes row + the paper's literal stopping rule (the best individual's cost)
+    against: preshapes
+    preshapes: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+    params: {ga: {convergence_top: 1}}
