@@ -60,6 +60,8 @@ baselines:                          # SPEC section 5, the paper's Table III meth
   table_standoffs: 2                # standoffs 0, 2.5 cm, backed off from first contact
   table_standoff_step: 0.025        # m
   table_replay: 16                  # best CylCM-scored table grasps replayed in a scene
+  table_size: 600                   # the table keeps a seeded uniform subsample of this many force-closure
+                                    # grasps (the paper's "roughly 600"); 0 keeps every one found
   primitive_side_angles: 16         # shape primitives: approaches around an axis
   primitive_heights: 5              # heights along a cylinder's side
   primitive_cap_rolls: 8            # rolls onto a cap / base / end

@@ -86,8 +86,8 @@ def run_candidate(args, name, values):
     data = folder / "data"
     bench = folder / "bench"
     done = folder / "done"
-    if done.exists():
-        return name, done.read_text().strip()
+    if done.exists() and done.read_text().strip() == "ok":
+        return name, "ok"  # a failed candidate is tried again
     make_data_dir(data, args.hand, values)
     if bench.exists():
         shutil.rmtree(bench)
@@ -158,7 +158,10 @@ def confirm(args, grid, table):
     write_csv(Path(args.out) / "confirm.csv", result,
               "# the best three per object of sweep.csv, GA on dev scenes 10-19, 3 runs each (scene as unit)\n")
     for obj in args.objects.split(","):
-        ranked = sorted((r for r in result if r["object"] == obj), key=lambda r: -r["percent"])
+        ranked = sorted((r for r in result if r["object"] == obj and r["scenes"]), key=lambda r: -r["percent"])
+        if not ranked:
+            print("pick %s: none (no finalist ran)" % obj)
+            continue
         print("pick %s: %s (%s)" % (obj, ranked[0]["candidate"], ", ".join("%s %.1f±%.1f" % (r["candidate"], r["percent"], r["se"])
                                                                         for r in ranked)))
 

@@ -15,6 +15,8 @@ import argparse
 import csv
 from pathlib import Path
 
+import yaml
+
 from protocol import PROTOCOL, bench_params, load_protocol
 
 # The paper's Tables I, II and IV per hand; Table III (the baselines) for the Barrett hand only.
@@ -49,6 +51,14 @@ def main():
     paper = PAPER[hand]
     protocol = load_protocol(args.protocol)
     runs = protocol["table1"]["methods"]
+    # The protocol as the bench ran it, from the tables' context lines, when they have it.
+    with open(d / "table1_ga_vs_random.csv") as f:
+        context = "\n".join(line[2:].rstrip("\n") for line in f if line.startswith("# "))
+    try:
+        ran = yaml.safe_load(context.split("\nprotocol:\n", 1)[1].split("\nparams:\n", 1)[0])
+        runs = ran["table1"]["methods"]
+    except (IndexError, KeyError, TypeError, yaml.YAMLError):
+        pass
     params = bench_params(d)
     seeds = int(params["ga.population"]) * int(params["random.seed_multiplier"])
 
@@ -58,9 +68,14 @@ def main():
 
     t1 = {(r["object"], r["method"]): r for r in rows("table1_ga_vs_random.csv")}
     validated = sorted({r["validated"] for r in t1.values()})
-    scene = protocol["splits"]["dev"]["table1_scene"].replace("{object}", "X")
-    print(f"Table I (percent valid of {' or '.join(validated)} validated each; the dev split's scene `{scene}`;")
-    print(f"the protocol, the paper's: GA × {runs['ga']} against random sampling × {runs['random']} with {seeds:,} seeds):\n")
+    # The split the tables' rows come from (their context's `# split:` line; none: the dev split's).
+    with open(d / "table1_ga_vs_random.csv") as f:
+        split = next((line.split(":", 1)[1].strip() for line in f if line.startswith("# split:")), "dev")
+    pattern = protocol["splits"].get(split, {}).get("table1_scene", "generated")
+    where = (f"the {split} split's scene `{pattern.replace('{object}', 'X')}`" if pattern != "generated"
+             else f"the {split} split's generated scene 4X-t1")
+    print(f"Table I (percent valid of {' or '.join(validated)} validated each; {where};")
+    print(f"the protocol: GA × {runs['ga']} against random sampling × {runs['random']} with {seeds:,} seeds):\n")
     print("Here ± the 95 % interval with the run as the unit (the GA's between-run SE over its runs; random")
     print("sampling's single run: binomial over its grasps); z: the GA's lead over random sampling in SEs.\n")
     print("| object | paper, GA | here, GA | paper, random sampling | here, random sampling | z |")
@@ -91,8 +106,10 @@ def main():
     for label, method in (("primitives", "primitives"), ("grasp tables", "table")):
         if method in paper:
             print(f"| paper, {label} | " + " | ".join(f"{paper[method][s]}" for s in SCENES) + " |")
-        print(f"| here, {label} | " + " | ".join(f"{float(t3[(s, method)]['percent']):.1f}" for s in SCENES) + " |")
-        print(f"| validated, {label} | " + " | ".join(t3[(s, method)]["validated"] for s in SCENES) + " |")
+        print(f"| here, {label} | " + " | ".join(f"{float(t3[(s, method)]['percent']):.1f}" if (s, method) in t3 else "–"
+                                                 for s in SCENES) + " |")
+        print(f"| validated, {label} | " + " | ".join(t3[(s, method)]["validated"] if (s, method) in t3 else "–"
+                                                      for s in SCENES) + " |")
 
     t4 = {r["object"]: r for r in rows("table4_runtimes.csv")}
     print("\nTable IV (seconds; CylCM and ConCM per scene, cost function per GA run, validation per grasp;")

@@ -42,6 +42,8 @@ HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const 
   const std::vector<Eigen::Isometry3d> X_HL = hand.LinkPosesInHand(q);
   const std::vector<int> distal_links = hand.DistalLinks();
   auto is_distal = [&](int link) { return std::find(distal_links.begin(), distal_links.end(), link) != distal_links.end(); };
+  std::vector<int> fixed_links;  // the sidecar's fixed part (the palm), not every link no closing joint moves
+  for (const std::string& name : hand.sidecar().fixed_links) fixed_links.push_back(hand.model().LinkIndex(name));
 
   // Every collision part in H.
   std::vector<Part> parts;
@@ -115,7 +117,7 @@ HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const 
       samples.points.push_back(h);
       samples.link.push_back(part.link);
       samples.distal.push_back(is_distal(part.link));
-      samples.fixed.push_back(closing[part.link].empty());
+      samples.fixed.push_back(std::find(fixed_links.begin(), fixed_links.end(), part.link) != fixed_links.end());
     }
   }
   return samples;

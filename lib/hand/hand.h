@@ -130,7 +130,7 @@ struct HandSamples {
   DirectedPoints points;      ///< direction: outward normal of the hand surface (toward the object)
   std::vector<int> link;      ///< link index of each point
   std::vector<bool> distal;   ///< whether the point is on a fingertip link
-  std::vector<bool> fixed;    ///< whether the point is on the fixed part (a link no closing joint moves)
+  std::vector<bool> fixed;    ///< whether the point is on the fixed part (the sidecar's fixed_part links)
   DirectedPoints DistalPoints() const;
 };
 

@@ -97,6 +97,8 @@ std::optional<Protocol> ReadProtocol(const std::optional<YamlFile>& file, const 
       }
       for (const std::string& object : objects->Keys()) {
         std::string name;
+        // Objects the protocol does not run are allowed: a protocol cut down to fewer objects
+        // keeps the frozen map whole.
         if (objects->Required(object, &name)) p.preshapes[hand][object] = name;
       }
       objects->Finish();
@@ -167,7 +169,7 @@ std::string ProtocolYaml(const Protocol& p, int indent) {
     out << "  " << s.name << ": {seed: " << s.seed << ", tune_scenes: " << s.tune_scenes << ", table1_scene: "
         << Quoted(s.table1_scene) << "}\n";
   }
-  if (!p.params.empty()) out << "params: " << p.params << "\n";
+  if (!p.params.empty()) out << "params: " << Quoted(p.params) << "\n";
   if (!p.preshapes.empty()) {
     out << "preshapes:\n";
     for (const auto& [hand, objects] : p.preshapes) {

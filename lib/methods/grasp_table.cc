@@ -146,8 +146,22 @@ GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads
   GraspTable table;
   table.key = GraspTableKey(scene, params);
   table.tried = n * bp.table_standoffs;
+  std::vector<BaselineGrasp> all;
   for (auto& list : found)
-    for (BaselineGrasp& g : list) table.grasps.push_back(std::move(g));
+    for (BaselineGrasp& g : list) all.push_back(std::move(g));
+  // The paper's table holds "roughly 600" grasps from sampled preshapes and poses: a seeded uniform
+  // subsample of every one found, kept in the order found (deterministic for a given build).
+  if (bp.table_size > 0 && static_cast<int>(all.size()) > bp.table_size) {
+    std::vector<size_t> index(all.size());
+    for (size_t i = 0; i < index.size(); ++i) index[i] = i;
+    Rng rng = Rng(params.sampling.sampling_seed).Child(0x7ab1e);
+    for (int k = 0; k < bp.table_size; ++k) std::swap(index[k], index[k + rng.UniformIndex(index.size() - k)]);
+    index.resize(bp.table_size);
+    std::sort(index.begin(), index.end());
+    for (size_t i : index) table.grasps.push_back(std::move(all[i]));
+  } else {
+    table.grasps = std::move(all);
+  }
   return table;
 }
 

@@ -80,6 +80,8 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
   visit({"baselines", "table_standoffs", &p.baselines.table_standoffs, Range{1, 100}, {}, "grasp-table standoffs"});
   visit({"baselines", "table_standoff_step", &p.baselines.table_standoff_step, nonneg, {}, "m; grasp-table standoff step"});
   visit({"baselines", "table_replay", &p.baselines.table_replay, Range{1, 1000000}, {}, "table grasps replayed in a scene"});
+  visit({"baselines", "table_size", &p.baselines.table_size, Range{0, 100000000}, {},
+         "force-closure grasps the table keeps (seeded subsample; 0: all)"});
   visit({"baselines", "primitive_side_angles", &p.baselines.primitive_side_angles, Range{1, 360}, {}, "side approaches around an axis"});
   visit({"baselines", "primitive_heights", &p.baselines.primitive_heights, Range{1, 100}, {}, "heights along a side"});
   visit({"baselines", "primitive_cap_rolls", &p.baselines.primitive_cap_rolls, Range{1, 360}, {}, "rolls onto a cap or end"});

@@ -109,6 +109,8 @@ struct BaselineParams {
   int table_standoffs{2};            ///< standoffs 0, step, 2·step, ... backed off from first contact
   double table_standoff_step{0.025}; ///< m
   int table_replay{16};              ///< best-scoring table grasps replayed in the scene
+  int table_size{600};               ///< the table keeps a seeded uniform subsample of this many of the
+                                     ///< force-closure grasps found (the paper's "roughly 600"); 0: all
   int primitive_side_angles{16};     ///< approaches around a cylinder's / cone's / capsule's axis
   int primitive_heights{5};          ///< heights along a cylinder's / capsule's side
   int primitive_cap_rolls{8};        ///< rolls of an approach onto a cap, a cone's base, a capsule's end

@@ -155,8 +155,12 @@ Scene LoadUnitScene(const BenchOptions& o, const Unit& u) {
   if (!scene || !scene->hand || d.HasErrors()) throw std::runtime_error(path.string() + ": " + d.FormatAll());
   // The protocol's frozen preshape for this hand and object wins over the scene's own.
   if (const std::string frozen = o.protocol.PreshapeFor(u.hand, u.object); !frozen.empty()) {
-    if (!scene->hand->FindPreshape(frozen)) {
-      throw std::runtime_error(o.protocol_file + ": preshapes: hand " + u.hand + " has no preshape '" + frozen + "'");
+    const Preshape* preshape = scene->hand->FindPreshape(frozen);
+    if (!preshape) throw std::runtime_error(o.protocol_file + ": preshapes: hand " + u.hand + " has no preshape '" + frozen + "'");
+    const Admissibility a = CheckAdmissible(*scene->hand, *preshape, scene->params);
+    if (!a.admissible) {
+      throw std::runtime_error(o.protocol_file + ": preshapes: " + u.hand + " preshape '" + frozen + "' is not admissible: " +
+                               a.explanation);
     }
     scene->preshape = frozen;
   }

@@ -330,6 +330,7 @@ TEST(Protocol, FrozenPreshapesAndParamsReadBackAndNameOnlyTheProtocolsHands) {
   bad.replace(bad.find("  barrett: {A: dev_s00_p100"), 10, "  shadow: ");
   EXPECT_FALSE(ParseProtocol(bad, "p.yaml", kMethods, d));
   EXPECT_THAT(d.FormatAll(), HasSubstr("preshapes for hand 'shadow', which is not one of the protocol's hands"));
+
 }
 
 TEST(BenchContext, ReadsWhatItWritesAndTheFirstVersionAsThePapersProtocol) {

@@ -73,6 +73,7 @@ std::filesystem::path WriteScene(const std::filesystem::path& dir, const std::st
 Params Glpk() {
   Params p;
   p.force_closure.solver = "glpk";
+  p.baselines.table_size = 0;  // every grasp found (the subsample is tested on its own)
   return p;
 }
 
@@ -111,6 +112,20 @@ TEST(GraspTable, EveryGraspIsInForceClosureByTheOtherBackendAndTheCacheFollowsIt
   const GraspTable other = CachedGraspTable(*scene, changed, dir / "cache", 2, &rebuilt);
   EXPECT_TRUE(rebuilt);
   EXPECT_LT(other.tried, table.tried);
+  // A smaller table_size keeps that many of the same grasps, in the order found.
+  Params small = scene->params;
+  small.baselines.table_size = 5;
+  EXPECT_NE(GraspTableKey(*scene, small), table.key);
+  const GraspTable five = BuildGraspTable(*scene, small, 2);
+  ASSERT_EQ(five.grasps.size(), 5u);
+  size_t at = 0;
+  for (const BaselineGrasp& g : five.grasps) {
+    while (at < table.grasps.size() && table.grasps[at].rule != g.rule) ++at;
+    ASSERT_LT(at, table.grasps.size()) << g.rule << " is not in the full table, or out of its order";
+    EXPECT_EQ(WriteGraspTableFile(ToTableFile({"", 0, {g}}, *scene->hand)),
+              WriteGraspTableFile(ToTableFile({"", 0, {table.grasps[at]}}, *scene->hand)));
+    ++at;
+  }
   // One it does not depend on (the GA's) leaves the key alone.
   Params unrelated = scene->params;
   unrelated.ga.population = 20;

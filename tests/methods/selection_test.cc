@@ -2,6 +2,7 @@
 // enough apart, filled up by rank; against a brute-force restatement of the rule.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -46,14 +47,25 @@ TEST(Selection, EveryChosenPairIsSeparatedWhileEnoughAreFar) {
   const double d = 0.02;
   const std::vector<size_t> chosen = SelectDistinct(ranked, 8, d);
   ASSERT_EQ(chosen.size(), 8u);
-  // Brute force: the greedy rule picks i exactly when it is far from every earlier pick.
-  std::vector<size_t> expected;
-  for (size_t i = 0; i < ranked.size() && expected.size() < 8; ++i) {
-    bool far = true;
-    for (size_t j : expected) far = far && PoseDistance(ranked[i].hpo, ranked[j].hpo) >= d;
-    if (far) expected.push_back(i);
+  // Every pair apart, in rank order, and every candidate skipped before the last pick is within
+  // d of a pick ranked before it (the picks are the best far-apart ones, not any far-apart ones).
+  for (size_t a = 0; a < chosen.size(); ++a) {
+    if (a > 0) EXPECT_LT(chosen[a - 1], chosen[a]);
+    for (size_t b = a + 1; b < chosen.size(); ++b) EXPECT_GE(PoseDistance(ranked[chosen[a]].hpo, ranked[chosen[b]].hpo), d);
   }
-  EXPECT_EQ(chosen, expected);
+  for (size_t i = 0; i < chosen.back(); ++i) {
+    if (std::find(chosen.begin(), chosen.end(), i) != chosen.end()) continue;
+    bool near = false;
+    for (size_t j : chosen) near = near || (j < i && PoseDistance(ranked[i].hpo, ranked[j].hpo) < d);
+    EXPECT_TRUE(near) << i;
+  }
+}
+
+TEST(Selection, InfiniteCostsAreNeverChosenWhenSeparating) {
+  const double inf = std::numeric_limits<double>::infinity();
+  // Only two finite candidates, both close: the second fills up; the far infinite ones never come in.
+  const std::vector<Candidate> ranked{At(0, 1), At(0.001, 2), At(0.5, inf), At(0.9, inf)};
+  EXPECT_EQ(SelectDistinct(ranked, 4, 0.01), (std::vector<size_t>{0, 1}));
 }
 
 }  // namespace

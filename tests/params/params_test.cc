@@ -192,6 +192,7 @@ Params Unusual() {
   p.baselines.table_standoffs = 5;
   p.baselines.table_standoff_step = 0.0125;
   p.baselines.table_replay = 9;
+  p.baselines.table_size = 17;
   p.baselines.primitive_side_angles = 5;
   p.baselines.primitive_heights = 2;
   p.baselines.primitive_cap_rolls = 3;

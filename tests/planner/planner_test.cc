@@ -231,15 +231,16 @@ TEST(CostModel, FitAtBackoffMovesTheCandidateWhereRefinementWillPutIt) {
 
 TEST(CostModel, ApproachAtBackoffIsBlockedByWhatLiesBehindTheHand) {
   PlaneCase c;
-  // The sample 60 mm in front of H with H 20 mm above the plane: 40 mm deep, so refinement backs
-  // the hand off 40 mm; an obstacle 100-140 mm above the plane is beyond the cylinder at the pose
-  // (z 20-100 mm) but inside it backed off (z 60-140 mm).
-  const HandSamples hand = MakeHand({Dp({0, 0, 0.060}, {0, 0, 1})}, {false});
+  // The sample 120 mm in front of H with H 20 mm above the plane: 100 mm deep, more than the
+  // cylinder's 80 mm, so the path is tested in two placements (backed off 80, then 100 mm). An
+  // obstacle 185-195 mm above the plane is beyond the cylinder at the pose (z 20-100 mm) and at
+  // the first placement (z 100-180 mm), inside it only at the last (z 120-200 mm).
+  const HandSamples hand = MakeHand({Dp({0, 0, 0.120}, {0, 0, 1})}, {false});
   auto g = std::make_shared<BodyGeometry>();
-  g->primitive = Primitive::Box({0.05, 0.05, 0.04});
+  g->primitive = Primitive::Box({0.05, 0.05, 0.01});
   g->surface = Tessellate(*g->primitive);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(0, 0, 0.121);
+  X.translation() = Eigen::Vector3d(0, 0, 0.190);
   World world({WorldBody{g, X, false}});
   ContactQuery query(world);
   c.hpo.p = Eigen::Vector3d(0, 0, 0.020);
@@ -252,7 +253,7 @@ TEST(CostModel, ApproachAtBackoffIsBlockedByWhatLiesBehindTheHand) {
   EXPECT_EQ(t.approach, 0.0);
   EXPECT_TRUE(std::isinf(t.cost));
   // Higher up, out of reach of the backed-off cylinder too, nothing blocks.
-  X.translation().z() = 0.165;
+  X.translation().z() = 0.207;
   World higher({WorldBody{g, X, false}});
   ContactQuery q2(higher);
   EXPECT_EQ(backoff.Evaluate(c.hpo, q2).approach, 1.0);
