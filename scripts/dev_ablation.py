@@ -33,6 +33,7 @@ import yaml
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import raw_rows  # noqa: E402
 import compare_benches  # noqa: E402
+from diagnose import spearman  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -66,27 +67,6 @@ def run_row(args, name, row, counts):
            "--params", str(folder / "params.yaml"), "--out", str(folder / "bench"), "--resume"]
     with open(folder / "bench.log", "w") as log:
         return name, subprocess.run(cmd, stdout=log, stderr=log).returncode
-
-
-def spearman(x, y):
-    def ranks(v):
-        order = sorted(range(len(v)), key=lambda i: v[i])
-        r = [0.0] * len(v)
-        i = 0
-        while i < len(order):
-            j = i
-            while j + 1 < len(order) and v[order[j + 1]] == v[order[i]]:
-                j += 1
-            for k in range(i, j + 1):
-                r[order[k]] = (i + j) / 2 + 1
-            i = j + 1
-        return r
-    rx, ry = ranks(x), ranks(y)
-    mx, my = sum(rx) / len(rx), sum(ry) / len(ry)
-    sxy = sum((a - mx) * (b - my) for a, b in zip(rx, ry))
-    sxx = sum((a - mx) ** 2 for a in rx)
-    syy = sum((b - my) ** 2 for b in ry)
-    return sxy / math.sqrt(sxx * syy) if sxx > 0 and syy > 0 else float("nan")
 
 
 def table1(rows, obj):

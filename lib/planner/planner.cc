@@ -135,11 +135,7 @@ CostTerms CostModel::Evaluate(const Hpo& hpo, ContactQuery& query) const {
   // Against the obstacles' collision pieces, an outer bound of their surfaces: a cylinder in the
   // hollow of a concave obstacle counts as blocked, and the test stays a few convex pairs.
   if (query.MaxPenetration(*cylinder_shape_, hpo.Pose(), BodyFilter::kObstacles, Against::kPieces) > 0) {
-    CostTerms blocked;
-    blocked.approach = 0;
-    blocked.fit = blocked.safety = std::numeric_limits<double>::quiet_NaN();
-    blocked.cost = std::numeric_limits<double>::infinity();
-    return blocked;
+    return Blocked(0);
   }
   CostTerms terms = Fit(hpo);
   if (params_.approach_check == "backoff" && !PathClear(hpo, terms.depth, query)) return Blocked(terms.depth);
