@@ -36,6 +36,11 @@ graspsynth_stage(validate
 graspsynth_stage(io
   SOURCES io/raw_rows.cc io/grasp_file.cc io/grasp_table_file.cc io/protocol_file.cc io/bench_context.cc
   DEPS graspsynth::core nlohmann_json::nlohmann_json)
+# The independent verifier: third-party libraries only, no other stage (its includes are
+# checked by tests/verify/independence_test.cmake).
+graspsynth_stage(verify
+  SOURCES verify/verify.cc verify/surface.cc
+  DEPS Eigen3::Eigen yaml-cpp urdfdom::urdfdom_model assimp::assimp fcl graspsynth_glpk)
 # Every method: the interface, the registry and one file per method (listed in methods/sources.cmake).
 include(methods/sources.cmake)
 graspsynth_stage(methods

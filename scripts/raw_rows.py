@@ -24,7 +24,7 @@ def complete_rows(dirs):
     """The raw rows of complete jobs, each job once, as graspsynth tables reads them: a last line
     without its newline (cut off by a kill) is dropped, and a job whose rows are not all there
     (rows_in_run) is left out. Each row says its file's version in '_version' (1: the first 20
-    columns only; 2: with the split and the diagnostics)."""
+    columns only; 2: with the split and the diagnostics; 3: with the controller's path of valid grasps)."""
     rows, seen = [], set()
     for path in raw_files(dirs):
         with open_text(path) as f:
@@ -33,7 +33,7 @@ def complete_rows(dirs):
         if not text.endswith("\n"):
             lines = lines[:-1]
         got = list(csv.DictReader([line for line in lines if line]))
-        version = 2 if got and "hull_share" in got[0] else 1
+        version = 3 if got and "path" in got[0] else 2 if got and "hull_share" in got[0] else 1
 
         def key(r):
             return (r["hand"], r["experiment"], r["scene"], r["method"], int(r["run"]))

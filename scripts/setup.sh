@@ -7,7 +7,7 @@ packages=(
   cmake g++ make pkg-config
   libeigen3-dev libbullet-dev libassimp-dev liburdfdom-dev coinor-libipopt-dev
   libyaml-cpp-dev libqhull-dev libnanoflann-dev libglpk-dev libgtest-dev libgmock-dev
-  libbenchmark-dev nlohmann-json3-dev python3 python3-yaml git
+  libbenchmark-dev nlohmann-json3-dev libfcl-dev python3 python3-yaml git
 )
 
 missing=()

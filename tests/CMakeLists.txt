@@ -65,3 +65,9 @@ graspsynth_test(protocol_bench_test SOURCES protocol/bench_test.cc DEPS graspsyn
 # `ctest -j` start it first instead of last.
 graspsynth_test(protocol_golden_rows_test SOURCES protocol/golden_rows_test.cc DEPS graspsynth_cli graspsynth::io
   PROPERTIES COST 10000)
+
+# The independent verifier (lib/verify); its tests compare it with the planner's own code.
+graspsynth_test(verify_test SOURCES verify/verify_test.cc
+  DEPS graspsynth::verify graspsynth::hand graspsynth::geometry graspsynth::forceclosure)
+graspsynth_test(verify_end_to_end_test SOURCES verify/verify_end_to_end_test.cc DEPS graspsynth_cli
+  PROPERTIES COST 2000)

@@ -68,6 +68,18 @@ Json EntryJson(const GraspFileEntry& g) {
   j["validated"] = g.validated, j["valid"] = g.valid, j["reason"] = g.reason, j["epsilon"] = Num(g.epsilon);
   if (g.backoff) j["backoff"] = Num(*g.backoff);
   if (g.controller_steps) j["controller_steps"] = *g.controller_steps;
+  if (!g.path.empty()) {
+    // Self-describing: the joint names of each configuration's values, in their order (a
+    // reader whose JSON objects lose key order keeps the pairing).
+    Json names = Json::array(), steps = Json::array();
+    for (const auto& joint : g.joints) names.push_back(joint.first);
+    for (const std::vector<double>& q : g.path) {
+      Json values = Json::array();
+      for (double v : q) values.push_back(Num(v));
+      steps.push_back(values);
+    }
+    j["path"] = Json{{"joints", names}, {"configurations", steps}};
+  }
   if (g.validation_s) j["validation_s"] = Num(*g.validation_s);
   if (g.validated) j["reason_detail"] = g.reason_detail;
   j["diagnostics"] = Json{{"hull_share", Num(g.hull_share)}, {"snap_mm", Num(g.snap_mm)}, {"snap_deg", Num(g.snap_deg)}};
@@ -184,6 +196,33 @@ GraspFileEntry ReadEntry(const Json& j, const std::string& origin, const std::st
   g.X_WR = ToPose(Get(j, "root_pose", origin, path), origin, path + ".root_pose");
   if (j.contains("backoff")) g.backoff = GetNum(j, "backoff", origin, path);
   if (j.contains("controller_steps")) g.controller_steps = static_cast<int>(GetInt(j, "controller_steps", origin, path));
+  if (j.contains("path")) {
+    // Read into the order of `joints`, whatever order the path names its joints in.
+    const Json& p = Get(j, "path", origin, path);
+    const std::string where = path + ".path";
+    const Json& names = Get(p, "joints", origin, where);
+    const Json& steps = Get(p, "configurations", origin, where);
+    if (!names.is_array() || names.size() != g.joints.size())
+      Fail(origin, where + ".joints", "expected the " + std::to_string(g.joints.size()) + " names of joints");
+    std::vector<size_t> slot;
+    for (const Json& name : names) {
+      size_t k = 0;
+      while (k < g.joints.size() && !(name.is_string() && g.joints[k].first == name.get<std::string>())) ++k;
+      if (k == g.joints.size()) Fail(origin, where + ".joints", "names a joint that is not in joints");
+      slot.push_back(k);
+    }
+    if (!steps.is_array()) Fail(origin, where + ".configurations", "expected an array of configurations");
+    for (size_t i = 0; i < steps.size(); ++i) {
+      const std::string at = where + ".configurations[" + std::to_string(i) + "]";
+      if (!steps[i].is_array() || steps[i].size() != slot.size()) Fail(origin, at, "expected " + std::to_string(slot.size()) + " numbers");
+      std::vector<double> q(slot.size());
+      for (size_t k = 0; k < slot.size(); ++k) {
+        if (!steps[i][k].is_number()) Fail(origin, at, "expected numbers");
+        q[slot[k]] = steps[i][k].get<double>();
+      }
+      g.path.push_back(std::move(q));
+    }
+  }
   if (j.contains("validation_s")) g.validation_s = GetNum(j, "validation_s", origin, path);
   if (j.contains("reason_detail")) g.reason_detail = GetString(j, "reason_detail", origin, path);
   if (j.contains("diagnostics")) {

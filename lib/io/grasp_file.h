@@ -70,6 +70,11 @@ struct GraspFileEntry {
   double epsilon{0};                       ///< Ferrari–Canny quality (0 when not in force closure)
   std::optional<double> backoff;           ///< m the refinement backed the hand off (validated grasps)
   std::optional<int> controller_steps;
+  /// The controller's path, from the refined configuration to `joints`: each entry one value per
+  /// joint in the order of `joints`; between consecutive entries every joint moves linearly, so a
+  /// verifier can replay the closing exactly. Empty when validation stopped before the controller.
+  /// In JSON: "path": {"joints": [names], "configurations": [[values in that order], ...]}.
+  std::vector<std::vector<double>> path;
   std::optional<double> validation_s;
   std::vector<GraspFileTouch> obstacle_touches;
   std::vector<GraspFileContact> contacts;

@@ -16,7 +16,49 @@ constexpr char kHeaderV1[] =
 constexpr char kHeaderV2Tail[] =
     ",split,F,S,X,fit_set,hull_share,snap_mm,snap_deg,backoff_mm,reason_detail,touch_link,touch_body,"
     "px,py,pz,qw,qx,qy,qz,joints";
-constexpr size_t kFieldsV1 = 20, kFieldsV2 = 40;
+constexpr char kHeaderV3Tail[] = ",path";
+constexpr size_t kFieldsV1 = 20, kFieldsV2 = 40, kFieldsV3 = 41;
+
+// The path field: configurations separated by '|'; the first has every value (';'-separated),
+// each later one only the values that changed from the one before, as index:value.
+std::string FormatPath(const std::vector<std::vector<double>>& path) {
+  std::string out;
+  for (size_t w = 0; w < path.size(); ++w) {
+    if (w) out += "|";
+    bool first = true;
+    for (size_t k = 0; k < path[w].size(); ++k) {
+      if (w && path[w][k] == path[w - 1][k]) continue;
+      if (!first) out += ";";
+      first = false;
+      out += w ? std::to_string(k) + ":" + FormatDouble(path[w][k]) : FormatDouble(path[w][k]);
+    }
+  }
+  return out;
+}
+
+// Throws std::invalid_argument on a malformed field.
+std::vector<std::vector<double>> ParsePath(const std::string& field) {
+  std::vector<std::vector<double>> path;
+  if (field.empty()) return path;
+  std::stringstream steps(field);
+  for (std::string step; std::getline(steps, step, '|');) {
+    std::vector<double> q = path.empty() ? std::vector<double>{} : path.back();
+    std::stringstream values(step);
+    for (std::string value; std::getline(values, value, ';');) {
+      if (path.empty()) {
+        q.push_back(ParseDouble(value));
+        continue;
+      }
+      const size_t colon = value.find(':');
+      if (colon == std::string::npos) throw std::invalid_argument("path: expected index:value");
+      const size_t k = std::stoul(value.substr(0, colon));
+      if (k >= q.size()) throw std::invalid_argument("path: joint index out of range");
+      q[k] = ParseDouble(value.substr(colon + 1));
+    }
+    path.push_back(std::move(q));
+  }
+  return path;
+}
 
 // Error messages go in one CSV field: no commas, quotes or newlines.
 std::string Field(std::string s) {
@@ -27,7 +69,7 @@ std::string Field(std::string s) {
 
 }  // namespace
 
-std::string RawHeader() { return std::string(kHeaderV1) + kHeaderV2Tail; }
+std::string RawHeader() { return std::string(kHeaderV1) + kHeaderV2Tail + kHeaderV3Tail; }
 
 std::string FormatRawRow(const RawRow& r) {
   std::ostringstream out;
@@ -42,6 +84,7 @@ std::string FormatRawRow(const RawRow& r) {
   for (double x : r.pose) out << "," << FormatDouble(x);
   out << ",";
   for (size_t k = 0; k < r.joints.size(); ++k) out << (k ? ";" : "") << FormatDouble(r.joints[k]);
+  out << "," << FormatPath(r.path);
   return out.str();
 }
 
@@ -52,14 +95,15 @@ std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version)
   std::string line;
   int number = 0;
   size_t fields = 0;
-  const std::string v2 = RawHeader();
+  const std::string v2 = std::string(kHeaderV1) + kHeaderV2Tail, v3 = RawHeader();
   while (std::getline(in, line)) {
     ++number;
     if (number == 1) {
       if (line == kHeaderV1) fields = kFieldsV1;
       else if (line == v2) fields = kFieldsV2;
-      else throw std::runtime_error(file.string() + ":1: expected the raw-row header '" + v2 + "' (or version 1's '" + kHeaderV1 + "')");
-      if (version) *version = fields == kFieldsV2 ? kRawRowsVersion : 1;
+      else if (line == v3) fields = kFieldsV3;
+      else throw std::runtime_error(file.string() + ":1: expected the raw-row header '" + v3 + "' (or an earlier version's)");
+      if (version) *version = fields == kFieldsV3 ? 3 : fields == kFieldsV2 ? 2 : 1;
       continue;
     }
     if (in.eof() && !line.empty()) break;  // a last line without its newline: cut off by a kill
@@ -85,7 +129,7 @@ std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version)
       r.cylcm_s = ParseDouble(f[15]), r.concm_s = ParseDouble(f[16]), r.cost_s = ParseDouble(f[17]);
       r.validation_s = ParseDouble(f[18]);
       r.error = f[19];
-      if (fields == kFieldsV2) {
+      if (fields >= kFieldsV2) {
         r.split = f[20];
         r.F = ParseDouble(f[21]), r.S = ParseDouble(f[22]), r.X = ParseDouble(f[23]);
         r.fit_set = f[24];
@@ -95,6 +139,11 @@ std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version)
         for (int k = 0; k < 7; ++k) r.pose[k] = ParseDouble(f[32 + k]);
         std::stringstream joints(f[39]);
         for (std::string value; std::getline(joints, value, ';');) r.joints.push_back(ParseDouble(value));
+      }
+      if (fields >= kFieldsV3) {
+        r.path = ParsePath(f[40]);
+        for (const std::vector<double>& q : r.path)
+          if (q.size() != r.joints.size()) throw std::invalid_argument("path: wrong number of joints");
       }
       rows.push_back(std::move(r));
     } catch (const std::exception&) {

@@ -6,7 +6,8 @@
 // (SPEC §10): the cost's terms, the fit set, the share of hull matches, the snap's displacement,
 // the refinement's back-off, the reason's detail, the link and obstacle of a collision, and the
 // final hand pose and joints, so that a grasp can be rebuilt and re-checked from its row. The
-// reader reads both versions (the first's new fields are NaN or empty).
+// reader reads both versions (the first's new fields are NaN or empty). Version 3 adds the path of
+// the grasping controller for valid grasps, so that a verifier can replay each one.
 #pragma once
 
 #include <array>
@@ -46,18 +47,23 @@ struct RawRow {
   std::array<double, 7> pose{kUnset, kUnset, kUnset, kUnset, kUnset, kUnset, kUnset};  ///< final X_WH: p, q (w, x, y, z)
   std::vector<double> joints;  ///< every URDF joint where validation ended (after the controller, or at the
                                ///< refined pose for start_in_collision), in the grasp file's order
+  // Version 3.
+  /// Valid grasps: the controller's path (GraspFileEntry::path), from the refined configuration
+  /// to `joints`, each entry one value per joint; empty for every other row (they need no re-check
+  /// and would double the file).
+  std::vector<std::vector<double>> path;
 };
 
 /// The CSV header line (without its newline).
 std::string RawHeader();
 /// One row as a CSV line (without its newline); numbers in shortest round-trip form.
 std::string FormatRawRow(const RawRow& row);
-/// Every row of a raw-row file of either version. A last line without its newline (cut off by a
+/// Every row of a raw-row file of any version. A last line without its newline (cut off by a
 /// kill) is dropped. Throws std::runtime_error with file:line on a wrong header, field count or number.
 std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version = nullptr);
 
 /// The version FormatRawRow writes (ReadRawRows' *version says which a file is).
-constexpr int kRawRowsVersion = 2;
+constexpr int kRawRowsVersion = 3;
 
 /// The identity of a job: hand, experiment, scene, method and run.
 std::string JobKey(const std::string& hand, const std::string& experiment, const std::string& scene, const std::string& method,

@@ -222,6 +222,8 @@ std::vector<RawRow> RunJob(const BenchOptions& o, const Unit& u, const Job& job,
       const Eigen::Vector3d& p = v.X_WH.translation();
       r.pose = {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
       r.joints.assign(v.q.data(), v.q.data() + v.q.size());
+      if (v.valid)
+        for (const Eigen::VectorXd& q : v.path) r.path.emplace_back(q.data(), q.data() + q.size());
     } else {
       r.cost = std::numeric_limits<double>::quiet_NaN();
       r.reason = "no_candidate";

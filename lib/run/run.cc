@@ -183,6 +183,7 @@ GraspFile MakeGraspFile(const Scene& scene, const std::string& scene_path, const
     e.epsilon = v.epsilon;
     e.backoff = v.backoff;
     e.controller_steps = v.controller_steps;
+    for (const Eigen::VectorXd& q : v.path) e.path.emplace_back(q.data(), q.data() + q.size());
     e.validation_s = v.timings.total_s;
     for (const auto& touch : v.obstacle_touches) e.obstacle_touches.push_back({m.links()[touch.link].name, facts.body_names[touch.body]});
     for (const GraspContact& c : v.contacts) e.contacts.push_back({c.position, c.normal, m.links()[c.link].name});

@@ -212,6 +212,7 @@ ControllerResult CloseHand(const Hand& hand, const HandShapes& shapes, const Wor
   const KinematicModel& m = hand.model();
   ControllerResult result;
   result.q = q0;
+  result.path.push_back(q0);
   std::vector<Finger> fingers = MakeFingers(hand);
   const Levers levers(m);
   Prober prober(hand, shapes, world, X_WR, query);
@@ -266,6 +267,22 @@ ControllerResult CloseHand(const Hand& hand, const HandShapes& shapes, const Wor
       };
       const Stop stop = Advance(path, remaining, speed, c.links, nullptr, params.finger_step, prober, &result.steps);
       result.q = path(stop.s);
+      if (stop.s > 0) {
+        // Knots where a moving dof meets its limit, so that the recorded path is linear between them.
+        std::vector<double> knots;
+        auto knot = [&](int dof, double rate) {
+          const JointInfo& dj = m.dof_joint(dof);
+          const double limit = rate > 0 ? dj.upper : dj.lower;
+          if (rate == 0 || !std::isfinite(limit)) return;
+          const double s = (limit - from[dof]) / rate;
+          if (s > 0 && s < stop.s) knots.push_back(s);
+        };
+        knot(c.dof, c.sign);
+        for (const auto& [dof, ratio] : moving) knot(dof, ratio * c.sign);
+        std::sort(knots.begin(), knots.end());
+        for (double s : knots) result.path.push_back(path(s));
+        result.path.push_back(result.q);
+      }
       if (stop.at_end) {
         driving->active = false;
         continue;

@@ -49,6 +49,10 @@ struct ControllerResult {
   double max_obstacle_penetration{0};   ///< deepest penetration of any link into an obstacle at the end, m
   int steps{0};                         ///< controller steps taken
   int queries{0};                       ///< contact queries made (one per link per probe)
+  /// The motion, as configurations from q0 to q: between two consecutive ones every dof moves
+  /// linearly (a knot is added wherever a joint reaches its limit within a step), so the
+  /// controller's whole path can be replayed and re-checked from these alone.
+  std::vector<Eigen::VectorXd> path;
 };
 
 /// Closes the hand at pose X_WR (the URDF root in `world`) from configuration q0; `query` is

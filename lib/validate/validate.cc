@@ -278,6 +278,7 @@ Validation Validator::Validate(const Eigen::Isometry3d& X_WH, const Eigen::Vecto
   const ControllerResult closed = CloseHand(hand_, shapes_, world_, v.X_WR, v.q, vp, query);
   v.q = closed.q;
   v.controller_steps = closed.steps;
+  v.path = closed.path;
   v.queries += closed.queries;
   v.timings.controller_s = Since(t);
   if (!closed.obstacle_touches.empty() || closed.max_obstacle_penetration > 0) {

@@ -55,6 +55,9 @@ struct Validation {
   std::vector<LinkTouch> obstacle_touches;  ///< the (link, obstacle) pairs that made it invalid, if any
   double backoff{0};                        ///< m the hand moved back along its approach in refinement (c) (cannot_back_out: the furthest tried)
   int controller_steps{0};
+  /// The controller's path from the refined configuration to q (ControllerResult::path; empty
+  /// when validation stopped before the controller).
+  std::vector<Eigen::VectorXd> path;
   int queries{0};  ///< contact queries of refinement and controller
   struct Timings {
     double refine_s{0}, controller_s{0}, contacts_s{0}, lp_s{0}, hull_s{0}, total_s{0};

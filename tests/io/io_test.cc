@@ -68,7 +68,9 @@ std::vector<RawRow> SomeRows() {
   a.cylcm_s = 0.25, a.concm_s = 0.5, a.cost_s = 0.75, a.validation_s = 1e-3;
   a.split = "dev", a.F = 0.0123456789, a.S = 0, a.X = 1, a.fit_set = "distal", a.hull_share = 0.375, a.snap_mm = 4.25;
   a.snap_deg = 3.5, a.backoff_mm = 12.5, a.pose = {0.1, -0.2, 0.3, 0.5, 0.5, -0.5, 0.5}, a.joints = {0, 1.25, 0.5, 1.0 / 3.0};
+  a.path = {{0, 0.5, 0.5, 0}, {0, 1.25, 0.75, 0}, {0, 1.25, 0.5, 1.0 / 3.0}};
   RawRow b = a;
+  b.path.clear();
   b.rank = 2, b.cost = kInf, b.valid = false, b.reason = "start_in_collision", b.epsilon = 0, b.contacts = 0, b.contacts_unsafe = 0;
   b.F = b.S = kNaN, b.X = 0, b.fit_set = "", b.hull_share = kNaN, b.reason_detail = "clutter_at_start";
   b.touch_link = "f3_prox", b.touch_body = "big_box_1";
@@ -76,7 +78,7 @@ std::vector<RawRow> SomeRows() {
   c.method = "table", c.run = 1, c.rows_in_run = 1, c.rank = 0, c.cost = kNaN, c.valid = false, c.reason = "error";
   c.error = "scene.yaml:3: bad, \"quoted\"\nline";
   c.F = c.S = c.X = c.hull_share = c.snap_mm = c.snap_deg = c.backoff_mm = kNaN, c.fit_set = "";
-  c.pose.fill(kNaN), c.joints.clear();
+  c.pose.fill(kNaN), c.joints.clear(), c.path.clear();
   return {a, b, c};
 }
 
@@ -95,6 +97,8 @@ TEST(RawRows, TheGoldenFileIsWhatTheWriterWritesAndReadsBackExactly) {
   EXPECT_EQ(read[2].error, "scene.yaml:3: bad   quoted  line");  // one CSV field
   EXPECT_EQ(read[0].joints, rows[0].joints);
   EXPECT_EQ(read[0].pose, rows[0].pose);
+  EXPECT_EQ(read[0].path, rows[0].path);
+  EXPECT_TRUE(read[1].path.empty());
   EXPECT_EQ(read[1].touch_body, "big_box_1");
   EXPECT_EQ(read[1].reason_detail, "clutter_at_start");
   EXPECT_TRUE(std::isnan(read[2].pose[3]) && read[2].joints.empty());
@@ -107,6 +111,12 @@ TEST(RawRows, TheFirstVersionStillReads) {
   EXPECT_EQ(version, 1);
   ReadRawRows(Golden("raw-rows.csv"), &version);
   EXPECT_EQ(version, kRawRowsVersion);
+  // Version 2 (results/test-reduced's): the diagnostics, no path.
+  const std::vector<RawRow> v2 = ReadRawRows(Golden("raw-rows-v2.csv"), &version);
+  EXPECT_EQ(version, 2);
+  ASSERT_EQ(v2.size(), 3u);
+  EXPECT_EQ(v2[0].joints, SomeRows()[0].joints);
+  EXPECT_TRUE(v2[0].path.empty());
   ASSERT_EQ(read.size(), 3u);
   EXPECT_EQ(read[0].reason, "ok");
   EXPECT_EQ(read[0].cost, 0.0123456789);
@@ -122,7 +132,7 @@ TEST(RawRows, ACutOffLastLineIsDroppedAndBrokenFilesSayWhere) {
   const auto header = testing::WriteText(dir / "header.csv", "hand,experiment\n");
   EXPECT_THAT([&] { ReadRawRows(header); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("header.csv:1: expected the raw-row header")));
   const auto fields = testing::WriteText(dir / "fields.csv", RawHeader() + "\nbarrett,table2\n");
-  EXPECT_THAT([&] { ReadRawRows(fields); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("fields.csv:2: expected 40 fields, found 2")));
+  EXPECT_THAT([&] { ReadRawRows(fields); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("fields.csv:2: expected 41 fields, found 2")));
   std::string bad = FormatRawRow(SomeRows()[0]);
   bad.replace(bad.find("0.0123456789"), 12, "zero");
   const auto number = testing::WriteText(dir / "number.csv", RawHeader() + "\n" + bad + "\n");
@@ -167,6 +177,7 @@ GraspFile SomeGraspFile() {
   valid.backoff = 0.004, valid.controller_steps = 61, valid.validation_s = 0.021;
   valid.hull_share = 0.25, valid.snap_mm = 1.5, valid.snap_deg = 2.0;
   valid.contacts = {{{0.02, 0.03, 0.05}, {0, 1, 0}, "f1_dist"}, {{0.02, -0.03, 0.05}, {0, -1, 0}, "f2_dist"}};
+  valid.path = {{0.1, 0.75, 0.25}, {0.1, 1.25, 0.5}};
   GraspFileEntry touching = valid;
   touching.rank = 2, touching.valid = false, touching.reason = "obstacle_collision", touching.epsilon = 0, touching.cost = 0.02;
   touching.obstacle_touches = {{"f3_prox", "big_box_1"}};
@@ -176,7 +187,7 @@ GraspFile SomeGraspFile() {
   baseline.hull_share = kNaN, baseline.snap_mm = baseline.snap_deg = 0;
   baseline.rule = "face +x ray 1/3,2/3 roll 0/8 preshape box standoff 0.02", baseline.cylcm_score = 0.21;
   GraspFileEntry missing;
-  missing.rank = 4, missing.has_candidate = false, missing.joints = joints;
+  missing.rank = 4, missing.has_candidate = false, missing.joints = joints, missing.path.clear();
   missing.validated = true, missing.reason = "no_candidate";
   f.grasps = {valid, touching, baseline, missing};
   f.planner.to_validate = 4;
@@ -194,6 +205,7 @@ TEST(GraspFile, TheJsonGoldenFileIsWhatTheWriterWritesAndReadsBackExactly) {
   ExpectSamePose(read.grasps[0].X_WH, f.grasps[0].X_WH, "hpo");
   ExpectSamePose(read.object.X_WO, f.object.X_WO, "object pose");
   EXPECT_EQ(read.grasps[0].joints, f.grasps[0].joints);
+  EXPECT_EQ(read.grasps[0].path, f.grasps[0].path);
   EXPECT_EQ(read.grasps[0].contacts[1].n_W, Eigen::Vector3d(0, -1, 0));
   EXPECT_EQ(read.grasps[1].obstacle_touches[0].body, "big_box_1");
   EXPECT_EQ(read.grasps[1].reason_detail, "clutter_while_closing");
@@ -203,6 +215,21 @@ TEST(GraspFile, TheJsonGoldenFileIsWhatTheWriterWritesAndReadsBackExactly) {
   EXPECT_EQ(*read.grasps[2].cylcm_score, 0.21);
   EXPECT_FALSE(read.grasps[3].has_candidate);
   EXPECT_EQ(read.grasps[3].reason, "no_candidate");
+}
+
+TEST(GraspFile, ThePathIsReadByItsJointNamesInAnyOrder) {
+  const GraspFile f = SomeGraspFile();
+  std::string text = WriteGraspJson(f);
+  // The writer's order is that of joints; swap the first two names and their columns.
+  const std::string written = "\"joints\":[\"j_spread\",\"j_f1_prox\",\"j_f1_dist\"],\"configurations\":[[0.1,0.75,0.25],[0.1,1.25,0.5]]";
+  ASSERT_NE(text.find(written), std::string::npos) << text;
+  text.replace(text.find(written), written.size(),
+               "\"joints\":[\"j_f1_prox\",\"j_spread\",\"j_f1_dist\"],\"configurations\":[[0.75,0.1,0.25],[1.25,0.1,0.5]]");
+  EXPECT_EQ(ReadGraspJson(text, "g.json").grasps[0].path, f.grasps[0].path);
+  std::string bad = WriteGraspJson(f);
+  bad.replace(bad.find("\"j_f1_dist\"],\"configurations\""), 11, "\"j_other\"");
+  EXPECT_THAT([&] { ReadGraspJson(bad, "g.json"); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("g.json: grasps[0].path.joints: names a joint that is not in joints")));
 }
 
 TEST(GraspFile, ABrokenJsonFileSaysWhatWasExpectedWhere) {

@@ -1,0 +1,289 @@
+// graspsynth verify: re-checks grasps with the independent verifier (lib/verify), from a grasp
+// file or from a bench's raw rows.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+#include "cli.h"
+#include "core/diagnostics.h"
+#include "core/files.h"
+#include "core/number.h"
+#include "hand/hand.h"
+#include "io/bench_context.h"
+#include "io/grasp_file.h"
+#include "io/raw_rows.h"
+#include "methods/method.h"
+#include "verify/verify.h"
+
+namespace graspsynth::cli {
+namespace {
+
+const char kVerifyHelp[] =
+    "usage: graspsynth verify SCENE.yaml GRASPS.json [--hand SIDECAR] [--all] [options]\n"
+    "       graspsynth verify --bench DIR [options]\n"
+    "\n"
+    "Re-checks grasps said to be valid with an independent verifier that shares no scene, hand,\n"
+    "contact or force-closure code with the planner: its own forward kinematics, the controller's\n"
+    "recorded path replayed against the clutter's true surfaces with FCL distances, its own contacts\n"
+    "(link surface points within 0.15 mm of the object's true surface) and its own force-closure\n"
+    "test (twelve LPs: each of +-e1..e6 a non-negative combination of the wrenches). Friction and\n"
+    "pyramid edges come from configs/paper.yaml or --params, never from the grasp file.\n"
+    "\n"
+    "With a grasp file: every grasp it calls valid (--all: every validated grasp). The hand is the\n"
+    "scene's 'hand' (or --hand). With --bench: every valid grasp of DIR's raw rows (plain CSV:\n"
+    "decompress a committed .csv.xz first), scenes from DIR/scenes or the data folder.\n"
+    "\n"
+    "  --params FILE  friction and pyramid edges (default configs/paper.yaml)\n"
+    "  --hand FILE    the hand sidecar (grasp file mode; default the scene's)\n"
+    "  --all          grasp file mode: also the grasps it calls invalid (reported, never a failure)\n"
+    "  --out FILE     one CSV row per grasp checked\n"
+    "  --threads N    grasps checked at once (default 1; results do not depend on it)\n"
+    "  --limit N      bench mode: at most N grasps per scene (the first by job order)\n"
+    "  --verbose      list the contacts the verifier found (bench mode: of grasps it does not confirm)\n"
+    "  --only SCENE   bench mode: that scene's rows only\n"
+    "\n"
+    "Exit status: 0 when every grasp said to be valid is confirmed, 1 when one is not, 2 bad input.\n";
+
+struct Item {
+  verify::Grasp grasp;
+  bool claimed_valid{false};
+  std::string claimed_reason, group;
+  verify::Verdict verdict;
+};
+
+void CheckAll(const verify::Model& model, std::vector<Item*>& items, int threads) {
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next++; i < items.size(); i = next++) items[i]->verdict = verify::Check(model, items[i]->grasp);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+}
+
+std::string Describe(const verify::Verdict& v) {
+  std::ostringstream out;
+  out << v.reason;
+  if (!v.detail.empty()) out << " (" << v.detail << ")";
+  out << ", clearance " << FormatFixed(1e3 * v.min_clearance, 3) << " mm, " << v.contacts << " contacts on " << v.links_in_contact
+      << " links, q " << FormatFixed(v.quality, 5);
+  return out.str();
+}
+
+void WriteCsv(const std::filesystem::path& file, const std::vector<Item>& items) {
+  std::ostringstream out;
+  out << "id,group,claimed_valid,claimed_reason,valid,reason,detail,min_clearance_mm,contacts,links_in_contact,quality,steps\n";
+  for (const Item& i : items) {
+    std::string detail = i.verdict.detail;
+    std::replace(detail.begin(), detail.end(), ',', ' ');
+    out << i.grasp.id << "," << i.group << "," << (i.claimed_valid ? 1 : 0) << "," << i.claimed_reason << "," << (i.verdict.valid ? 1 : 0)
+        << "," << i.verdict.reason << "," << detail << "," << FormatDouble(1e3 * i.verdict.min_clearance) << "," << i.verdict.contacts
+        << "," << i.verdict.links_in_contact << "," << FormatDouble(i.verdict.quality) << "," << i.verdict.steps << "\n";
+  }
+  WriteFileAtomically(file, out.str());
+}
+
+// The summary and the exit status: every claimed-valid grasp confirmed?
+int Summarize(const std::vector<Item>& items, std::ostream& out) {
+  std::map<std::string, std::pair<int, int>> by_group;  // claimed valid, confirmed
+  int claimed = 0, confirmed = 0, invalid_claims = 0, verifier_valid_of_invalid = 0;
+  std::map<std::string, int> reasons;
+  double least = INFINITY;
+  int under_margin = 0;
+  for (const Item& i : items) {
+    if (i.claimed_valid) {
+      ++claimed;
+      auto& [c, ok] = by_group[i.group];
+      ++c;
+      if (i.verdict.valid) ++confirmed, ++ok;
+      else ++reasons[i.verdict.reason];
+      if (i.verdict.valid) {
+        least = std::min(least, i.verdict.min_clearance);
+        under_margin += i.verdict.min_clearance < 1e-4;
+      }
+    } else {
+      ++invalid_claims;
+      verifier_valid_of_invalid += i.verdict.valid;
+    }
+  }
+  if (by_group.size() > 1 || (by_group.size() == 1 && !by_group.begin()->first.empty())) {
+    for (const auto& [group, counts] : by_group) out << "  " << group << ": " << counts.second << " of " << counts.first << " confirmed\n";
+  }
+  out << "verify: " << confirmed << " of " << claimed << " grasps said to be valid confirmed";
+  if (claimed > 0) out << " (" << FormatFixed(100.0 * confirmed / claimed, 2) << " %)";
+  out << "\n";
+  for (const auto& [reason, n] : reasons) out << "  not confirmed, " << reason << ": " << n << "\n";
+  if (confirmed > 0)
+    out << "  least clutter clearance of a confirmed grasp: " << FormatFixed(1e3 * least, 4) << " mm (" << under_margin
+        << " below 0.1 mm)\n";
+  if (invalid_claims > 0)
+    out << "  of " << invalid_claims << " grasps said to be invalid, the verifier finds " << verifier_valid_of_invalid
+        << " valid (its test of the recorded path and contacts only)\n";
+  return confirmed == claimed ? 0 : 1;
+}
+
+std::filesystem::path SceneHand(const std::filesystem::path& scene) {
+  // The scene's `hand:` key, relative to the scene's folder (a plain line scan: the verifier
+  // library reads the scene itself; this only finds which hand to load).
+  std::istringstream in(ReadFile(scene));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("hand:", 0) != 0) continue;
+    std::string value = line.substr(5);
+    value.erase(0, value.find_first_not_of(" \t\"'"));
+    value.erase(value.find_last_not_of(" \t\"'\r") + 1);
+    if (const size_t hash = value.find(" #"); hash != std::string::npos) value.erase(value.find_last_not_of(" \t", hash) + 1);
+    std::filesystem::path p(value);
+    return p.is_relative() ? (scene.parent_path() / p).lexically_normal() : p;
+  }
+  return {};
+}
+
+}  // namespace
+
+int VerifyCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const ParsedOptions options = ParseOptions(
+      args, {{"help"}, {"params", true}, {"hand", true}, {"all"}, {"out", true}, {"threads", true}, {"bench", true}, {"limit", true}, {"verbose"}, {"only", true}});
+  auto usage_error = [&](const std::string& message) {
+    err << "graspsynth verify: " << message << "\n\n" << kVerifyHelp;
+    return 2;
+  };
+  if (!options.error.empty()) return usage_error(options.error);
+  if (options.Has("help")) {
+    out << kVerifyHelp;
+    return 0;
+  }
+  int threads = 1;
+  if (options.Has("threads")) {
+    uint64_t t = 0;
+    if (!ParseUnsigned(options.values.at("threads"), &t) || t < 1 || t > 256)
+      return usage_error("--threads '" + options.values.at("threads") + "' is not an integer in [1, 256]");
+    threads = static_cast<int>(t);
+  }
+  uint64_t limit = 0;
+  if (options.Has("limit") && !ParseUnsigned(options.values.at("limit"), &limit))
+    return usage_error("--limit '" + options.values.at("limit") + "' is not a non-negative integer");
+  const bool bench = options.Has("bench");
+  if (bench ? !options.positional.empty() : options.positional.size() != 2)
+    return usage_error(bench ? "--bench takes no SCENE or GRASPS arguments" : "expected SCENE.yaml and GRASPS.json");
+  const std::filesystem::path data = DataDir();
+
+  std::vector<Item> items;
+  try {
+    const std::filesystem::path params_file = options.Has("params") ? std::filesystem::path(options.values.at("params")) : data / "configs" / "paper.yaml";
+    const verify::Settings settings = verify::ReadSettings(params_file);
+    if (!bench) {
+      const std::filesystem::path scene = options.positional[0], grasps = options.positional[1];
+      if (!std::filesystem::is_regular_file(grasps)) throw std::runtime_error(grasps.string() + ": file does not exist");
+      const GraspFile file = ReadGraspJson(ReadFile(grasps), grasps.string());
+      std::filesystem::path hand = options.Has("hand") ? std::filesystem::path(options.values.at("hand")) : SceneHand(scene);
+      if (hand.empty()) hand = data / "hands" / file.hand / (file.hand + ".yaml");
+      const std::shared_ptr<const verify::Model> model = verify::LoadModel(scene, hand, settings);
+      for (const GraspFileEntry& e : file.grasps) {
+        if (!e.has_candidate || !e.validated || (!e.valid && !options.Has("all"))) continue;
+        Item i;
+        i.grasp.id = "rank " + std::to_string(e.rank);
+        i.grasp.X_WR = e.X_WR.Isometry();
+        i.grasp.root_given = true;
+        for (const auto& [name, value] : e.joints) i.grasp.joint_names.push_back(name), i.grasp.joints.push_back(value);
+        i.grasp.path = e.path;
+        i.claimed_valid = e.valid;
+        i.claimed_reason = e.reason;
+        items.push_back(std::move(i));
+      }
+      std::vector<Item*> all;
+      for (Item& i : items) all.push_back(&i);
+      CheckAll(*model, all, threads);
+      for (const Item& i : items) {
+        out << i.grasp.id << ": said " << i.claimed_reason << "; verifier " << Describe(i.verdict) << "\n";
+        if (options.Has("verbose"))
+          for (const verify::Contact& c : i.verdict.contact_points)
+            out << "    contact " << c.link << " at " << c.position.transpose() << " normal " << c.normal.transpose() << "\n";
+      }
+    } else {
+      const std::filesystem::path dir = options.values.at("bench");
+      Diagnostics d;
+      const std::optional<BenchContext> context = ReadBenchContext(dir / "bench.yaml", MethodNames(), d);
+      if (!context) throw std::runtime_error(d.FormatAll());
+      std::vector<RawRow> rows;
+      std::set<std::string> seen;
+      std::vector<std::filesystem::path> files;
+      for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind("raw-", 0) == 0 && entry.path().extension() == ".csv") files.push_back(entry.path());
+      }
+      std::sort(files.begin(), files.end());
+      if (files.empty()) throw std::runtime_error(dir.string() + ": no raw-K-of-N.csv (decompress a .csv.xz with 'xz -dk' first)");
+      for (const auto& f : files) {
+        int version = 0;
+        std::vector<RawRow> got = CompleteJobs(ReadRawRows(f, &version), &seen);
+        if (version < 3) throw std::runtime_error(f.string() + ": raw rows of version " + std::to_string(version) + " carry no controller path (version 3 does)");
+        for (RawRow& r : got)
+          if (r.valid) rows.push_back(std::move(r));
+      }
+      // Group by hand and scene; one model per group.
+      std::map<std::pair<std::string, std::string>, std::vector<size_t>> groups;
+      for (size_t k = 0; k < rows.size(); ++k) groups[{rows[k].hand, rows[k].scene}].push_back(k);
+      std::map<std::string, std::vector<std::string>> joint_names;
+      items.reserve(rows.size());
+      for (auto& [key, members] : groups) {
+        const auto& [hand_name, scene_id] = key;
+        if (options.Has("only") && scene_id != options.values.at("only")) continue;
+        const std::filesystem::path hand = data / "hands" / hand_name / (hand_name + ".yaml");
+        if (!joint_names.count(hand_name)) {
+          // The raw rows' joint order is the planner's (its URDF reading); only the names come from it.
+          Diagnostics hd;
+          const std::optional<Hand> h = Hand::Load(hand, hd);
+          if (!h) throw std::runtime_error(hd.FormatAll());
+          joint_names[hand_name] = h->model().DofNames();
+        }
+        std::filesystem::path scene = dir / "scenes" / (scene_id + ".yaml");
+        for (const ProtocolScene& s : context->protocol.handmade)
+          if (s.id == scene_id) scene = data / s.file;
+        if (!std::filesystem::exists(scene)) scene = data / "scenes" / (scene_id + ".yaml");
+        const std::shared_ptr<const verify::Model> model = verify::LoadModel(scene, hand, settings);
+        std::vector<Item*> batch;
+        for (size_t k : members) {
+          if (limit > 0 && batch.size() >= limit) break;
+          const RawRow& r = rows[k];
+          Item i;
+          i.grasp.id = r.experiment + "/" + r.scene + "/" + r.method + "/" + std::to_string(r.run) + "/" + std::to_string(r.rank);
+          i.grasp.X_WH.translation() = Eigen::Vector3d(r.pose[0], r.pose[1], r.pose[2]);
+          i.grasp.X_WH.linear() = Eigen::Quaterniond(r.pose[3], r.pose[4], r.pose[5], r.pose[6]).normalized().toRotationMatrix();
+          i.grasp.joint_names = joint_names[hand_name];
+          i.grasp.joints = r.joints;
+          i.grasp.path = r.path;
+          i.claimed_valid = true;
+          i.claimed_reason = r.reason;
+          i.group = r.experiment + " " + r.method;
+          items.push_back(std::move(i));
+          batch.push_back(&items.back());
+        }
+        CheckAll(*model, batch, threads);
+        int ok = 0;
+        for (const Item* i : batch) ok += i->verdict.valid;
+        out << scene_id << " (" << hand_name << "): " << ok << " of " << batch.size() << " confirmed\n";
+        for (const Item* i : batch) {
+          if (i->verdict.valid) continue;
+          out << "  " << i->grasp.id << ": " << Describe(i->verdict) << "\n";
+          if (options.Has("verbose"))
+            for (const verify::Contact& c : i->verdict.contact_points)
+              out << "    contact " << c.link << " at " << c.position.transpose() << " normal " << c.normal.transpose() << "\n";
+        }
+        out.flush();
+      }
+    }
+    if (options.Has("out")) WriteCsv(options.values.at("out"), items);
+  } catch (const std::exception& e) {
+    err << "graspsynth verify: " << e.what() << "\n";
+    return 2;
+  }
+  return Summarize(items, out);
+}
+
+}  // namespace graspsynth::cli
