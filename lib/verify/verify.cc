@@ -505,8 +505,10 @@ void WorldBox(const Shape& s, const Eigen::Isometry3d& X, Eigen::Vector3d* lower
   *lower = c - Eigen::Vector3d::Constant(s.bound), *upper = c + Eigen::Vector3d::Constant(s.bound);
 }
 
-void LoadScene(Model* m, const std::filesystem::path& file) {
-  const YAML::Node root = LoadYaml(file);
+void LoadScene(Model* m, const std::filesystem::path& given) {
+  const YAML::Node root = LoadYaml(given);
+  // Paths in the scene are relative to the folder the file really is in (a linked folder too).
+  const std::filesystem::path file = std::filesystem::canonical(given);
   const YAML::Node object = root["object"];
   if (!object || !object.IsMap()) Fail(file, root, "missing 'object'");
   if (!object["mesh"]) Fail(file, object, "object: the verifier needs a mesh object (a primitive object is not supported)");
@@ -718,6 +720,59 @@ double TwelveLps(const Eigen::MatrixXd& W) {
   return std::isfinite(quality) ? quality : 0;
 }
 
+constexpr double kLocalGap = 2.5e-5;   // m; a contact this much farther than one near it is its side
+constexpr double kDuplicate = 2.5e-4;  // m; half the sample spacing: closer contacts are one
+
+struct Candidate {
+  double distance;
+  Eigen::Vector3d point, normal;
+};
+
+// One link's contacts with one normal (to 1e-3 rad) on one plane, reduced to the corners of their
+// convex hull in it: a contact's wrenches are linear in its position for a given normal, so those
+// inside the hull add nothing to the wrench cone. Others are kept as they are.
+std::vector<Candidate> ReduceFlat(const std::vector<Candidate>& in) {
+  std::vector<Candidate> out;
+  std::vector<bool> done(in.size(), false);
+  for (size_t i = 0; i < in.size(); ++i) {
+    if (done[i]) continue;
+    std::vector<size_t> group;
+    for (size_t k = i; k < in.size(); ++k)
+      if (!done[k] && in[k].normal.dot(in[i].normal) > std::cos(1e-3) && std::abs((in[k].point - in[i].point).dot(in[i].normal)) < 1e-5)
+        group.push_back(k), done[k] = true;
+    if (group.size() < 4) {
+      for (size_t k : group) out.push_back(in[k]);
+      continue;
+    }
+    const Eigen::Vector3d u = in[i].normal.unitOrthogonal(), w = in[i].normal.cross(u);
+    std::vector<std::pair<Eigen::Vector2d, size_t>> pts;
+    for (size_t k : group) {
+      const Eigen::Vector3d d = in[k].point - in[i].point;
+      pts.push_back({{d.dot(u), d.dot(w)}, k});
+    }
+    std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+      return a.first.x() < b.first.x() || (a.first.x() == b.first.x() && a.first.y() < b.first.y());
+    });
+    auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+    };
+    std::vector<size_t> hull;  // Andrew's monotone chain, collinear points dropped
+    for (int pass = 0; pass < 2; ++pass) {
+      const size_t start = hull.size();
+      for (size_t j = 0; j < pts.size(); ++j) {
+        const size_t idx = pass == 0 ? j : pts.size() - 1 - j;
+        while (hull.size() >= start + 2 && cross(pts[hull[hull.size() - 2]].first, pts[hull.back()].first, pts[idx].first) <= 1e-12) hull.pop_back();
+        hull.push_back(idx);
+      }
+      hull.pop_back();
+    }
+    std::set<size_t> corners;
+    for (size_t h : hull) corners.insert(pts[h].second);
+    for (size_t k : corners) out.push_back(in[k]);
+  }
+  return out;
+}
+
 }  // namespace
 
 Settings ReadSettings(const std::filesystem::path& file, Settings base) {
@@ -871,7 +926,9 @@ Verdict Check(const Model& m, const Grasp& g) {
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> contacts;  // (point, outward normal), world
   std::vector<std::string> contact_links;
   for (size_t l = 0; l < m.links.size(); ++l) {
-    const size_t first = contacts.size();
+    // Candidates first; then, nearest to the surface first, those where the gap is locally least,
+    // one per kDuplicate, a flat patch reduced to its corners.
+    std::vector<Candidate> candidates;
     // A link point p_W near the object: a contact at the closest surface point. Inside a face the
     // normal is the face's. At an edge or a vertex of the object, where the faces' normals span a
     // cone, it is the link's own normal there (the smooth side decides the push: a fingertip on a
@@ -884,11 +941,7 @@ Verdict Check(const Model& m, const Grasp& g) {
       const Eigen::Vector3d against_O = -(X_OW.linear() * link_normal_W);
       if (!c.on_face && against_O.norm() > 0.5 && against_O.dot(c.pseudo) > 0) n_O = against_O.normalized();
       if (!(n_O.norm() > 0.5)) return;  // no normal to push along
-      const Eigen::Vector3d point = m.X_WO * c.point;
-      for (size_t k = first; k < contacts.size(); ++k)
-        if ((contacts[k].first - point).norm() < m.settings.merge_distance) return;
-      contacts.emplace_back(point, m.X_WO.linear() * n_O);
-      contact_links.push_back(m.links[l].name);
+      candidates.push_back({c.distance, m.X_WO * c.point, m.X_WO.linear() * n_O});
     };
     for (const Piece& piece : m.links[l].pieces) {
       const Eigen::Isometry3d X_WG = X_WR * X[l] * piece.X_LG;
@@ -899,9 +952,28 @@ Verdict Check(const Model& m, const Grasp& g) {
       Eigen::Vector3d nearest, nearest_on_link;
       const double d = ShapeDistance(object_shape, m.X_WO, piece.shape, X_WG, &nearest, &nearest_on_link);
       if (d > m.settings.contact_band) continue;
-      // FCL's nearest pair first (the link's normal there is along the gap), then the samples.
-      if (d > 1e-9 && nearest.allFinite() && nearest_on_link.allFinite()) add(nearest, (nearest - nearest_on_link).normalized());
+      // FCL's nearest pair (its link point; the link's normal there is along the gap), then the samples.
+      if (d > 1e-9 && nearest.allFinite() && nearest_on_link.allFinite()) add(nearest_on_link, (nearest - nearest_on_link).normalized());
       for (const Eigen::Vector3d& p : piece.samples) add(X_WG * p, X_WG.linear() * ShapeNormal(piece.shape, p));
+    }
+    std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+    // Only where the gap is locally least: a candidate with a nearer one within the merge distance
+    // by more than kLocalGap is the side of a contact, not a contact (a face 0.2 mm from a corner
+    // that presses on a tilted face). A line or a patch of contact, whose gap barely varies, stays.
+    std::vector<Candidate> kept;
+    for (const Candidate& c : candidates) {
+      bool side = false, duplicate = false;
+      for (const Candidate& k : kept) {
+        const double apart = (k.point - c.point).norm();
+        side |= apart < m.settings.merge_distance && k.distance < c.distance - kLocalGap;
+        duplicate |= apart < kDuplicate;
+      }
+      if (!side && !duplicate) kept.push_back(c);
+    }
+    const size_t first = contacts.size();
+    for (const Candidate& c : ReduceFlat(kept)) {
+      contacts.emplace_back(c.point, c.normal);
+      contact_links.push_back(m.links[l].name);
     }
     if (contacts.size() > first) ++v.links_in_contact;
   }

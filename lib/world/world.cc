@@ -33,6 +33,8 @@ struct ShapeStore {
   }
 };
 
+constexpr double kSharpMargin = 1e-6;  // m; boxes' and cylinders' Bullet margin (see MakePrimitive)
+
 // An exact Bullet primitive (axial shapes along z, centred like graspsynth's).
 btCollisionShape* MakePrimitive(const Primitive& p, double margin, ShapeStore& store) {
   btCollisionShape* shape = nullptr;
@@ -45,9 +47,13 @@ btCollisionShape* MakePrimitive(const Primitive& p, double margin, ShapeStore& s
     case PrimitiveType::kCapsule: return store.Make<btCapsuleShapeZ>(p.radius, p.length);
     case PrimitiveType::kCone: shape = store.Make<btConeShapeZ>(p.radius, p.length); break;
   }
-  // Box and cylinder keep their outer extents (the margin is inside them); the cone's margin
-  // inflates it, so it is kept small.
-  shape->setMargin(std::min(margin, 0.25 * std::max(p.radius, p.size.minCoeff())));
+  // Box and cylinder keep their outer extents with the margin inside them, but Bullet then rounds
+  // their edges and corners by the margin's radius: a box corner 0.1 mm rounded misses 0.073 mm of
+  // penetration (the independent verifier found links sunk that far into clutter unseen). Their
+  // margin is therefore all but zero (exact to 1 µm, and GJK is robust at this size in double
+  // precision); the cone's margin inflates it (conservative), so it keeps the small one.
+  if (p.type == PrimitiveType::kCone) shape->setMargin(std::min(margin, 0.25 * std::max(p.radius, p.size.minCoeff())));
+  else shape->setMargin(kSharpMargin);
   return shape;
 }
 

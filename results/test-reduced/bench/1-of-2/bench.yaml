@@ -1,7 +1,7 @@
 # graspsynth bench context: what produced the raw rows beside it
 schema: graspsynth.bench/2
 tool: graspsynth 0.1.0
-git: 6f8ee19efd41-dirty
+git: unknown
 build_type: Release
 dependencies: Eigen 3.4.0, Bullet 3.24, Ipopt 3.11.9, assimp 5.2.4, yaml-cpp 0.7.0, nlohmann-json 3.11.2
 seed: 2
@@ -74,6 +74,7 @@ params:
   baselines.table_standoffs: 2
   baselines.table_standoff_step: 0.025
   baselines.table_replay: 16
+  baselines.table_size: 600
   baselines.primitive_side_angles: 16
   baselines.primitive_heights: 5
   baselines.primitive_cap_rolls: 8
