@@ -78,12 +78,12 @@ std::string Describe(const verify::Verdict& v) {
 
 void WriteCsv(const std::filesystem::path& file, const std::vector<Item>& items) {
   std::ostringstream out;
-  out << "id,group,claimed_valid,claimed_reason,valid,reason,detail,min_clearance_mm,contacts,links_in_contact,quality,steps\n";
+  out << "id,group,claimed_valid,claimed_reason,valid,reason,detail,min_clearance_mm,clearance_body,contacts,links_in_contact,quality,steps\n";
   for (const Item& i : items) {
     std::string detail = i.verdict.detail;
     std::replace(detail.begin(), detail.end(), ',', ' ');
     out << i.grasp.id << "," << i.group << "," << (i.claimed_valid ? 1 : 0) << "," << i.claimed_reason << "," << (i.verdict.valid ? 1 : 0)
-        << "," << i.verdict.reason << "," << detail << "," << FormatDouble(1e3 * i.verdict.min_clearance) << "," << i.verdict.contacts
+        << "," << i.verdict.reason << "," << detail << "," << FormatDouble(1e3 * i.verdict.min_clearance) << "," << i.verdict.clearance_body << "," << i.verdict.contacts
         << "," << i.verdict.links_in_contact << "," << FormatDouble(i.verdict.quality) << "," << i.verdict.steps << "\n";
   }
   WriteFileAtomically(file, out.str());

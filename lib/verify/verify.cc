@@ -466,8 +466,9 @@ void LoadHand(Model* m, const std::filesystem::path& sidecar) {
     m->X_RA = j.X_PJ * m->X_RA;
     l = j.parent;
   }
-  // Levers: for a link below joint j, its points are at most the chain's offsets plus its reach
-  // from j's origin (which lies on j's axis), whatever the joints between them do.
+  // Levers: for a link below joint j, its points are at most the chain's offsets (and the travel
+  // of prismatic joints between) plus its reach from j's origin (which lies on j's axis),
+  // whatever the joints between them do.
   m->lever.assign(m->joints.size(), std::vector<double>(m->links.size(), 0.0));
   for (size_t l = 0; l < m->links.size(); ++l) {
     double chain = m->links[l].reach;
@@ -475,6 +476,8 @@ void LoadHand(Model* m, const std::filesystem::path& sidecar) {
       if (m->joints[ji].type == Joint::Type::kPrismatic) m->lever[ji][l] = 1.0;
       else if (m->joints[ji].type == Joint::Type::kRevolute) m->lever[ji][l] = chain;
       chain += m->joints[ji].X_PJ.translation().norm();
+      if (m->joints[ji].type == Joint::Type::kPrismatic)  // its travel lengthens the chain above it
+        chain += std::max(std::abs(m->joints[ji].lower), std::abs(m->joints[ji].upper));
     }
   }
 }
@@ -875,7 +878,7 @@ Verdict Check(const Model& m, const Grasp& g) {
     for (size_t l = 0; l < m.links.size(); ++l) {
       const Nearest n = ClutterDistance(m, m.links[l], X_WR * X[l]);
       ++v.steps;
-      v.min_clearance = std::min(v.min_clearance, n.distance);
+      if (n.distance < v.min_clearance) v.min_clearance = n.distance, v.clearance_body = n.body;
       std::string enclosed = n.distance <= m.settings.touch_distance ? n.body : EnclosedBody(m, m.links[l], X_WR * X[l]);
       if (!enclosed.empty()) {
         v.reason = "clutter_at_start";
@@ -907,7 +910,7 @@ Verdict Check(const Model& m, const Grasp& g) {
       for (const auto& [l, speed] : moving) {
         const Nearest n = ClutterDistance(m, m.links[l], X_WR * X[l]);
         ++v.steps;
-        v.min_clearance = std::min(v.min_clearance, n.distance);
+        if (n.distance < v.min_clearance) v.min_clearance = n.distance, v.clearance_body = n.body;
         if (n.distance <= m.settings.touch_distance) {
           v.reason = "clutter_on_path";
           v.detail = m.links[l].name + " " + n.body;

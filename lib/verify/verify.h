@@ -99,6 +99,7 @@ struct Verdict {
   std::string reason;
   std::string detail;                 ///< which link met which body, or what was malformed
   double min_clearance{0};            ///< m, the least link–clutter distance seen along the path (capped at 2 cm)
+  std::string clearance_body;         ///< the obstacle at that distance (empty when nothing came within 2 cm)
   int contacts{0};                    ///< contacts found (after merging)
   int links_in_contact{0};
   double quality{0};                  ///< q (see the file comment), 0 unless in force closure

@@ -218,6 +218,7 @@ TEST(VerifyPath, AFingerSweepingThroughAnObstacleBetweenItsEndsTouchesIt) {
   const verify::Verdict free = verify::Check(*bare, sweep);
   EXPECT_EQ(free.reason, "too_few_contacts") << free.detail;
   EXPECT_GT(free.min_clearance, 0.01);
+  EXPECT_EQ(free.clearance_body, "");  // nothing within 2 cm
   // Starting inside it is caught at the start.
   const verify::Verdict start = verify::Check(*blocked, Closing(*bare, 1.2, 2.4));
   EXPECT_EQ(start.reason, "clutter_at_start") << start.detail;
@@ -246,6 +247,9 @@ TEST(VerifyPath, ASupportPlaneIsAHalfSpaceAndIsCheckedAlongThePath) {
   const verify::Verdict through = verify::Check(*ceiling(0.5 * (ends + peak)), sweep);
   EXPECT_EQ(through.reason, "clutter_on_path") << through.detail;
   EXPECT_NE(through.detail.find("support_plane"), std::string::npos) << through.detail;
+  const verify::Verdict near = verify::Check(*ceiling(peak + 0.001), sweep);
+  EXPECT_EQ(near.clearance_body, "support_plane");
+  EXPECT_NEAR(near.min_clearance, 0.001, 2e-4);  // the path's highest point passes 1 mm below it
 }
 
 TEST(VerifyBadInput, MalformedGraspsAreReportedNotChecked) {
