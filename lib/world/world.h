@@ -79,7 +79,8 @@ struct RayHit {
 
 /// Tunables of the collision world.
 struct WorldParams {
-  double collision_margin{1e-4};  ///< m; Bullet margin of convex pieces and primitives (default 0.04 is far too big)
+  double collision_margin{1e-4};  ///< m; Bullet margin of convex pieces and cones (default 0.04 is far too big);
+                                  ///< boxes and cylinders get 1 µm, since Bullet rounds their edges by it
 };
 
 /// A collision shape for a moving body (a hand link, a body being placed), built from
