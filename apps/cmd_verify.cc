@@ -128,22 +128,6 @@ int Summarize(const std::vector<Item>& items, std::ostream& out) {
   return confirmed == claimed ? 0 : 1;
 }
 
-std::filesystem::path SceneHand(const std::filesystem::path& scene) {
-  // The scene's `hand:` key, relative to the scene's folder (a plain line scan: the verifier
-  // library reads the scene itself; this only finds which hand to load).
-  std::istringstream in(ReadFile(scene));
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("hand:", 0) != 0) continue;
-    std::string value = line.substr(5);
-    value.erase(0, value.find_first_not_of(" \t\"'"));
-    value.erase(value.find_last_not_of(" \t\"'\r") + 1);
-    if (const size_t hash = value.find(" #"); hash != std::string::npos) value.erase(value.find_last_not_of(" \t", hash) + 1);
-    std::filesystem::path p(value);
-    return p.is_relative() ? (scene.parent_path() / p).lexically_normal() : p;
-  }
-  return {};
-}
-
 }  // namespace
 
 int VerifyCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -181,7 +165,7 @@ int VerifyCommand(const std::vector<std::string>& args, std::ostream& out, std::
       const std::filesystem::path scene = options.positional[0], grasps = options.positional[1];
       if (!std::filesystem::is_regular_file(grasps)) throw std::runtime_error(grasps.string() + ": file does not exist");
       const GraspFile file = ReadGraspJson(ReadFile(grasps), grasps.string());
-      std::filesystem::path hand = options.Has("hand") ? std::filesystem::path(options.values.at("hand")) : SceneHand(scene);
+      std::filesystem::path hand = options.Has("hand") ? std::filesystem::path(options.values.at("hand")) : verify::SceneHand(scene);
       if (hand.empty()) hand = data / "hands" / file.hand / (file.hand + ".yaml");
       const std::shared_ptr<const verify::Model> model = verify::LoadModel(scene, hand, settings);
       for (const GraspFileEntry& e : file.grasps) {

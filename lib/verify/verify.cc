@@ -344,7 +344,7 @@ class Model {
   std::optional<std::pair<Eigen::Vector3d, double>> plane;  // support: n·x <= d is solid
   // The object.
   std::unique_ptr<TriangleSurface> object;
-  Geometry object_fcl;
+  Shape object_shape;  // its triangle BVH, for FCL distances to link pieces
   Eigen::Isometry3d X_WO{Eigen::Isometry3d::Identity()};
   Eigen::Vector3d object_lower, object_upper;  // world box
   Eigen::Vector3d centroid_W{0, 0, 0};
@@ -531,7 +531,8 @@ void LoadScene(Model* m, const std::filesystem::path& given) {
   const Eigen::Vector3d centroid_O = moment / volume;
   m->centroid_W = m->X_WO * centroid_O;
   for (const Eigen::Vector3d& v : mesh.vertices) m->max_radius = std::max(m->max_radius, (v - centroid_O).norm());
-  m->object_fcl = Bvh(mesh);
+  m->object_shape.kind = Shape::Kind::kMesh;
+  m->object_shape.fcl = Bvh(mesh);
   m->object_lower = m->object_upper = m->X_WO * mesh.vertices[0];
   for (const Eigen::Vector3d& v : mesh.vertices) m->object_lower = m->object_lower.cwiseMin(m->X_WO * v), m->object_upper = m->object_upper.cwiseMax(m->X_WO * v);
   m->object = std::make_unique<TriangleSurface>(mesh.vertices, mesh.triangles, m->settings.contact_band, kHashCell);
@@ -676,10 +677,6 @@ std::string EnclosedBody(const Model& m, const Link& link, const Eigen::Isometry
   return "";
 }
 
-struct Wrenches {
-  Eigen::MatrixXd W;  // 6 × (contacts · ρ)
-};
-
 // The twelve LPs: min Σλ s.t. W λ = ±e_k, λ >= 0. Returns q = min_k 1 / Σλ_k, 0 if any is infeasible.
 double TwelveLps(const Eigen::MatrixXd& W) {
   const int n = static_cast<int>(W.cols());
@@ -805,6 +802,12 @@ std::shared_ptr<const Model> LoadModel(const std::filesystem::path& scene_file, 
 }
 
 std::vector<std::string> MovableJoints(const Model& model) { return model.movable; }
+
+std::filesystem::path SceneHand(const std::filesystem::path& scene_file) {
+  const YAML::Node root = LoadYaml(scene_file);
+  if (!root.IsMap() || !root["hand"]) return {};
+  return Relative(std::filesystem::canonical(scene_file), root["hand"], "hand");
+}
 
 double ConeQuality(const Eigen::MatrixXd& W) {
   if (W.rows() != 6) throw std::invalid_argument("ConeQuality: expected 6 rows");
@@ -949,11 +952,8 @@ Verdict Check(const Model& m, const Grasp& g) {
     for (const Piece& piece : m.links[l].pieces) {
       const Eigen::Isometry3d X_WG = X_WR * X[l] * piece.X_LG;
       if (BoxGap(X_WG * piece.shape.centre_offset, m.object_lower, m.object_upper) > piece.shape.bound + m.settings.contact_band) continue;
-      Shape object_shape;
-      object_shape.kind = Shape::Kind::kMesh;
-      object_shape.fcl = m.object_fcl;
       Eigen::Vector3d nearest, nearest_on_link;
-      const double d = ShapeDistance(object_shape, m.X_WO, piece.shape, X_WG, &nearest, &nearest_on_link);
+      const double d = ShapeDistance(m.object_shape, m.X_WO, piece.shape, X_WG, &nearest, &nearest_on_link);
       if (d > m.settings.contact_band) continue;
       // FCL's nearest pair (its link point; the link's normal there is along the gap), then the samples.
       if (d > 1e-9 && nearest.allFinite() && nearest_on_link.allFinite()) add(nearest_on_link, (nearest - nearest_on_link).normalized());

@@ -11,8 +11,9 @@
 //  2. Contacts: its own, not the file's. Every link's collision surface is sampled every
 //     `contact_spacing` (and FCL's nearest pair is added); a point within `contact_band` of the
 //     object's true triangle surface gives a contact at the closest surface point, with the
-//     surface's outward normal there (at an edge or vertex of the object: the link's own normal);
-//     a link's contacts closer than `merge_distance` are one.
+//     surface's outward normal there (at an edge or vertex of the object: the link's own normal).
+//     Kept are only the points where the gap is locally least (none with a nearer one within
+//     `merge_distance` by more than 25 µm), one per 0.25 mm, and a flat patch's corners.
 //     Every contact it keeps is a real one, so a grasp it finds in force closure is in force
 //     closure (contacts it misses can only make it stricter).
 //  3. Force closure by a different test from the planner's: frictional contacts with pyramids
@@ -43,7 +44,7 @@ struct Settings {
   /// link at Bullet's first touch, where its shapes' 0.1 mm margin meets (true gaps of 0.03–0.105 mm
   /// measured on the bundled scenes), and takes contacts within a further 0.1 mm: true gaps up to 0.2 mm.
   double contact_band{2e-4};
-  double merge_distance{2e-3};  ///< m; one link's contacts closer than this are one (validation.contact_merge_distance)
+  double merge_distance{2e-3};  ///< m; the neighbourhood in which a contact's gap must be least (validation.contact_merge_distance)
   double contact_spacing{5e-4}; ///< m; spacing of the samples on each link's surface
   double min_quality{1e-6};     ///< q at or below this is not force closure
 };
@@ -60,6 +61,10 @@ class Model;
 /// frame). Throws std::runtime_error with the file and what was expected on bad input.
 std::shared_ptr<const Model> LoadModel(const std::filesystem::path& scene_file, const std::filesystem::path& hand_sidecar,
                                        const Settings& settings);
+
+/// The scene's `hand:` sidecar (relative to the scene's folder), or empty when it names none;
+/// throws std::runtime_error on a malformed file or a sidecar that does not exist.
+std::filesystem::path SceneHand(const std::filesystem::path& scene_file);
 
 /// The hand's movable joints (URDF names), in the URDF's depth-first order.
 std::vector<std::string> MovableJoints(const Model& model);

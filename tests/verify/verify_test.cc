@@ -295,6 +295,15 @@ TEST(VerifyBadInput, FilesGiveLocatedMessages) {
   }
 }
 
+TEST(VerifyBadInput, TheScenesHandIsFoundRelativeToTheScene) {
+  EXPECT_EQ(verify::SceneHand(SourceDir() / "scenes" / "4B-seed7.yaml"),
+            std::filesystem::canonical(SourceDir() / "hands" / "barrett" / "barrett.yaml"));
+  const std::filesystem::path dir = testing::FreshTempDir("verify_hand");
+  EXPECT_TRUE(verify::SceneHand(SceneWith(dir, "")).empty());
+  const std::filesystem::path missing = testing::WriteText(dir / "h.yaml", "object: {}\nhand: nowhere.yaml\n");
+  EXPECT_THROW(verify::SceneHand(missing), std::runtime_error);
+}
+
 TEST(VerifyIndependence, ItsSourcesIncludeNothingOfThePlanner) {
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(SourceDir() / "lib" / "verify")) {
