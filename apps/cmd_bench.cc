@@ -19,7 +19,8 @@ const char kBenchHelp[] =
     "usage: graspsynth bench [--protocol FILE] [--split NAME] [--scenes N] [--runs N] [--hands LIST]\n"
     "                        [--objects LIST] [--methods LIST] [--seed N] [--threads N] [--shard K/N]\n"
     "                        [--resume] [--out DIR]\n"
-    "                        [--table1-runs N] [--fig9-seeds N] [--no-handmade] [--params FILE]\n"
+    "                        [--table1-runs N] [--random-runs N] [--fig9-seeds N] [--no-handmade]\n"
+    "                        [--params FILE]\n"
     "                        [--table-cache DIR]\n"
     "\n"
     "Runs a benchmark protocol (default configs/protocol.yaml, the paper's) and appends one raw row\n"
@@ -27,10 +28,11 @@ const char kBenchHelp[] =
     "context). The paper's protocol:\n"
     "  Table I    per object, one clutter scene (the dev split's: scenes/4X-seed7.yaml; other seeds:\n"
     "             generated from the seed): the GA --table1-runs times (63) against random\n"
-    "             sampling once (10,080 seeds, 1008 validated);\n"
+    "             sampling --random-runs times (10; each 10,080 seeds, 1008 validated);\n"
     "  Table II   scenes 1-3 and --scenes generated scenes per object (seed derived from --seed,\n"
     "             the object and the index), the GA --runs times each (top 16 validated);\n"
-    "  Table III  the same scenes, grasp tables and shape primitives once each;\n"
+    "  Table III  the same scenes, grasp tables (also the GA's preshape's alone) and shape\n"
+    "             primitives once each;\n"
     "  Fig. 9     per object, --fig9-seeds seeds (20,000) validated without the GA.\n"
     "Clearance maps are computed once per scene. The rows do not depend on --threads or on the\n"
     "sharding; merge shards with 'graspsynth tables DIR...'.\n"
@@ -42,13 +44,14 @@ const char kBenchHelp[] =
     "  --runs N          GA runs per scene (paper: 30)\n"
     "  --hands LIST      comma-separated hands/<name>/<name>.yaml (paper: barrett)\n"
     "  --objects LIST    comma-separated of A,B,C,D (paper: all)\n"
-    "  --methods LIST    keep only these methods' runs (paper: ga,random,table,primitives)\n"
+    "  --methods LIST    keep only these methods' runs (protocol: ga,random,table,table_own,primitives)\n"
     "  --seed N          the bench seed (default 1, the dev split's)\n"
     "  --threads N       threads for maps and validation (default 1)\n"
     "  --shard K/N       run the K-th of N shards (scenes K, K+N, ...; default 1/1)\n"
     "  --resume          continue DIR's rows: finished runs are skipped, cut-off ones redone\n"
     "  --out DIR         the bench directory (default bench-out)\n"
     "  --table1-runs N   GA runs in Table I's scenes (paper: 63; 0 leaves Table I's GA out)\n"
+    "  --random-runs N   random-sampling runs in Table I's scenes (protocol: 10; the paper: 1)\n"
     "  --fig9-seeds N    seeds validated per object for Fig. 9 (paper: 20000; 0: none)\n"
     "  --no-handmade     leave scenes 1-3 out\n"
     "  --params FILE     parameters under each scene's own, on top of the protocol's params file\n"
@@ -84,7 +87,7 @@ std::string Clock(double seconds) {
 int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const ParsedOptions options = ParseOptions(
       args, {{"help", false}, {"scenes", true}, {"runs", true}, {"hands", true}, {"objects", true}, {"methods", true},
-             {"seed", true}, {"threads", true}, {"shard", true}, {"resume", false}, {"out", true}, {"table1-runs", true},
+             {"seed", true}, {"threads", true}, {"shard", true}, {"resume", false}, {"out", true}, {"table1-runs", true}, {"random-runs", true},
              {"fig9-seeds", true}, {"no-handmade", false}, {"params", true}, {"table-cache", true},
              {"protocol", true}, {"split", true}});
   auto usage_error = [&](const std::string& message) {
@@ -113,6 +116,7 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
   if (!count("runs", &overrides.runs, 0, 100000)) return usage_error("--runs is not an integer in [0, 100000]");
   if (!count("threads", &threads, 1, 256)) return usage_error("--threads is not an integer in [1, 256]");
   if (!count("table1-runs", &overrides.table1_runs, 0, 100000)) return usage_error("--table1-runs is not an integer in [0, 100000]");
+  if (!count("random-runs", &overrides.random_runs, 0, 100000)) return usage_error("--random-runs is not an integer in [0, 100000]");
   if (!count("fig9-seeds", &overrides.fig9_seeds, 0, 10000000)) return usage_error("--fig9-seeds is not an integer in [0, 10000000]");
   if (threads) b.threads = *threads;
   if (options.Has("seed") && !ParseUnsigned(options.values.at("seed"), &b.seed)) return usage_error("--seed is not a non-negative integer");

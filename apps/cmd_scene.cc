@@ -9,14 +9,17 @@ namespace graspsynth::cli {
 namespace {
 
 const char kHelp[] =
-    "usage: graspsynth scene --object X --seed N [--kind random] [--hand FILE] [--preshape NAME]\n"
-    "                        [--objects DIR] [--relative-to DIR]\n"
+    "usage: graspsynth scene (--object X | --object-mesh FILE --preshape NAME) --seed N [--kind random]\n"
+    "                        [--hand FILE] [--preshape NAME] [--objects DIR] [--relative-to DIR]\n"
     "\n"
     "Writes a generated scene as YAML to stdout: the object (A-D or a library name) at the\n"
     "origin and the nine obstacles of the paper at random poses in a 0.5 m cube, rejection-\n"
     "sampled until nothing intersects. The same arguments give the same bytes.\n"
     "\n"
     "  --object X        A (T shape), B (small mug), C (large mug), D (dog statue), or a name\n"
+    "  --object-mesh FILE  a mesh of one's own (any format assimp reads, metres) at the origin\n"
+    "                    instead: the scene names it by 'mesh:' only, so contacts use its triangles;\n"
+    "                    obstacles are kept clear of its convex hull; --preshape is then required\n"
     "  --seed N          the scene's random seed (non-negative integer)\n"
     "  --kind random     the generator (only 'random' so far)\n"
     "  --hand FILE       the hand sidecar the scene names (default: hands/barrett/barrett.yaml)\n"
@@ -30,7 +33,7 @@ const char kHelp[] =
 int SceneCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const ParsedOptions options = ParseOptions(
       args, {{"help", false}, {"object", true}, {"seed", true}, {"kind", true}, {"hand", true},
-             {"preshape", true}, {"objects", true}, {"relative-to", true}});
+             {"preshape", true}, {"objects", true}, {"relative-to", true}, {"object-mesh", true}});
   auto usage_error = [&](const std::string& message) {
     err << "graspsynth scene: " << message << "\n\n" << kHelp;
     return 2;
@@ -41,13 +44,21 @@ int SceneCommand(const std::vector<std::string>& args, std::ostream& out, std::o
     return 0;
   }
   if (!options.positional.empty()) return usage_error("unexpected argument '" + options.positional[0] + "'");
-  if (!options.Has("object")) return usage_error("--object is required");
+  if (options.Has("object") == options.Has("object-mesh")) return usage_error("give exactly one of --object and --object-mesh");
+  if (options.Has("object-mesh") && !options.Has("preshape")) return usage_error("--object-mesh needs --preshape");
   if (!options.Has("seed")) return usage_error("--seed is required");
   const std::string kind = options.Has("kind") ? options.values.at("kind") : "random";
   if (kind != "random") return usage_error("unknown --kind '" + kind + "' (expected: random)");
 
   RandomSceneOptions scene;
-  scene.object = options.values.at("object");
+  if (options.Has("object")) scene.object = options.values.at("object");
+  if (options.Has("object-mesh")) {
+    scene.object_mesh = std::filesystem::absolute(options.values.at("object-mesh")).lexically_normal();
+    if (!std::filesystem::is_regular_file(scene.object_mesh)) {
+      err << "graspsynth scene: " << options.values.at("object-mesh") << ": no such file (expected a mesh file)\n";
+      return 2;
+    }
+  }
   const std::string seed = options.values.at("seed");
   if (!ParseUnsigned(seed, &scene.seed)) return usage_error("--seed '" + seed + "' is not a non-negative integer");
   const std::filesystem::path data = DataDir();
@@ -58,11 +69,14 @@ int SceneCommand(const std::vector<std::string>& args, std::ostream& out, std::o
   scene.scene_dir = std::filesystem::absolute(scene.scene_dir).lexically_normal();
   scene.hand = std::filesystem::absolute(scene.hand).lexically_normal();
   if (options.Has("preshape")) scene.preshape = options.values.at("preshape");
-  if (LibraryObjectName(scene.object).empty()) {
+  if (scene.object_mesh.empty() && LibraryObjectName(scene.object).empty()) {
     return usage_error("unknown --object '" + scene.object + "' (expected A, B, C, D or a library object name)");
   }
   try {
     out << RandomSceneYaml(scene);
+  } catch (const std::invalid_argument& e) {
+    err << "graspsynth scene: " << e.what() << "\n";
+    return 2;
   } catch (const std::runtime_error& e) {
     err << "graspsynth scene: " << e.what() << "\n";
     return 1;

@@ -9,7 +9,5 @@ baselines:
   table_ray_spacing: 0.04     # m; a coarser grid of approach rays
   table_rolls: 4
   table_standoffs: 2
-  primitive_side_angles: 4
-  primitive_heights: 2
-  primitive_cap_rolls: 2
+  primitive_grasps: 40        # rule grasps per object (the spacing rule and its subsample run)
   primitive_standoffs: 2

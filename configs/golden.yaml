@@ -18,7 +18,7 @@ table2:
     - {id: "2", file: scenes/2-table-of-mugs.yaml, object: A}
     - {id: "3", file: scenes/3-shelf.yaml, object: A}
   generated: 2
-  methods: {ga: 2, table: 1, primitives: 1}
+  methods: {ga: 2, table: 1, table_own: 1, primitives: 1}
 
 fig9:
   seeds: 30

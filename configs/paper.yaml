@@ -24,6 +24,8 @@ cost:
                                     # or backoff (also backed off by the hand's estimated depth in the object)
   fit_at: pose                      # where a candidate is evaluated: pose (the paper's) or backoff (moved back
                                     # by that depth first, where refinement will put it; the GA keeps the move)
+  safety_set: nearest               # which object samples S counts: nearest (each hand sample's match, when
+                                    # within gamma) or radius (every object sample within gamma, counted once)
 ga:
   population: 160                   # individuals per generation (= seeds)
   parent_fraction: 0.5              # best 50 % kept as parents
@@ -67,3 +69,6 @@ baselines:                          # SPEC section 5, the paper's Table III meth
   primitive_cap_rolls: 8            # rolls onto a cap / base / end
   primitive_standoffs: 2            # standoffs 0, 2.5 cm
   primitive_standoff_step: 0.025    # m
+  primitive_grasps: 300             # rule grasps per object (the paper's "roughly 300"): side angles, heights,
+                                    # cap rolls and box-face grids from one target spacing, then a seeded
+                                    # subsample of exactly this many; 0 uses the fixed counts above

@@ -11,9 +11,11 @@ hands: [barrett]        # hands/<name>/<name>.yaml
 objects: [A, B, C, D]   # the paper's objects (T, small mug, large mug, dog statue)
 
 # Table I: per hand and object, one fixed clutter scene; the GA run many times against random
-# sampling run once (with 63 x the GA's seeds).
+# sampling (each run with 63 x the GA's seeds). The paper ran random sampling once; it is run
+# several times here so that its spread between runs is measured, and the run is the unit of
+# both sides of the comparison.
 table1:
-  methods: {ga: 63, random: 1}   # runs of each method
+  methods: {ga: 63, random: 10}   # runs of each method
 
 # Tables II and III: the hand-made scenes 1-3 and generated clutter scenes per object; the GA run
 # many times in each scene, the deterministic baselines once.
@@ -23,7 +25,7 @@ table2:
     - {id: "2", file: scenes/2-table-of-mugs.yaml, object: A}
     - {id: "3", file: scenes/3-shelf.yaml, object: A}
   generated: 100                            # scenes per object: 4<object>-000, -001, ...
-  methods: {ga: 30, table: 1, primitives: 1}
+  methods: {ga: 30, table: 1, table_own: 1, primitives: 1}   # table_own: the table of the GA's preshape only (like for like)
 
 # Fig. 9: in Table I's scene of each object, seeds drawn by the seeding procedure (Eq. 1), each
 # snapped and validated without the GA.

@@ -30,3 +30,19 @@ rows:
     against: preshapes
     preshapes: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
     params: {ga: {convergence_top: 1}}
+  safety_radius:      # the preshapes row + S as the paper's sentence reads: every unsafe object sample within γ of the set's hand samples, once
+    against: preshapes
+    preshapes: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+    params: {cost: {safety_set: radius}}
+  no_safety:          # the preshapes row without S (ζ = 0): does the safety term predict anything?
+    against: preshapes
+    preshapes: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+    params: {cost: {safety_weight: 0}}
+  zeta_005:           # the preshapes row with ζ = 0.005 (a quarter of the paper's weight on S)
+    against: preshapes
+    preshapes: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+    params: {cost: {safety_weight: 0.005}}
+  zeta_010:           # the preshapes row with ζ = 0.01 (half the paper's weight on S)
+    against: preshapes
+    preshapes: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+    params: {cost: {safety_weight: 0.01}}

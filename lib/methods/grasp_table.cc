@@ -45,7 +45,7 @@ void ObjectFrameStats(const Mesh& mesh, Eigen::Vector3d* centroid, double* radiu
 
 }  // namespace
 
-std::string GraspTableKey(const Scene& scene, const Params& params) {
+std::string GraspTableKey(const Scene& scene, const Params& params, const std::string& only_preshape) {
   ContentHash f;
   f.Text(GraspTableFileVersion());
   f.Text(kTableBuildRevision);
@@ -58,6 +58,7 @@ std::string GraspTableKey(const Scene& scene, const Params& params) {
   f.File(hand.sidecar_path().string());
   f.File(hand.sidecar().urdf.string());
   f.File(hand.sidecar().preshapes.string());
+  if (!only_preshape.empty()) f.Text("only preshape " + only_preshape);
   for (const auto& [key, value] : FlattenParams(params)) {
     if (key.rfind("force_closure.", 0) == 0 || key.rfind("validation.", 0) == 0 || key.rfind("baselines.table_", 0) == 0) {
       f.Text(key + "=" + value);
@@ -66,8 +67,11 @@ std::string GraspTableKey(const Scene& scene, const Params& params) {
   return f.Hex();
 }
 
-GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads) {
+GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads, const std::string& only_preshape) {
   const Hand& hand = *scene.hand;
+  if (!only_preshape.empty() && !hand.FindPreshape(only_preshape)) {
+    throw std::invalid_argument("BuildGraspTable: the hand has no preshape '" + only_preshape + "'");
+  }
   const BaselineParams& bp = params.baselines;
   const World world({{scene.object.geometry, Eigen::Isometry3d::Identity(), true}});
   Eigen::Vector3d centroid;
@@ -107,6 +111,7 @@ GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads
           for (int k = 0; k < bp.table_rolls; ++k) {
             const Eigen::Vector3d spread = Eigen::AngleAxisd(2 * M_PI * k / bp.table_rolls, inward) * reference;
             for (const Preshape& preshape : hand.preshapes()) {
+              if (!only_preshape.empty() && preshape.name != only_preshape) continue;
               units.push_back({HandFrame(hit.p_W - start * inward, inward, spread), &preshape,
                                std::string("face ") + (sign > 0 ? "+" : "-") + "xyz"[axis] + " ray " + Fraction(i, nu) +
                                    "," + Fraction(j, nv) + " roll " + Fraction(k, bp.table_rolls) + " preshape " +
@@ -144,7 +149,7 @@ GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads
     }
   });
   GraspTable table;
-  table.key = GraspTableKey(scene, params);
+  table.key = GraspTableKey(scene, params, only_preshape);
   table.tried = n * bp.table_standoffs;
   std::vector<BaselineGrasp> all;
   for (auto& list : found)
@@ -215,8 +220,8 @@ std::optional<GraspTable> FromTableFile(const GraspTableFile& file, const Hand& 
 }
 
 GraspTable CachedGraspTable(const Scene& scene, const Params& params, const std::filesystem::path& cache_dir, int threads,
-                            bool* rebuilt) {
-  const std::string key = GraspTableKey(scene, params);
+                            bool* rebuilt, const std::string& only_preshape) {
+  const std::string key = GraspTableKey(scene, params, only_preshape);
   const std::string object = scene.object.mesh.empty() ? scene.object.geometry->name : scene.object.mesh.stem().string();
   const std::filesystem::path file = cache_dir / (object + "-" + scene.hand->name() + "-" + key + ".table");
   if (std::filesystem::exists(file)) {
@@ -228,7 +233,7 @@ GraspTable CachedGraspTable(const Scene& scene, const Params& params, const std:
       return *table;
     }
   }
-  GraspTable table = BuildGraspTable(scene, params, threads);
+  GraspTable table = BuildGraspTable(scene, params, threads, only_preshape);
   std::filesystem::create_directories(cache_dir);
   WriteFileAtomically(file, WriteGraspTableFile(ToTableFile(table, *scene.hand)));
   if (rebuilt) *rebuilt = true;
@@ -256,15 +261,18 @@ namespace {
 
 class GraspTableMethod final : public GraspMethod {
  public:
-  std::string name() const override { return "table"; }
+  /// own_preshape: the like-for-like table, restricted to the scene's preshape (the one the GA uses).
+  explicit GraspTableMethod(bool own_preshape) : own_preshape_(own_preshape) {}
+  std::string name() const override { return own_preshape_ ? "table_own" : "table"; }
   std::string description() const override {
-    return "grasp tables: built once per object and hand, cached, the best by CylCM replayed";
+    return own_preshape_ ? "grasp tables of the scene's preshape only (the GA's): like for like, not the paper's"
+                         : "grasp tables: built once per object and hand, cached, the best by CylCM replayed";
   }
   Proposal Propose(const Scene& scene, const SceneModels& models, const RunOptions& options, Rng&) const override {
     const auto start = std::chrono::steady_clock::now();
     bool rebuilt = false;
     const GraspTable table = CachedGraspTable(scene, scene.params, options.table_cache.empty() ? DefaultTableCache() : options.table_cache,
-                                              options.threads, &rebuilt);
+                                              options.threads, &rebuilt, own_preshape_ ? scene.preshape : "");
     const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto ranked = RankTable(table, *models.world, scene.object.X_WB, models.samples.combined, models.maps.cylinder);
     const int to_validate = options.validate > 0 ? options.validate : scene.params.baselines.table_replay;
@@ -284,10 +292,14 @@ class GraspTableMethod final : public GraspMethod {
     p.stats.search_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return p;
   }
+
+ private:
+  bool own_preshape_;
 };
 
 }  // namespace
 
-std::unique_ptr<GraspMethod> MakeGraspTableMethod() { return std::make_unique<GraspTableMethod>(); }
+std::unique_ptr<GraspMethod> MakeGraspTableMethod() { return std::make_unique<GraspTableMethod>(false); }
+std::unique_ptr<GraspMethod> MakeOwnPreshapeTableMethod() { return std::make_unique<GraspTableMethod>(true); }
 
 }  // namespace graspsynth

@@ -33,17 +33,19 @@ struct GraspTable {
 };
 
 /// The cache key of the table of the scene's object and hand under `params`: the object's
-/// geometry, the hand's URDF, sidecar and preshapes, and the parameters the build uses.
-std::string GraspTableKey(const Scene& scene, const Params& params);
+/// geometry, the hand's URDF, sidecar and preshapes, the parameters the build uses, and the one
+/// preshape it is restricted to (`only_preshape`; empty: every preshape of the hand).
+std::string GraspTableKey(const Scene& scene, const Params& params, const std::string& only_preshape = "");
 
 /// Builds the table of the scene's object (alone, at the identity) and hand, on `threads`
-/// threads; the result does not depend on the count.
-GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads);
+/// threads; the result does not depend on the count. With `only_preshape`, that preshape's
+/// grasps only (the like-for-like table of a planner that uses one preshape).
+GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads, const std::string& only_preshape = "");
 
 /// The table from `cache_dir` when its key matches, else built and written there (atomically).
 /// `*rebuilt` tells which.
 GraspTable CachedGraspTable(const Scene& scene, const Params& params, const std::filesystem::path& cache_dir, int threads,
-                            bool* rebuilt);
+                            bool* rebuilt, const std::string& only_preshape = "");
 
 /// The table as the cache file's record (link indices as names) and back; the conversion fails
 /// (nullopt) when the file names a preshape or link the hand does not have.

@@ -21,14 +21,29 @@ Eigen::Vector3d Perpendicular(const Eigen::Vector3d& v) {
 
 }  // namespace
 
-std::vector<PrimitiveRule> PrimitiveRules(const std::vector<PosedPrimitive>& decomposition, const BaselineParams& params) {
+namespace {
+
+// The rules with SPEC §5's fixed counts (spacing <= 0), or with counts from one target spacing
+// over the primitives' surfaces (spacing > 0): a box face of edges a, b gets round(a / d) ×
+// round(b / d) targets, a side of circumference c and length L gets round(c / d) angles ×
+// round(L / d) heights, a cap of radius r round(2πr / d) rolls, a sphere round(4πr² / d²)
+// directions (a Fibonacci lattice), each at least the few that cover the shape at all.
+std::vector<PrimitiveRule> RulesAt(const std::vector<PosedPrimitive>& decomposition, const BaselineParams& params,
+                                   double spacing) {
   std::vector<PrimitiveRule> rules;
-  const int A = params.primitive_side_angles, H = params.primitive_heights, R = params.primitive_cap_rolls;
+  const bool spaced = spacing > 0;
+  const auto by_spacing = [&](double extent, int least) {
+    return std::max(least, static_cast<int>(std::lround(extent / spacing)));
+  };
   const int S = params.primitive_standoffs;
   for (size_t index = 0; index < decomposition.size(); ++index) {
     const Primitive& shape = decomposition[index].shape;
     const Eigen::Isometry3d& X_OP = decomposition[index].X_BP;
     const std::string name = shape.TypeName() + " " + std::to_string(index);
+    const int A = spaced ? by_spacing(2 * M_PI * (shape.type == PrimitiveType::kCone ? shape.radius / 2 : shape.radius), 4)
+                         : params.primitive_side_angles;
+    const int H = spaced ? by_spacing(shape.length, 1) : params.primitive_heights;
+    const int R = spaced ? by_spacing(2 * M_PI * shape.radius, 4) : params.primitive_cap_rolls;
     // Adds the rule (in P) once per standoff.
     auto add = [&](const Eigen::Vector3d& target, const Eigen::Vector3d& approach, const Eigen::Vector3d& spread,
                    const std::string& preshape, const std::string& what) {
@@ -70,10 +85,20 @@ std::vector<PrimitiveRule> PrimitiveRules(const std::vector<PosedPrimitive>& dec
           for (int sign : {1, -1}) {
             Eigen::Vector3d n = Eigen::Vector3d::Zero();
             n[axis] = sign;
-            const Eigen::Vector3d target = 0.5 * shape.size[axis] * n;
-            for (int edge : {(axis + 1) % 3, (axis + 2) % 3}) {
-              add(target, -n, Eigen::Vector3d::Unit(edge), "box",
-                  std::string("face ") + (sign > 0 ? "+" : "-") + "xyz"[axis] + " spread " + "xyz"[edge]);
+            // The face's centre, or with a spacing a grid of cell centres over it.
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            const int nu = spaced ? by_spacing(shape.size[u], 1) : 1, nv = spaced ? by_spacing(shape.size[v], 1) : 1;
+            for (int i = 0; i < nu; ++i) {
+              for (int j = 0; j < nv; ++j) {
+                Eigen::Vector3d target = 0.5 * shape.size[axis] * n;
+                target[u] = shape.size[u] * ((i + 0.5) / nu - 0.5);
+                target[v] = shape.size[v] * ((j + 0.5) / nv - 0.5);
+                const std::string cell = spaced ? " cell " + Fraction(i, nu) + " " + Fraction(j, nv) : "";
+                for (int edge : {u, v}) {
+                  add(target, -n, Eigen::Vector3d::Unit(edge), "box",
+                      std::string("face ") + (sign > 0 ? "+" : "-") + "xyz"[axis] + cell + " spread " + "xyz"[edge]);
+                }
+              }
             }
           }
         }
@@ -90,6 +115,20 @@ std::vector<PrimitiveRule> PrimitiveRules(const std::vector<PosedPrimitive>& dec
         break;
       }
       case PrimitiveType::kSphere:
+        if (spaced) {
+          // Directions of a Fibonacci lattice, about one per spacing² of the sphere's surface.
+          const int n = by_spacing(4 * M_PI * shape.radius * shape.radius / spacing, 6);
+          const double golden = M_PI * (3 - std::sqrt(5.0));
+          for (int k = 0; k < n; ++k) {
+            const double z = 1 - (2 * k + 1.0) / n, r = std::sqrt(std::max(0.0, 1 - z * z));
+            const Eigen::Vector3d d(r * std::cos(golden * k), r * std::sin(golden * k), z);
+            const Eigen::Vector3d p = Perpendicular(d);
+            const std::string what = "direction " + Fraction(k, n);
+            add(shape.radius * d, -d, p, "statue", what + " roll 0");
+            add(shape.radius * d, -d, d.cross(p), "statue", what + " roll 1");
+          }
+          break;
+        }
         for (int i = -1; i <= 1; ++i) {
           for (int j = -1; j <= 1; ++j) {
             for (int k = -1; k <= 1; ++k) {
@@ -110,6 +149,39 @@ std::vector<PrimitiveRule> PrimitiveRules(const std::vector<PosedPrimitive>& dec
         break;
     }
   }
+  return rules;
+}
+
+}  // namespace
+
+std::vector<PrimitiveRule> PrimitiveRules(const std::vector<PosedPrimitive>& decomposition, const BaselineParams& params,
+                                          uint64_t seed) {
+  const int wanted = params.primitive_grasps;
+  if (wanted <= 0) return RulesAt(decomposition, params, 0);
+  // The largest spacing that gives at least `wanted` rules (the count never grows with the
+  // spacing): halved from 1 m until enough (so no rule set is built much larger than needed),
+  // then bisected; then a seeded uniform subsample of exactly `wanted`, kept in order.
+  const auto enough = [&](double d) { return RulesAt(decomposition, params, d).size() >= static_cast<size_t>(wanted); };
+  double lo = 1.0, hi = 2.0;
+  while (!enough(lo)) {
+    if (lo < 1e-3) return RulesAt(decomposition, params, lo);  // a decomposition too small for the count
+    hi = lo;
+    lo /= 2;
+  }
+  for (int k = 0; k < 40; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (enough(mid) ? lo : hi) = mid;
+  }
+  std::vector<PrimitiveRule> all = RulesAt(decomposition, params, lo);
+  if (all.size() == static_cast<size_t>(wanted)) return all;
+  std::vector<size_t> index(all.size());
+  for (size_t i = 0; i < index.size(); ++i) index[i] = i;
+  Rng rng = Rng(seed).Child(0x9121);
+  for (int k = 0; k < wanted; ++k) std::swap(index[k], index[k + rng.UniformIndex(index.size() - k)]);
+  index.resize(wanted);
+  std::sort(index.begin(), index.end());
+  std::vector<PrimitiveRule> rules;
+  for (size_t i : index) rules.push_back(std::move(all[i]));
   return rules;
 }
 
@@ -158,7 +230,7 @@ class PrimitivesMethod final : public GraspMethod {
   Proposal Propose(const Scene& scene, const SceneModels& models, const RunOptions& options, Rng&) const override {
     const auto start = std::chrono::steady_clock::now();
     if (const std::string why = Unsupported(scene); !why.empty()) throw std::invalid_argument(why);
-    const std::vector<PrimitiveRule> rules = PrimitiveRules(scene.object.decomposition, scene.params.baselines);
+    const std::vector<PrimitiveRule> rules = PrimitiveRules(scene.object.decomposition, scene.params.baselines, scene.params.sampling.sampling_seed);
     int dropped = 0;
     ContactQuery query(*models.world);
     std::vector<BaselineGrasp> placed =

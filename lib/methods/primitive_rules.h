@@ -23,15 +23,22 @@ struct PrimitiveRule {
   std::string rule;                     ///< what made it, e.g. "cylinder 0 side 3/16 height 2/5 wrap standoff 0.025"
 };
 
-/// The rules of SPEC §5 for every primitive of a decomposition (deterministic). Per primitive,
-/// with A side angles, H heights, R cap rolls and S standoffs:
+/// The rules of SPEC §5 for every primitive of a decomposition (deterministic). With
+/// `params.primitive_grasps` N > 0 (the paper's "roughly 300" per object), the counts below come
+/// from one target spacing d over the primitives' surfaces, the largest that gives at least N
+/// rules (a box face of edges a, b: round(a/d) × round(b/d) targets; a side: round(c/d) angles ×
+/// round(L/d) heights for circumference c and length L; a cap of radius r: round(2πr/d) rolls; a
+/// sphere: round(4πr²/d²) directions of a Fibonacci lattice), and a uniform subsample of exactly
+/// N of them, drawn from `seed`, is kept in order. With N = 0, per primitive, with the fixed
+/// counts A side angles, H heights, R cap rolls and S standoffs:
 ///   box       6 faces × 2 rolls (the hand's spread along either face edge) × S
 ///   cylinder  A × H side approaches × 2 rolls (wrap: spread ⊥ axis; along: spread ∥ axis) × S
 ///             + 2 caps × R rolls × S
 ///   sphere    26 directions (the 3×3×3 grid's) × 2 rolls × S
 ///   cone      A side approaches at mid-height × 2 rolls × S + the base × R rolls × S
 ///   capsule   as a cylinder, its ends as caps
-std::vector<PrimitiveRule> PrimitiveRules(const std::vector<PosedPrimitive>& decomposition, const BaselineParams& params);
+std::vector<PrimitiveRule> PrimitiveRules(const std::vector<PosedPrimitive>& decomposition, const BaselineParams& params,
+                                          uint64_t seed);
 
 /// Places rule grasps on the object: from outside along its approach until first contact with
 /// the object (obstacles ignored), then back by the standoff. Rules whose approach never meets

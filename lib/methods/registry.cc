@@ -9,6 +9,7 @@ namespace graspsynth {
 std::unique_ptr<GraspMethod> MakeGaMethod();              // ga.cc
 std::unique_ptr<GraspMethod> MakeRandomSamplingMethod();  // random_sampling.cc
 std::unique_ptr<GraspMethod> MakeGraspTableMethod();      // grasp_table.cc
+std::unique_ptr<GraspMethod> MakeOwnPreshapeTableMethod();  // grasp_table.cc
 std::unique_ptr<GraspMethod> MakePrimitivesMethod();      // primitive_rules.cc
 std::unique_ptr<GraspMethod> MakeSeedMethod();            // seeds.cc
 
@@ -16,7 +17,7 @@ namespace {
 
 using Factory = std::unique_ptr<GraspMethod> (*)();
 constexpr Factory kFactories[] = {
-    MakeGaMethod, MakeRandomSamplingMethod, MakeGraspTableMethod, MakePrimitivesMethod, MakeSeedMethod,
+    MakeGaMethod, MakeRandomSamplingMethod, MakeGraspTableMethod, MakeOwnPreshapeTableMethod, MakePrimitivesMethod, MakeSeedMethod,
 };
 
 const std::vector<std::unique_ptr<GraspMethod>>& Registry() {

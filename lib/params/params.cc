@@ -41,6 +41,8 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
   visit({"cost", "approach_check", &p.cost.approach_check, {}, {"pose", "backoff"},
          "where X tests the fixed part's cylinder"});
   visit({"cost", "fit_at", &p.cost.fit_at, {}, {"pose", "backoff"}, "where the candidate is evaluated"});
+  visit({"cost", "safety_set", &p.cost.safety_set, {}, {"nearest", "radius"},
+         "which object samples S counts: each match within gamma, or all within gamma"});
 
   visit({"ga", "population", &p.ga.population, Range{2, 1e6}, {}, "individuals per generation"});
   visit({"ga", "parent_fraction", &p.ga.parent_fraction, unit_open, {}, "fraction kept as parents"});
@@ -87,6 +89,8 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
   visit({"baselines", "primitive_cap_rolls", &p.baselines.primitive_cap_rolls, Range{1, 360}, {}, "rolls onto a cap or end"});
   visit({"baselines", "primitive_standoffs", &p.baselines.primitive_standoffs, Range{1, 100}, {}, "primitive-grasp standoffs"});
   visit({"baselines", "primitive_standoff_step", &p.baselines.primitive_standoff_step, nonneg, {}, "m; primitive-grasp standoff step"});
+  visit({"baselines", "primitive_grasps", &p.baselines.primitive_grasps, Range{0, 1e6}, {},
+         "rule grasps per object from one target spacing (0: the fixed counts)"});
 }
 
 void ReadParams(YamlMap& map, Params* params) {

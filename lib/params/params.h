@@ -57,6 +57,10 @@ struct CostParams {
   /// (where refinement step (c) will put it: moved back along the approach by the estimated
   /// depth of the hand in the object, and F, S and X evaluated there; the GA keeps the moved pose).
   std::string fit_at{"pose"};
+  /// Which object samples S counts: "nearest" (each hand sample's nearest object sample, when it
+  /// is within γ) or "radius" (the paper's sentence read literally: every object sample within γ
+  /// of any hand sample of the set, each counted once).
+  std::string safety_set{"nearest"};
 };
 
 /// The genetic algorithm (SPEC §3.5).
@@ -116,6 +120,8 @@ struct BaselineParams {
   int primitive_cap_rolls{8};        ///< rolls of an approach onto a cap, a cone's base, a capsule's end
   int primitive_standoffs{2};        ///< standoffs 0, step, ...
   double primitive_standoff_step{0.025};  ///< m
+  int primitive_grasps{300};         ///< rule grasps per object (the paper's "roughly 300"): the counts come
+                                     ///< from one target spacing and a seeded subsample; 0: the fixed counts above
 };
 
 /// Everything in force for one run.

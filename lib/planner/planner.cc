@@ -35,13 +35,36 @@ struct CostModel::Index {
   Points points;
   std::unique_ptr<Tree> tree;
 
+  /// ids[k]: the object sample the tree's point k is (empty: point k is sample k).
+  std::vector<uint32_t> ids;
+
   Index(const DirectedPoints& samples, size_t count, double a) {
-    for (size_t i = 0; i < count; ++i) {
-      const DirectedPoint& s = samples[i];
-      points.data.push_back({s.p.x(), s.p.y(), s.p.z(), a * s.n.x(), a * s.n.y(), a * s.n.z()});
-    }
+    for (size_t i = 0; i < count; ++i) Add(samples[i], a);
+    Build();
+  }
+  /// Over the samples `chosen` only (ids keeps which they are).
+  Index(const DirectedPoints& samples, std::vector<uint32_t> chosen, double a) : ids(std::move(chosen)) {
+    for (uint32_t i : ids) Add(samples[i], a);
+    Build();
+  }
+  void Add(const DirectedPoint& s, double a) {
+    points.data.push_back({s.p.x(), s.p.y(), s.p.z(), a * s.n.x(), a * s.n.y(), a * s.n.z()});
+  }
+  void Build() {
     tree = std::make_unique<Tree>(6, points, nanoflann::KDTreeSingleIndexAdaptorParams(10));
     tree->buildIndex();
+  }
+  /// Appends to *out the object samples within `radius` (6-D metric) of a directed query point.
+  void Within(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double a, double radius,
+              std::vector<std::pair<uint32_t, double>>* found, std::vector<uint32_t>* out) const {
+    if (points.data.empty()) return;
+    const double query[6] = {p.x(), p.y(), p.z(), a * d.x(), a * d.y(), a * d.z()};
+    found->clear();
+    nanoflann::SearchParams search;
+    search.sorted = false;
+    // L2_Simple's radius is squared, like its distances.
+    tree->radiusSearch(query, radius * radius, *found, search);
+    for (const auto& hit : *found) out->push_back(ids.empty() ? hit.first : ids[hit.first]);
   }
   int Nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double a, double* distance) const {
     const double query[6] = {p.x(), p.y(), p.z(), a * d.x(), a * d.y(), a * d.z()};
@@ -72,6 +95,14 @@ CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, Ha
   surface_count = std::min(surface_count, object_samples_.size());
   if (params_.hull_matches == "fixed_part" && surface_count < object_samples_.size() && surface_count > 0) {
     surface_index_ = std::make_unique<Index>(object_samples_, surface_count, a);
+    surface_count_ = surface_count;
+  }
+  if (params_.safety_set == "radius") {
+    std::vector<uint32_t> chosen;
+    for (size_t i = 0; i < unsafe_.size(); ++i) {
+      if (unsafe_[i]) chosen.push_back(static_cast<uint32_t>(i));
+    }
+    unsafe_index_ = std::make_unique<Index>(object_samples_, std::move(chosen), a);
   }
   // The fixed part's cylinder in H spans z in [-length, 0].
   CollisionGeometry g;
@@ -102,13 +133,31 @@ CostTerms CostModel::Fit(const Hpo& hpo) const {
   double unsafe_all = 0, unsafe_distal = 0;
   double depth = 0;
   const DirectedPoints& h = hand_samples_.points;
+  // safety_set "radius": the unsafe object samples within γ of the set's hand samples, as ids
+  // (duplicates removed below), for all samples and for the distal ones.
+  std::vector<uint32_t> near_all, near_distal;
+  std::vector<std::pair<uint32_t, double>> found;
   for (size_t i = 0; i < h.size(); ++i) {
     // Hand directions are negated: a perfect fit has d_hand = -n_object.
     double distance = 0;
     const Eigen::Vector3d p_W = X_WH * h[i].p;
-    const int nn = Match(i, p_W, -(R * h[i].n), &distance);
+    const Eigen::Vector3d d_W = -(R * h[i].n);
+    const int nn = Match(i, p_W, d_W, &distance);
     depth = std::max(depth, (object_samples_[nn].p - p_W).dot(object_samples_[nn].n));
-    const double unsafe = distance <= params_.match_radius ? unsafe_[nn] : 0.0;
+    double unsafe = distance <= params_.match_radius ? unsafe_[nn] : 0.0;
+    if (unsafe_index_) {
+      unsafe = 0;  // counted once per object sample, after the loop
+      const size_t before = near_all.size();
+      unsafe_index_->Within(p_W, d_W, params_.direction_weight, params_.match_radius, &found, &near_all);
+      // A hand sample that may match the true surface only is near its unsafe samples only.
+      const bool fixed = !hand_samples_.fixed.empty() && hand_samples_.fixed[i];
+      if (surface_index_ && !fixed) {
+        near_all.erase(std::remove_if(near_all.begin() + before, near_all.end(),
+                                      [&](uint32_t o) { return o >= surface_count_; }),
+                       near_all.end());
+      }
+      if (hand_samples_.distal[i]) near_distal.insert(near_distal.end(), near_all.begin() + before, near_all.end());
+    }
     sum_all += distance;
     unsafe_all += unsafe;
     ++n_all;
@@ -117,6 +166,14 @@ CostTerms CostModel::Fit(const Hpo& hpo) const {
       unsafe_distal += unsafe;
       ++n_distal;
     }
+  }
+  if (unsafe_index_) {
+    for (std::vector<uint32_t>* near : {&near_all, &near_distal}) {
+      std::sort(near->begin(), near->end());
+      near->erase(std::unique(near->begin(), near->end()), near->end());
+    }
+    unsafe_all = static_cast<double>(near_all.size());
+    unsafe_distal = static_cast<double>(near_distal.size());
   }
   CostTerms terms;
   const double f_all = n_all ? sum_all / n_all : std::numeric_limits<double>::infinity();

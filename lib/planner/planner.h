@@ -30,7 +30,8 @@ struct Hpo {
 /// The cost and its parts.
 struct CostTerms {
   double fit{0};          ///< F, mean 6-D nearest-neighbour distance of the better sample set (NaN when X = 0)
-  double safety{0};       ///< S, unsafe matched object samples within γ (NaN when X = 0)
+  double safety{0};       ///< S, unsafe matched object samples within γ, or with safety_set "radius" every
+                          ///< unsafe object sample within γ of the set's hand samples (NaN when X = 0)
   double approach{1};     ///< X, 0 when the fixed part's cylinder meets an obstacle
   double cost{0};         ///< C = (F + ζ·S) / X (+inf when X = 0)
   bool distal_set{false}; ///< F (and S) came from the fingertip samples, not all samples
@@ -96,6 +97,8 @@ class CostModel {
   CostParams params_;
   std::unique_ptr<Index> index_;          ///< over every object sample
   std::unique_ptr<Index> surface_index_;  ///< over the surface samples, when hull matches are the fixed part's
+  size_t surface_count_{SIZE_MAX};        ///< how many object samples are on the true surface (with surface_index_)
+  std::unique_ptr<Index> unsafe_index_;   ///< over the unsafe object samples, when S counts all within γ
   std::unique_ptr<CollisionShape> cylinder_shape_;
 };
 

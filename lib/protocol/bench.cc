@@ -244,6 +244,7 @@ Protocol ApplyOverrides(Protocol p, const ProtocolOverrides& v) {
   if (v.scenes) p.generated = *v.scenes;
   if (v.runs) set_runs(&p.table2_methods, "ga", *v.runs);
   if (v.table1_runs) set_runs(&p.table1_methods, "ga", *v.table1_runs);
+  if (v.random_runs) set_runs(&p.table1_methods, "random", *v.random_runs);
   if (v.fig9_seeds) p.fig9_seeds = *v.fig9_seeds;
   if (v.hands) p.hands = *v.hands;
   if (v.objects) p.objects = *v.objects;

@@ -41,6 +41,7 @@ struct ProtocolOverrides {
   std::optional<int> scenes;       ///< table2.generated
   std::optional<int> runs;         ///< the GA's runs per scene of Tables II/III
   std::optional<int> table1_runs;  ///< the GA's runs in Table I's scenes
+  std::optional<int> random_runs;  ///< random sampling's runs in Table I's scenes
   std::optional<int> fig9_seeds;
   std::optional<std::vector<std::string>> hands, objects;
   std::optional<std::vector<std::string>> methods;  ///< keep only these methods' jobs

@@ -77,7 +77,11 @@ std::string DefaultPreshapeFor(const std::string& name) {
 }
 
 std::string RandomSceneYaml(const RandomSceneOptions& options) {
-  const std::string object = LibraryObjectName(options.object);
+  const bool own_mesh = !options.object_mesh.empty();
+  const std::string object = own_mesh ? options.object_mesh.stem().string() : LibraryObjectName(options.object);
+  if (own_mesh && options.preshape.empty()) {
+    throw std::invalid_argument("an object mesh of one's own needs a preshape (the hand has no class default for it)");
+  }
   if (object.empty()) {
     throw std::invalid_argument("unknown object '" + options.object +
                                 "' (expected A, B, C, D or one of: t_shape, mug_small, mug_large, dog_statue, "
@@ -103,7 +107,21 @@ std::string RandomSceneYaml(const RandomSceneOptions& options) {
     if (!shape) shape = LoadPieces(options.objects_dir, name);
     return shape;
   };
-  placed.push_back({object, object, shape_of(object), Eigen::Isometry3d::Identity(), {0, 0, 0}, {1, 0, 0, 0}});
+  std::shared_ptr<const CollisionShape> object_shape;
+  if (own_mesh) {
+    // Obstacles are kept clear of the mesh's convex hull (an outer bound of it).
+    Diagnostics diagnostics;
+    const std::optional<Mesh> mesh = LoadMesh(options.object_mesh, 1.0, {{options.object_mesh.string(), 0, 0}, ""}, diagnostics);
+    if (!mesh) {
+      throw std::runtime_error(diagnostics.HasErrors() ? diagnostics.items().front().Format() : options.object_mesh.string());
+    }
+    CollisionGeometry geometry;
+    geometry.convex_meshes.emplace_back(Eigen::Isometry3d::Identity(), ConvexHull(mesh->vertices));
+    object_shape = std::make_shared<CollisionShape>(geometry);
+  } else {
+    object_shape = shape_of(object);
+  }
+  placed.push_back({object, object, object_shape, Eigen::Isometry3d::Identity(), {0, 0, 0}, {1, 0, 0, 0}});
   // Obstacles of a kind that occurs more than once are numbered (mug_small_1, mug_small_2).
   std::map<std::string, int> kind_count;
   for (const char* obstacle : kObstacles) ++kind_count[obstacle];
@@ -149,9 +167,17 @@ std::string RandomSceneYaml(const RandomSceneOptions& options) {
   out << "# Random clutter scene (SPEC section 6): object '" << object << "' at the origin and nine obstacles at\n"
       << "# random poses with centres in a " << FormatDouble(options.cube_size)
       << " m cube, rejection-sampled until no two bodies are closer than " << FormatDouble(options.clearance) << " m.\n"
-      << "# Made by: graspsynth scene --object " << options.object << " --seed " << options.seed << "\n";
+      << "# Made by: graspsynth scene "
+      << (own_mesh ? "--object-mesh " + options.object_mesh.filename().string() + " --preshape " + options.preshape
+                   : "--object " + options.object)
+      << " --seed " << options.seed << "\n";
   out << "object:\n";
-  body_files(out, object, "  ");
+  if (own_mesh) {
+    out << "  mesh: " << std::filesystem::absolute(options.object_mesh).lexically_normal().lexically_proximate(options.scene_dir).generic_string()
+        << "\n";
+  } else {
+    body_files(out, object, "  ");
+  }
   out << "  pose: {position: [0, 0, 0], orientation: [1, 0, 0, 0]}\n";
   out << "obstacles:\n";
   for (size_t i = 1; i < placed.size(); ++i) {

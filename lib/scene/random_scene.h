@@ -20,6 +20,10 @@ struct RandomSceneOptions {
   std::filesystem::path scene_dir;      ///< where the scene will live: written paths are relative to it
   std::filesystem::path hand;           ///< the hand sidecar the scene names
   std::string preshape;                 ///< empty: the hand's preshape for the object's class
+  /// A mesh file of one's own as the object instead of a library one (`object` is then
+  /// ignored): the scene names it by `mesh:` only (contacts on its triangle mesh), and obstacles
+  /// are kept clear of its convex hull. A preshape must then be given.
+  std::filesystem::path object_mesh;
 };
 
 /// The scene as YAML text. Throws std::runtime_error when the library files are missing or an

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -24,7 +26,7 @@ using ::testing::HasSubstr;
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
-const std::vector<std::string> kMethods{"ga", "random", "table", "primitives", "seed"};
+const std::vector<std::string> kMethods{"ga", "random", "table", "table_own", "primitives", "seed"};
 
 std::filesystem::path Golden(const std::string& name) { return testing::SourceDir() / "tests/data/io" / name; }
 
@@ -305,11 +307,11 @@ TEST(Protocol, ThePapersProtocolFileSaysThePapersProtocol) {
   ASSERT_TRUE(p) << d.FormatAll();
   EXPECT_EQ(p->hands, std::vector<std::string>{"barrett"});
   EXPECT_EQ(p->objects, (std::vector<std::string>{"A", "B", "C", "D"}));
-  EXPECT_EQ(p->table1_methods, (MethodRuns{{"ga", 63}, {"random", 1}}));
+  EXPECT_EQ(p->table1_methods, (MethodRuns{{"ga", 63}, {"random", 10}}));
   ASSERT_EQ(p->handmade.size(), 3u);
   EXPECT_EQ(p->handmade[2].file, "scenes/3-shelf.yaml");
   EXPECT_EQ(p->generated, 100);
-  EXPECT_EQ(p->table2_methods, (MethodRuns{{"ga", 30}, {"table", 1}, {"primitives", 1}}));
+  EXPECT_EQ(p->table2_methods, (MethodRuns{{"ga", 30}, {"table", 1}, {"table_own", 1}, {"primitives", 1}}));
   EXPECT_EQ(p->fig9_seeds, 20000);
   EXPECT_EQ(p->fig8_grasps, 1000);
   ASSERT_TRUE(p->FindSplit("dev") && p->FindSplit("test"));
@@ -336,8 +338,8 @@ TEST(Protocol, ABrokenProtocolSaysWhereAndWhatWasExpected) {
   Diagnostics d;
   EXPECT_FALSE(ParseProtocol(text, "p.yaml", kMethods, d));
   const std::string all = d.FormatAll();
-  EXPECT_THAT(all, HasSubstr("p.yaml:26:18:"));
-  EXPECT_THAT(all, HasSubstr("unknown method 'gaa' (expected one of: ga, random, table, primitives, seed)"));
+  EXPECT_THAT(all, HasSubstr("p.yaml:28:18:"));
+  EXPECT_THAT(all, HasSubstr("unknown method 'gaa' (expected one of: ga, random, table, table_own, primitives, seed)"));
   EXPECT_THAT(all, HasSubstr("seeds"));
 }
 
@@ -382,7 +384,11 @@ TEST(BenchContext, ReadsWhatItWritesAndTheFirstVersionAsThePapersProtocol) {
   EXPECT_EQ(ProtocolYaml(legacy->protocol), ProtocolYaml([&] {
               Protocol paper = *p;
               paper.splits.clear();
-              paper.preshapes.clear();  // the first version had no frozen choices
+              paper.preshapes.clear();  // the first version had no frozen choices,
+              paper.table1_methods = {{"ga", 63}, {"random", 1}};  // ran random sampling once
+              paper.table2_methods.erase(std::remove_if(paper.table2_methods.begin(), paper.table2_methods.end(),
+                                                        [](const auto& m) { return m.first == "table_own"; }),
+                                         paper.table2_methods.end());  // and had no like-for-like table
               return paper;
             }()));
   std::filesystem::remove_all(dir);

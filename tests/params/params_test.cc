@@ -162,6 +162,7 @@ Params Unusual() {
   p.cost.safety_weight = 1e300;
   p.cost.direction_weight = 2.0 / 7.0;
   p.cost.hull_matches = "fixed_part";
+  p.cost.safety_set = "radius";
   p.cost.approach_check = "backoff";
   p.cost.fit_at = "backoff";
   p.ga.population = 1000000;
@@ -198,6 +199,7 @@ Params Unusual() {
   p.baselines.primitive_cap_rolls = 3;
   p.baselines.primitive_standoffs = 4;
   p.baselines.primitive_standoff_step = 0.03125;
+  p.baselines.primitive_grasps = 123;
   return p;
 }
 

@@ -128,6 +128,63 @@ TEST(CostModel, SafetyCountsExactlyTheUnsafeMatchesWithinGamma) {
   EXPECT_NEAR(t.fit, (0.001 + 0.005 + 0.019 + 0.021 + 0.010) / 5, 1e-15);
 }
 
+TEST(CostModel, RadiusSafetyCountsEachUnsafeSampleWithinGammaOnceAgainstBruteForce) {
+  // safety_set "radius": S is the number of unsafe object samples within γ (6-D metric) of any
+  // hand sample of the chosen set, each counted once, however many hand samples are near it.
+  Rng rng(testing::TestSeed(41));
+  const DirectedPoints object = RandomPoints(600, rng, 0.05);
+  std::vector<char> unsafe;
+  for (size_t i = 0; i < object.size(); ++i) unsafe.push_back(rng.Uniform(0, 1) < 0.4);
+  const DirectedPoints hand_points = RandomPoints(40, rng, 0.05);
+  std::vector<bool> distal;
+  for (int i = 0; i < 40; ++i) distal.push_back(i < 12);
+  CostParams params;
+  params.safety_set = "radius";
+  const HandSamples hand = MakeHand(hand_points, distal);
+  const CostModel model(object, unsafe, hand, kCylinder, params);
+  const CostModel nearest(object, unsafe, hand, kCylinder, CostParams{});
+  int checked_both_sets = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    Hpo hpo;
+    hpo.p = Eigen::Vector3d(rng.Uniform(-0.02, 0.02), rng.Uniform(-0.02, 0.02), rng.Uniform(-0.02, 0.02));
+    hpo.q = Eigen::Quaterniond(rng.UniformRotation());
+    const CostTerms t = model.Fit(hpo);
+    // F and the chosen set do not depend on how S is counted.
+    const CostTerms n = nearest.Fit(hpo);
+    EXPECT_EQ(t.fit, n.fit);
+    EXPECT_EQ(t.distal_set, n.distal_set);
+    const Eigen::Isometry3d X = hpo.Pose();
+    int count = 0, count_nearest = 0;
+    for (size_t o = 0; o < object.size(); ++o) {
+      if (!unsafe[o]) continue;
+      for (size_t i = 0; i < hand_points.size(); ++i) {
+        if (t.distal_set && !distal[i]) continue;
+        if (Distance6(X * hand_points[i].p, -(X.linear() * hand_points[i].n), object[o], params.direction_weight) <=
+            params.match_radius) {
+          ++count;
+          break;
+        }
+      }
+    }
+    for (size_t i = 0; i < hand_points.size(); ++i) {
+      if (t.distal_set && !distal[i]) continue;
+      double best = 1e9;
+      size_t best_o = 0;
+      for (size_t o = 0; o < object.size(); ++o) {
+        const double d = Distance6(X * hand_points[i].p, -(X.linear() * hand_points[i].n), object[o], params.direction_weight);
+        if (d < best) best = d, best_o = o;
+      }
+      count_nearest += best <= params.match_radius && unsafe[best_o];
+    }
+    EXPECT_EQ(t.safety, count) << "trial " << trial;
+    EXPECT_EQ(n.safety, count_nearest) << "trial " << trial;
+    EXPECT_NEAR(t.cost, t.fit + params.safety_weight * count, 1e-12);
+    checked_both_sets += t.distal_set ? 1 : 2;
+    if (trial == 0) EXPECT_GT(count, count_nearest);  // the literal reading counts more here
+  }
+  EXPECT_GT(checked_both_sets, 20);  // some trials used all samples
+}
+
 TEST(CostModel, SafetyIsCountedOverTheSetThatGaveTheFit) {
   // Three fingertip samples sit on unsafe object samples; five other samples sit 1.5 cm above
   // safe ones (within γ, so they would count if their set were chosen) — the distal set fits

@@ -35,8 +35,8 @@ int Cli(std::vector<std::string> args) {
 // A bench small enough for CI: object A's Table I scene (2 GA runs, random sampling), two
 // generated scenes (2 GA runs, primitives), 40 Fig. 9 seeds; GLPK.
 std::vector<std::string> SmallBench(const std::filesystem::path& out, const std::filesystem::path& params) {
-  return {"bench", "--scenes", "2", "--runs", "2", "--objects", "A", "--methods", "ga,random,primitives", "--table1-runs", "2",
-          "--fig9-seeds", "40", "--no-handmade", "--params", params.string(), "--out", out.string()};
+  return {"bench",         "--scenes",      "2",  "--runs", "2", "--objects", "A", "--methods", "ga,random,primitives",
+          "--table1-runs", "2", "--random-runs", "1", "--fig9-seeds", "40", "--no-handmade", "--params", params.string(), "--out", out.string()};
 }
 
 std::map<std::string, std::string> Tables(const std::vector<std::filesystem::path>& dirs, bool with_timings = false) {
@@ -138,7 +138,7 @@ TEST(Protocol, ACustomProtocolRunsWhatItSaysOnTheTestSplit) {
   const auto params = testing::WriteText(dir / "glpk.yaml", "force_closure:\n  solver: glpk\n");
   std::string text = testing::ReadText(testing::SourceDir() / "configs/protocol.yaml");
   text.replace(text.find("objects: [A, B, C, D]"), 21, "objects: [A]");
-  text.replace(text.find("{ga: 63, random: 1}"), 19, "{ga: 1}");
+  text.replace(text.find("{ga: 63, random: 10}"), 20, "{ga: 1}");
   text.replace(text.find("generated: 100"), 14, "generated: 0");
   text.replace(text.find("seeds: 20000"), 12, "seeds: 0");
   const auto protocol = testing::WriteText(dir / "mine.yaml", text);
@@ -166,7 +166,7 @@ TEST(Protocol, ACustomProtocolRunsWhatItSaysOnTheTestSplit) {
   const auto broken = testing::WriteText(dir / "broken.yaml", text);
   std::ostringstream out2, err2;
   EXPECT_EQ(cli::Main({"bench", "--protocol", broken.string(), "--out", (dir / "x").string()}, out2, err2), 2);
-  EXPECT_NE(err2.str().find("broken.yaml:16:"), std::string::npos) << err2.str();
+  EXPECT_NE(err2.str().find("broken.yaml:18:"), std::string::npos) << err2.str();
   EXPECT_NE(err2.str().find("unknown method 'gaa'"), std::string::npos) << err2.str();
   EXPECT_FALSE(std::filesystem::exists(dir / "x"));
   std::filesystem::remove_all(dir);

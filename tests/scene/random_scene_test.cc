@@ -96,5 +96,38 @@ TEST(RandomScene, NoTwoBodiesIntersect) {
   }
 }
 
+// A mesh of one's own as the object (`scene --object-mesh`): named by `mesh:` only, the scene
+// loads, the obstacles stay out of the mesh (checked by ray parity against its triangles, not the
+// hull the generator uses), and a preshape is required.
+TEST(RandomScene, AMeshOfOnesOwnAsTheObject) {
+  const auto dir = testing::FreshTempDir("own_mesh");
+  // A 6 x 4 x 8 cm box as an OBJ of its own, in a folder apart from the scene.
+  const auto mesh = testing::WriteText(dir / "meshes" / "my_box.obj",
+                                       "v -0.03 -0.02 0\nv 0.03 -0.02 0\nv 0.03 0.02 0\nv -0.03 0.02 0\n"
+                                       "v -0.03 -0.02 0.08\nv 0.03 -0.02 0.08\nv 0.03 0.02 0.08\nv -0.03 0.02 0.08\n"
+                                       "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+                                       "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n");
+  RandomSceneOptions o = Options("ignored", 3, dir / "scenes");
+  o.object_mesh = mesh;
+  EXPECT_THROW(RandomSceneYaml(o), std::invalid_argument);  // no preshape
+  o.preshape = "box";
+  const std::string text = RandomSceneYaml(o);
+  EXPECT_EQ(text, RandomSceneYaml(o));
+  EXPECT_NE(text.find("object:\n  mesh: ../meshes/my_box.obj\n  pose:"), std::string::npos) << text;
+  EXPECT_NE(text.find("preshape: box\n"), std::string::npos);
+  const auto path = testing::WriteText(dir / "scenes" / "scene.yaml", text);
+  Diagnostics d;
+  auto scene = LoadScene(path, Params{}, d);
+  ASSERT_TRUE(scene.has_value()) << (d.items().empty() ? "" : d.items().front().Format());
+  EXPECT_EQ(scene->obstacles.size(), 9u);
+  EXPECT_TRUE(scene->object.collision.empty());
+  const std::unique_ptr<World> world = MakeWorld(*scene);
+  const std::vector<Eigen::Vector3d> object_points = SurfacePoints(*world, 0, 5);
+  for (int j = 1; j < world->num_bodies(); ++j) {
+    EXPECT_FALSE(Inside(*world, object_points, j)) << "the object reaches into body " << j;
+    EXPECT_FALSE(Inside(*world, SurfacePoints(*world, j, 7 + j), 0)) << "body " << j << " reaches into the object";
+  }
+}
+
 }  // namespace
 }  // namespace graspsynth

@@ -11,14 +11,14 @@ protocol:
   hands: [barrett]
   objects: [A, B, C, D]
   table1:
-    methods: {ga: 63, random: 1}
+    methods: {ga: 63, random: 10}
   table2:
     handmade:
       - {id: "1", file: scenes/1-dish-rack.yaml, object: A}
       - {id: "2", file: scenes/2-table-of-mugs.yaml, object: A}
       - {id: "3", file: scenes/3-shelf.yaml, object: A}
     generated: 100
-    methods: {ga: 30, table: 1, primitives: 1}
+    methods: {ga: 30, table: 1, table_own: 1, primitives: 1}
   fig9:
     seeds: 20000
   fig8:

@@ -1,0 +1,154 @@
+#!/usr/bin/env python3
+"""The GA against random sampling in clutter scenes built around third-party meshes.
+
+    scripts/third_party_scenes.py --external DIR --out OUT [--runs 5] [--jobs 2]
+                                  [--binary build/apps/graspsynth] [--params configs/glpk.yaml]
+    scripts/third_party_scenes.py --out OUT --report     # the table from what has run
+
+A check of the planner on objects nobody chose anything on, as a new user would run it: five
+meshes from DIR (a copy of the workplace's external inputs: the YCB mug, mustard bottle,
+pitcher and cracker box, and the Stanford bunny), each at the origin of a scene made by the 4X
+generator (`graspsynth scene --object-mesh FILE --seed K`, seeds 1-5, one per mesh), the
+Barrett hand with the preshape frozen for the paper object of the same class (the mug: the small
+mug's; the pitcher: the large mug's; the bunny: the dog statue's) or, for classes the paper has
+no object of, the hand's class preshape (the mustard bottle: `bottle`; the cracker box: `box`).
+Then in each scene the GA `--runs` times (seeds 1..runs) and random sampling once (its 1,008
+candidates are 1,008 independent draws of one run), both judged by the same validator.
+
+Never a tuning target: nothing in the project is chosen on these scenes. The meshes are not in
+the repository and the project's tests never need them; the scenes name them by absolute path.
+
+Writes OUT/scenes/*.yaml, OUT/runs/*.json (the grasp files) and OUT/third_party.csv: per scene,
+the GA's percent valid (mean over runs, the run as the unit, with its between-run SE), random
+sampling's percent valid of its 1,008, and whether the GA is at least random sampling's rate
+(the issue's criterion, in every scene where random sampling finds a valid grasp).
+"""
+
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+# (mesh file under --external, scene seed, preshape, why this preshape)
+SCENES = [
+    ("ycb/025_mug_google16k_nontextured.ply", 1, "dev_s60_p120", "the small mug's frozen preshape"),
+    ("ycb/006_mustard_bottle_textured_simple_reoriented.obj", 2, "bottle", "the hand's bottle preshape (no paper object)"),
+    ("ycb/019_pitcher_base_google16k_nontextured.ply", 3, "dev_s90_p100", "the large mug's frozen preshape"),
+    ("ycb/003_cracker_box_google16k_nontextured.ply", 4, "box", "the hand's box preshape (no paper object)"),
+    ("stanford_bunny/bun_zipper_res2.ply", 5, "dev_s90_p080", "the dog statue's frozen preshape"),
+]
+
+
+def name_of(mesh):
+    return Path(mesh).stem.split("_google16k")[0].split("_textured")[0]
+
+
+def run(cmd, log):
+    with open(log, "w") as f:
+        return subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT).returncode
+
+
+def build_scenes(args, out):
+    (out / "scenes").mkdir(parents=True, exist_ok=True)
+    made = []
+    for mesh, seed, preshape, _ in SCENES:
+        path = Path(args.external) / mesh
+        if not path.is_file():
+            sys.exit("third_party_scenes.py: %s: no such file (give --external the folder of the external meshes)" % path)
+        scene = out / "scenes" / ("%s-seed%d.yaml" % (name_of(mesh), seed))
+        text = subprocess.run([args.binary, "scene", "--object-mesh", str(path.resolve()), "--preshape", preshape,
+                               "--seed", str(seed), "--relative-to", str((out / "scenes").resolve())],
+                              capture_output=True, text=True)
+        if text.returncode != 0:
+            sys.exit("third_party_scenes.py: graspsynth scene failed for %s:\n%s" % (mesh, text.stderr))
+        scene.write_text(text.stdout)
+        made.append(scene)
+    return made
+
+
+def jobs_for(args, out, scenes):
+    jobs = []
+    for scene in scenes:
+        for k in range(1, args.runs + 1):
+            jobs.append((scene, "ga", k))
+        jobs.append((scene, "random", 1))
+    return jobs
+
+
+def run_job(args, out, job):
+    scene, method, seed = job
+    stem = "%s-%s-%d" % (scene.stem, method, seed)
+    result = out / "runs" / (stem + ".json")
+    if result.exists():
+        return stem, 0
+    partial = out / "runs" / (stem + ".partial.json")
+    cmd = [args.binary, "run", str(scene), "--method", method, "--seed", str(seed), "--params", args.params,
+           "--out", str(partial)]
+    code = run(cmd, out / "runs" / (stem + ".log"))
+    if code == 0:
+        os.replace(partial, result)
+    return stem, code
+
+
+def report(out):
+    rows = {}
+    for f in sorted((out / "runs").glob("*.json")):
+        if f.name.endswith(".partial.json"):
+            continue
+        stem = f.stem
+        scene, method, _ = stem.rsplit("-", 2)
+        grasps = json.loads(f.read_text())["grasps"]
+        validated = sum(1 for g in grasps if g.get("validated", True))
+        valid = sum(1 for g in grasps if g.get("valid"))
+        rows.setdefault(scene, {}).setdefault(method, []).append((valid, validated))
+    lines = ["scene,ga_runs,ga_percent,ga_se,random_valid,random_validated,random_percent,ga_at_least_random"]
+    for scene, methods in sorted(rows.items()):
+        ga = [100.0 * v / n for v, n in methods.get("ga", []) if n]
+        mean = sum(ga) / len(ga) if ga else float("nan")
+        se = math.sqrt(sum((x - mean) ** 2 for x in ga) / (len(ga) - 1) / len(ga)) if len(ga) > 1 else float("nan")
+        rv, rn = methods.get("random", [(0, 0)])[0]
+        rp = 100.0 * rv / rn if rn else float("nan")
+        verdict = "" if not rn or not ga else ("n/a (random found none)" if rv == 0 else ("yes" if mean >= rp else "no"))
+        lines.append("%s,%d,%.1f,%.1f,%d,%d,%.1f,%s" % (scene, len(ga), mean, se, rv, rn, rp, verdict))
+    text = ("# scripts/third_party_scenes.py: the GA (percent valid, mean over runs, between-run SE) against one run of\n"
+            "# random sampling (its 1,008 validated candidates), in 4X-generator scenes around third-party meshes;\n"
+            "# nothing was chosen on these scenes\n" + "\n".join(lines) + "\n")
+    (out / "third_party.csv").write_text(text)
+    print(text, end="")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--external", help="the folder of the third-party meshes (ycb/, stanford_bunny/)")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--runs", type=int, default=5, help="GA runs per scene (default 5)")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--binary", default=str(ROOT / "build" / "apps" / "graspsynth"))
+    ap.add_argument("--params", default=str(ROOT / "configs" / "glpk.yaml"))
+    ap.add_argument("--report", action="store_true", help="only print the table from what has run")
+    args = ap.parse_args()
+    out = Path(args.out)
+    if not args.report:
+        if not args.external:
+            sys.exit("third_party_scenes.py: --external DIR is required (or --report)")
+        scenes = build_scenes(args, out)
+        (out / "runs").mkdir(parents=True, exist_ok=True)
+        failed = []
+        with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+            for stem, code in pool.map(lambda j: run_job(args, out, j), jobs_for(args, out, scenes)):
+                print("%s %s" % (stem, "ok" if code == 0 else "FAILED (exit %d, see runs/%s.log)" % (code, stem)), flush=True)
+                if code != 0:
+                    failed.append(stem)
+        if failed:
+            print("third_party_scenes.py: %d runs failed" % len(failed), file=sys.stderr)
+    report(out)
+
+
+if __name__ == "__main__":
+    main()
