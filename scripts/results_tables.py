@@ -103,7 +103,10 @@ def main():
     print("\nTable III (percent valid; each baseline once per scene, mean over scenes for 4X):\n")
     print("| scene | " + " | ".join(SCENES) + " |")
     print("|---|" + "---|" * len(SCENES))
-    for label, method in (("primitives", "primitives"), ("grasp tables", "table")):
+    for label, method in (("primitives", "primitives"), ("grasp tables", "table"),
+                          ("grasp tables of the GA's preshape (like for like)", "table_own")):
+        if not any(key[1] == method for key in t3):
+            continue  # a bench without this method (table_own came later)
         if method in paper:
             print(f"| paper, {label} | " + " | ".join(f"{paper[method][s]}" for s in SCENES) + " |")
         print(f"| here, {label} | " + " | ".join(f"{float(t3[(s, method)]['percent']):.1f}" if (s, method) in t3 else "–"

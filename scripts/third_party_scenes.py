@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The GA against random sampling in clutter scenes built around third-party meshes.
 
-    scripts/third_party_scenes.py --external DIR --out OUT [--runs 5] [--jobs 2]
+    scripts/third_party_scenes.py --external DIR --out OUT [--runs 10] [--random-runs 3] [--jobs 2]
                                   [--binary build/apps/graspsynth] [--params configs/glpk.yaml]
     scripts/third_party_scenes.py --out OUT --report     # the table from what has run
 
@@ -12,16 +12,18 @@ generator (`graspsynth scene --object-mesh FILE --seed K`, seeds 1-5, one per me
 Barrett hand with the preshape frozen for the paper object of the same class (the mug: the small
 mug's; the pitcher: the large mug's; the bunny: the dog statue's) or, for classes the paper has
 no object of, the hand's class preshape (the mustard bottle: `bottle`; the cracker box: `box`).
-Then in each scene the GA `--runs` times (seeds 1..runs) and random sampling once (its 1,008
-candidates are 1,008 independent draws of one run), both judged by the same validator.
+Then in each scene the GA `--runs` times (seeds 1..runs) and random sampling `--random-runs`
+times (each validating the cheapest 10 % of its 10,080 seeds), both judged by the same validator.
 
 Never a tuning target: nothing in the project is chosen on these scenes. The meshes are not in
-the repository and the project's tests never need them; the scenes name them by absolute path.
+the repository and the project's tests never need them; the scenes name them by paths relative
+to OUT/scenes, so OUT must stay where it was made relative to DIR.
 
-Writes OUT/scenes/*.yaml, OUT/runs/*.json (the grasp files) and OUT/third_party.csv: per scene,
-the GA's percent valid (mean over runs, the run as the unit, with its between-run SE), random
-sampling's percent valid of its 1,008, and whether the GA is at least random sampling's rate
-(the issue's criterion, in every scene where random sampling finds a valid grasp).
+Writes OUT/scenes/*.yaml, OUT/runs/*.json (the grasp files) and OUT/third_party.csv: per scene and
+method, the percent valid as the mean over runs with its between-run SE (the run is the unit of
+both sides), z of the GA's lead, and a verdict: "ahead" or "behind" when |z| >= 2, "level" when
+not. A run already on disk is not redone (the scenes are rewritten, byte for byte the same).
+Exit status 1 when a run failed.
 """
 
 import argparse
@@ -75,9 +77,10 @@ def build_scenes(args, out):
 def jobs_for(args, out, scenes):
     jobs = []
     for scene in scenes:
+        for k in range(1, args.random_runs + 1):
+            jobs.append((scene, "random", k))
         for k in range(1, args.runs + 1):
             jobs.append((scene, "ga", k))
-        jobs.append((scene, "random", 1))
     return jobs
 
 
@@ -107,18 +110,29 @@ def report(out):
         validated = sum(1 for g in grasps if g.get("validated", True))
         valid = sum(1 for g in grasps if g.get("valid"))
         rows.setdefault(scene, {}).setdefault(method, []).append((valid, validated))
-    lines = ["scene,ga_runs,ga_percent,ga_se,random_valid,random_validated,random_percent,ga_at_least_random"]
+    def estimate(runs):
+        rates = [100.0 * v / n for v, n in runs if n]
+        if not rates:
+            return float("nan"), float("nan"), 0
+        mean = sum(rates) / len(rates)
+        se = math.sqrt(sum((x - mean) ** 2 for x in rates) / (len(rates) - 1) / len(rates)) if len(rates) > 1 else float("nan")
+        return mean, se, len(rates)
+
+    lines = ["scene,ga_runs,ga_percent,ga_se,random_runs,random_percent,random_se,z,verdict"]
     for scene, methods in sorted(rows.items()):
-        ga = [100.0 * v / n for v, n in methods.get("ga", []) if n]
-        mean = sum(ga) / len(ga) if ga else float("nan")
-        se = math.sqrt(sum((x - mean) ** 2 for x in ga) / (len(ga) - 1) / len(ga)) if len(ga) > 1 else float("nan")
-        rv, rn = methods.get("random", [(0, 0)])[0]
-        rp = 100.0 * rv / rn if rn else float("nan")
-        verdict = "" if not rn or not ga else ("n/a (random found none)" if rv == 0 else ("yes" if mean >= rp else "no"))
-        lines.append("%s,%d,%.1f,%.1f,%d,%d,%.1f,%s" % (scene, len(ga), mean, se, rv, rn, rp, verdict))
-    text = ("# scripts/third_party_scenes.py: the GA (percent valid, mean over runs, between-run SE) against one run of\n"
-            "# random sampling (its 1,008 validated candidates), in 4X-generator scenes around third-party meshes;\n"
-            "# nothing was chosen on these scenes\n" + "\n".join(lines) + "\n")
+        ga, ga_se, ga_n = estimate(methods.get("ga", []))
+        rnd, rnd_se, rnd_n = estimate(methods.get("random", []))
+        se = math.hypot(ga_se, rnd_se)
+        z = (ga - rnd) / se if se > 0 else float("nan")
+        if not math.isfinite(z):
+            verdict = "ahead" if ga > rnd else ("behind" if ga < rnd else "level")  # both without spread
+            verdict = verdict if ga_n > 1 and rnd_n > 1 else "unknown (too few runs)"
+        else:
+            verdict = "ahead" if z >= 2 else ("behind" if z <= -2 else "level")
+        lines.append("%s,%d,%.1f,%.1f,%d,%.1f,%.1f,%.2f,%s" % (scene, ga_n, ga, ga_se, rnd_n, rnd, rnd_se, z, verdict))
+    text = ("# scripts/third_party_scenes.py: the GA against random sampling (percent valid, mean over runs, between-run\n"
+            "# SE; z of the GA's lead; ahead/behind at |z| >= 2, else level) in 4X-generator scenes around third-party\n"
+            "# meshes; nothing was chosen on these scenes\n" + "\n".join(lines) + "\n")
     (out / "third_party.csv").write_text(text)
     print(text, end="")
 
@@ -127,7 +141,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--external", help="the folder of the third-party meshes (ycb/, stanford_bunny/)")
     ap.add_argument("--out", required=True)
-    ap.add_argument("--runs", type=int, default=5, help="GA runs per scene (default 5)")
+    ap.add_argument("--runs", type=int, default=10, help="GA runs per scene (default 10)")
+    ap.add_argument("--random-runs", type=int, default=3, help="random-sampling runs per scene (default 3)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--binary", default=str(ROOT / "build" / "apps" / "graspsynth"))
     ap.add_argument("--params", default=str(ROOT / "configs" / "glpk.yaml"))
@@ -145,9 +160,9 @@ def main():
                 print("%s %s" % (stem, "ok" if code == 0 else "FAILED (exit %d, see runs/%s.log)" % (code, stem)), flush=True)
                 if code != 0:
                     failed.append(stem)
-        if failed:
-            print("third_party_scenes.py: %d runs failed" % len(failed), file=sys.stderr)
     report(out)
+    if not args.report and failed:
+        sys.exit("third_party_scenes.py: %d runs failed" % len(failed))
 
 
 if __name__ == "__main__":

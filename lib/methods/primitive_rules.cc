@@ -243,6 +243,10 @@ class PrimitivesMethod final : public GraspMethod {
     p.stats.summary = std::to_string(rules.size()) + " primitive rule grasps of " + std::to_string(scene.object.decomposition.size()) +
                       " primitives, " + std::to_string(rules.size() - dropped) + " placed (" + std::to_string(dropped) +
                       " never met the object)";
+    if (scene.params.baselines.primitive_grasps > 0 && static_cast<int>(rules.size()) < scene.params.baselines.primitive_grasps) {
+      p.stats.summary += "; fewer than the " + std::to_string(scene.params.baselines.primitive_grasps) +
+                         " asked: the decomposition gives no more at 1 mm spacing";
+    }
     p.stats.search_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return p;
   }

@@ -29,7 +29,8 @@ struct PrimitiveRule {
 /// rules (a box face of edges a, b: round(a/d) × round(b/d) targets; a side: round(c/d) angles ×
 /// round(L/d) heights for circumference c and length L; a cap of radius r: round(2πr/d) rolls; a
 /// sphere: round(4πr²/d²) directions of a Fibonacci lattice), and a uniform subsample of exactly
-/// N of them, drawn from `seed`, is kept in order. With N = 0, per primitive, with the fixed
+/// N of them, drawn from `seed`, is kept in order (fewer only when even a 1 mm spacing gives
+/// fewer; the primitives method's summary then says so). With N = 0, per primitive, with the fixed
 /// counts A side angles, H heights, R cap rolls and S standoffs:
 ///   box       6 faces × 2 rolls (the hand's spread along either face edge) × S
 ///   cylinder  A × H side approaches × 2 rolls (wrap: spread ⊥ axis; along: spread ∥ axis) × S

@@ -301,18 +301,19 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     }
     out.emplace_back("fig9_cost_vs_success.csv", t);
   }
-  // Fig. 8: contacts of (up to) 1000 valid random-sampling grasps by their samples' safety.
+  // Fig. 8: contacts of (up to) 1000 valid random-sampling grasps by their samples' safety, from
+  // random sampling's first run in each Table I scene (the paper ran it once), best-ranked first.
   {
     std::map<std::pair<std::string, std::string>, std::tuple<int, int, int>> c;  // grasps, contacts, unsafe
     for (const RawRow& r : rows) {
-      if (r.experiment != "table1" || r.method != "random" || !r.valid) continue;
+      if (r.experiment != "table1" || r.method != "random" || r.run != 1 || !r.valid) continue;
       auto& [grasps, contacts, unsafe] = c[{r.hand, r.object}];
       if (grasps >= fig8_grasps) continue;
       ++grasps;
       contacts += r.contacts;
       unsafe += r.contacts_unsafe;
     }
-    std::string t = header + "# contacts of valid random-sampling grasps (Table I scenes, best-ranked first, at most " + std::to_string(fig8_grasps) + ")\n";
+    std::string t = header + "# contacts of valid random-sampling grasps (Table I scenes, random sampling's first run, best-ranked first, at most " + std::to_string(fig8_grasps) + ")\n";
     t += "hand,object,grasps,contacts,contacts_safe,contacts_unsafe,fraction_unsafe\n";
     for (const auto& [key, v] : c) {
       const auto& [grasps, contacts, unsafe] = v;

@@ -112,11 +112,15 @@ std::string RandomSceneYaml(const RandomSceneOptions& options) {
     // Obstacles are kept clear of the mesh's convex hull (an outer bound of it).
     Diagnostics diagnostics;
     const std::optional<Mesh> mesh = LoadMesh(options.object_mesh, 1.0, {{options.object_mesh.string(), 0, 0}, ""}, diagnostics);
-    if (!mesh) {
-      throw std::runtime_error(diagnostics.HasErrors() ? diagnostics.items().front().Format() : options.object_mesh.string());
+    if (!mesh) {  // bad input, not a failed job
+      throw std::invalid_argument(diagnostics.HasErrors() ? diagnostics.items().front().Format() : options.object_mesh.string());
+    }
+    Mesh hull = ConvexHull(mesh->vertices);
+    if (hull.vertices.empty()) {
+      throw std::invalid_argument(options.object_mesh.string() + ": the mesh is flat or degenerate (no convex hull to keep obstacles out of)");
     }
     CollisionGeometry geometry;
-    geometry.convex_meshes.emplace_back(Eigen::Isometry3d::Identity(), ConvexHull(mesh->vertices));
+    geometry.convex_meshes.emplace_back(Eigen::Isometry3d::Identity(), std::move(hull));
     object_shape = std::make_shared<CollisionShape>(geometry);
   } else {
     object_shape = shape_of(object);

@@ -27,7 +27,8 @@ struct RandomSceneOptions {
 };
 
 /// The scene as YAML text. Throws std::runtime_error when the library files are missing or an
-/// obstacle cannot be placed within max_attempts, std::invalid_argument for an unknown object.
+/// obstacle cannot be placed within max_attempts, std::invalid_argument for an unknown object, an
+/// object mesh that does not read or has no volume, or an object mesh without a preshape.
 std::string RandomSceneYaml(const RandomSceneOptions& options);
 
 /// The seed of generated scene `index` of `object` in a benchmark with seed `base` (SplitMix64

@@ -209,6 +209,31 @@ TEST(SceneCommand, BadUsageExitsTwoAndWritesNothing) {
   }
 }
 
+TEST(SceneCommand, BadObjectMeshUsageExitsTwoWithOneMessage) {
+  const auto dir = testing::FreshTempDir("scene_mesh");
+  const std::string mug = (SourceDir() / "scenes/objects/mug_small.obj").string();
+  const std::string flat = testing::WriteText(dir / "flat.obj", "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0.1 0.1 0\nf 1 2 3\nf 2 4 3\n").string();
+  const std::string junk = testing::WriteText(dir / "junk.obj", "this is not a mesh\n").string();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"scene", "--object", "B", "--object-mesh", mug, "--preshape", "mug", "--seed", "1"}, "exactly one of --object and --object-mesh"},
+      {{"scene", "--object-mesh", mug, "--seed", "1"}, "--object-mesh needs --preshape"},
+      {{"scene", "--object-mesh", (dir / "missing.ply").string(), "--preshape", "mug", "--seed", "1"}, "missing.ply: no such file"},
+      {{"scene", "--object-mesh", flat, "--preshape", "mug", "--seed", "1"}, "flat or degenerate"},
+      {{"scene", "--object-mesh", junk, "--preshape", "mug", "--seed", "1"}, "junk.obj"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = Cli(args);
+    EXPECT_EQ(r.status, 2) << message << ": " << r.err;
+    EXPECT_EQ(r.out, "") << message;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  }
+  // The library's own mug as a mesh of one's own: a scene (it names the mesh only).
+  const Result ok = Cli({"scene", "--object-mesh", mug, "--preshape", "mug", "--seed", "1", "--relative-to", dir.string()});
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(ok.out.find("preshape: mug"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 // Timing values replaced by a placeholder: everything else must match byte for byte.
 std::string MaskTimings(const std::string& text) {
   std::string out;

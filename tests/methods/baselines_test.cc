@@ -190,9 +190,10 @@ TEST(GraspTable, EveryGraspIsInForceClosureByTheOtherBackendAndTheCacheFollowsIt
   Params unrelated = scene->params;
   unrelated.ga.population = 20;
   EXPECT_EQ(GraspTableKey(*scene, unrelated), table.key);
-  // The like-for-like table (table_own, built over the scene's preshape): exactly the full
-  // table's grasps of one preshape, in their order, under a key of its own; an unknown preshape
-  // is an error. (The cube's own `box` preshape finds none here, so another one is used.)
+  // The like-for-like table (table_own, built over the scene's preshape): with every grasp kept
+  // (table_size 0, as here), exactly the full table's grasps of one preshape, in their order,
+  // under a key of its own; an unknown preshape is an error. (The cube's own `box` preshape
+  // finds none here, so another one is used.)
   const std::string only = table.grasps.front().preshape;
   const GraspTable own = CachedGraspTable(*scene, scene->params, dir / "cache", 2, &rebuilt, only);
   EXPECT_TRUE(rebuilt);

@@ -185,6 +185,27 @@ TEST(CostModel, RadiusSafetyCountsEachUnsafeSampleWithinGammaOnceAgainstBruteFor
   EXPECT_GT(checked_both_sets, 20);  // some trials used all samples
 }
 
+TEST(CostModel, RadiusSafetyCountsOnlyTrueSurfaceSamplesForFingersWhenTheHullIsThePalms) {
+  // With hull_matches "fixed_part" the object's hull samples (index >= surface_count) are near
+  // the fixed part's hand samples only: an unsafe hull sample within γ of a finger sample does
+  // not count, one within γ of a palm sample does.
+  // Object: surface samples 0, 1 (unsafe), hull samples 2, 3 (unsafe).
+  const DirectedPoints object{Dp({0, 0, 0}, {0, 0, 1}), Dp({0.5, 0, 0}, {0, 0, 1}), Dp({0, 0, 0.005}, {0, 0, 1}),
+                              Dp({0.5, 0, 0.005}, {0, 0, 1})};
+  const std::vector<char> unsafe{1, 1, 1, 1};
+  // A finger sample over the first pair, a palm sample over the second.
+  HandSamples hand = MakeHand({Dp({0, 0, 0.004}, {0, 0, -1}), Dp({0.5, 0, 0.004}, {0, 0, -1})}, {false, false});
+  hand.fixed = {false, true};
+  CostParams params;
+  params.safety_set = "radius";
+  params.hull_matches = "fixed_part";
+  const CostModel palm_hull(object, unsafe, hand, kCylinder, params, 2);
+  EXPECT_EQ(palm_hull.Fit(Hpo{}).safety, 3.0);  // the finger: sample 0 only; the palm: 1 and 3
+  params.hull_matches = "any";
+  const CostModel any(object, unsafe, hand, kCylinder, params, 2);
+  EXPECT_EQ(any.Fit(Hpo{}).safety, 4.0);
+}
+
 TEST(CostModel, SafetyIsCountedOverTheSetThatGaveTheFit) {
   // Three fingertip samples sit on unsafe object samples; five other samples sit 1.5 cm above
   // safe ones (within γ, so they would count if their set were chosen) — the distal set fits

@@ -126,7 +126,7 @@ def tables(rows, fig8_grasps):
     # Fig. 8.
     f8 = {}
     for r in sorted(rows, key=lambda r: (r["hand"], r["experiment"], r["scene"], r["method"], int(r["run"]), int(r["rank"]))):
-        if r["experiment"] == "table1" and r["method"] == "random" and r["valid"] == "1":
+        if r["experiment"] == "table1" and r["method"] == "random" and r["run"] == "1" and r["valid"] == "1":
             c = f8.setdefault((r["hand"], r["object"]), [0, 0, 0])
             if c[0] < fig8_grasps:
                 c[0] += 1
