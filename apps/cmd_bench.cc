@@ -51,7 +51,8 @@ const char kBenchHelp[] =
     "  --resume          continue DIR's rows: finished runs are skipped, cut-off ones redone\n"
     "  --out DIR         the bench directory (default bench-out)\n"
     "  --table1-runs N   GA runs in Table I's scenes (paper: 63; 0 leaves Table I's GA out)\n"
-    "  --random-runs N   random-sampling runs in Table I's scenes (protocol: 10; the paper: 1)\n"
+    "  --random-runs N   random-sampling runs in Table I's scenes (protocol: 10; the paper: 1);\n"
+    "                    it and --table1-runs are usage errors when that method does not run\n"
     "  --fig9-seeds N    seeds validated per object for Fig. 9 (paper: 20000; 0: none)\n"
     "  --no-handmade     leave scenes 1-3 out\n"
     "  --params FILE     parameters under each scene's own, on top of the protocol's params file\n"
@@ -162,6 +163,18 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
       b.seed = split->seed;
     }
     b.protocol = ApplyOverrides(*protocol, overrides);
+    // A count for a method that does not run here would be silently ignored: say so instead.
+    auto runs_of = [](const MethodRuns& runs, const std::string& method) {
+      for (const auto& [name, n] : runs)
+        if (name == method) return true;
+      return false;
+    };
+    if (overrides.random_runs && !runs_of(b.protocol.table1_methods, "random")) {
+      return usage_error("--random-runs: random sampling does not run in Table I here (not in " + b.protocol_file + "'s table1 or not in --methods)");
+    }
+    if (overrides.table1_runs && !runs_of(b.protocol.table1_methods, "ga")) {
+      return usage_error("--table1-runs: the GA does not run in Table I here (not in " + b.protocol_file + "'s table1 or not in --methods)");
+    }
     for (const std::string& o : b.protocol.objects) {
       if (LibraryObjectName(o).empty()) return usage_error("unknown object '" + o + "' in " + b.protocol_file + " (expected A, B, C, D or a library object)");
     }

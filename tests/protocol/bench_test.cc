@@ -162,6 +162,16 @@ TEST(Protocol, ACustomProtocolRunsWhatItSaysOnTheTestSplit) {
   EXPECT_EQ(cli::Main({"bench", "--protocol", protocol.string(), "--split", "test", "--seed", "1", "--out", (dir / "x").string()}, out, err), 2);
   EXPECT_NE(err.str().find("--split test runs seed 2, not --seed 1"), std::string::npos) << err.str();
   EXPECT_EQ(cli::Main({"bench", "--protocol", protocol.string(), "--split", "final", "--out", (dir / "x").string()}, out, err), 2);
+  // A run count for a method that does not run (this protocol's Table I has no random sampling;
+  // --methods leaves out the GA) is a usage error, not silently ignored.
+  std::ostringstream out3, err3;
+  EXPECT_EQ(cli::Main({"bench", "--protocol", protocol.string(), "--random-runs", "3", "--out", (dir / "x").string()}, out3, err3), 2);
+  EXPECT_NE(err3.str().find("--random-runs: random sampling does not run in Table I here"), std::string::npos) << err3.str();
+  EXPECT_EQ(cli::Main({"bench", "--protocol", protocol.string(), "--methods", "table", "--table1-runs", "3", "--out",
+                       (dir / "x").string()},
+                      out3, err3),
+            2);
+  EXPECT_NE(err3.str().find("--table1-runs: the GA does not run in Table I here"), std::string::npos) << err3.str();
   text.replace(text.find("{ga: 1}"), 7, "{gaa: 1}");
   const auto broken = testing::WriteText(dir / "broken.yaml", text);
   std::ostringstream out2, err2;
