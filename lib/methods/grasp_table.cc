@@ -18,6 +18,7 @@ namespace {
 using internal::Fraction;
 using internal::HandFrame;
 using internal::StartDistance;
+using internal::SubsampleInOrder;
 
 // Part of the cache key: bump it when a change to validation changes which grasps a build keeps,
 // so that tables cached by an older build are rebuilt, not reused.
@@ -157,13 +158,9 @@ GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads
   // The paper's table holds "roughly 600" grasps from sampled preshapes and poses: a seeded uniform
   // subsample of every one found, kept in the order found (deterministic for a given build).
   if (bp.table_size > 0 && static_cast<int>(all.size()) > bp.table_size) {
-    std::vector<size_t> index(all.size());
-    for (size_t i = 0; i < index.size(); ++i) index[i] = i;
-    Rng rng = Rng(params.sampling.sampling_seed).Child(0x7ab1e);
-    for (int k = 0; k < bp.table_size; ++k) std::swap(index[k], index[k + rng.UniformIndex(index.size() - k)]);
-    index.resize(bp.table_size);
-    std::sort(index.begin(), index.end());
-    for (size_t i : index) table.grasps.push_back(std::move(all[i]));
+    for (size_t i : SubsampleInOrder(all.size(), bp.table_size, Rng(params.sampling.sampling_seed).Child(0x7ab1e))) {
+      table.grasps.push_back(std::move(all[i]));
+    }
   } else {
     table.grasps = std::move(all);
   }

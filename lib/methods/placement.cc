@@ -1,5 +1,6 @@
 #include "methods/placement.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "core/pose.h"
@@ -48,6 +49,15 @@ Proposal PlacedProposal(const Scene& scene, const std::vector<BaselineGrasp>& pl
   p.stats.seeds = static_cast<int>(placed.size());
   p.stats.best_cost = p.stats.median_cost = nan;
   return p;
+}
+
+std::vector<size_t> SubsampleInOrder(size_t n, size_t k, Rng rng) {
+  std::vector<size_t> index(n);
+  for (size_t i = 0; i < n; ++i) index[i] = i;
+  for (size_t i = 0; i < k; ++i) std::swap(index[i], index[i + rng.UniformIndex(n - i)]);
+  index.resize(k);
+  std::sort(index.begin(), index.end());
+  return index;
 }
 
 }  // namespace internal

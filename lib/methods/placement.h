@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/pose.h"
 #include "hand/hand.h"
 #include "methods/method.h"
 #include "validate/validate.h"
@@ -43,6 +44,10 @@ std::string Fraction(int k, int n);
 /// without snap or refinement (SPEC §5).
 Proposal PlacedProposal(const Scene& scene, const std::vector<BaselineGrasp>& placed, const std::vector<double>& scores,
                         bool with_scores);
+
+/// A seeded uniform subsample of `k` of the indices 0 .. n-1 (k <= n), in increasing order: the
+/// baselines' rule for keeping the paper's count of many candidates (partial Fisher–Yates).
+std::vector<size_t> SubsampleInOrder(size_t n, size_t k, Rng rng);
 
 }  // namespace internal
 }  // namespace graspsynth

@@ -174,14 +174,8 @@ std::vector<PrimitiveRule> PrimitiveRules(const std::vector<PosedPrimitive>& dec
   }
   std::vector<PrimitiveRule> all = RulesAt(decomposition, params, lo);
   if (all.size() == static_cast<size_t>(wanted)) return all;
-  std::vector<size_t> index(all.size());
-  for (size_t i = 0; i < index.size(); ++i) index[i] = i;
-  Rng rng = Rng(seed).Child(0x9121);
-  for (int k = 0; k < wanted; ++k) std::swap(index[k], index[k + rng.UniformIndex(index.size() - k)]);
-  index.resize(wanted);
-  std::sort(index.begin(), index.end());
   std::vector<PrimitiveRule> rules;
-  for (size_t i : index) rules.push_back(std::move(all[i]));
+  for (size_t i : internal::SubsampleInOrder(all.size(), wanted, Rng(seed).Child(0x9121))) rules.push_back(std::move(all[i]));
   return rules;
 }
 
