@@ -26,6 +26,8 @@ cost:
                                     # by that depth first, where refinement will put it; the GA keeps the move)
   safety_set: nearest               # which object samples S counts: nearest (each hand sample's match, when
                                     # within gamma) or radius (every object sample within gamma, counted once)
+  fit_set: min                      # which hand samples F averages: min (the fingertips' mean or all samples',
+                                    # the smaller) or all (all samples only: no fingertip-only fit)
 ga:
   population: 160                   # individuals per generation (= seeds)
   parent_fraction: 0.5              # best 50 % kept as parents

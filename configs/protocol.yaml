@@ -46,10 +46,13 @@ fig8:
 splits:
   dev:  {seed: 1, tune_scenes: 20, table1_scene: "scenes/4{object}-seed7.yaml"}
   test: {seed: 2, table1_scene: generated}
+  # The split the final results/full reports: the test split's scenes were seen (results/test-reduced)
+  # before the T's preshape was chosen again, so the reported run uses scenes nothing has seen.
+  final: {seed: 3, table1_scene: generated}
 
 # The choices frozen on the dev split (docs/fidelity.md): each object's preshape, in every scene
 # of that object (the hand-made scenes 1-3 too), whatever the scene file names. An optional
 # `params: FILE` would name a parameter file the protocol runs with; the frozen choices need none
 # (every parameter is the paper's, configs/paper.yaml).
 preshapes:
-  barrett: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+  barrett: {A: dev_s00_p130, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}

@@ -46,3 +46,7 @@ rows:
     against: preshapes
     preshapes: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
     params: {cost: {safety_weight: 0.01}}
+  fit_all:            # the preshapes row with F over all hand samples only (no fingertip-only fit: the paper's sentence)
+    against: preshapes
+    preshapes: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+    params: {cost: {fit_set: all}}

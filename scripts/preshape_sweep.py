@@ -56,7 +56,7 @@ def barrett_grid():
     return grid
 
 
-def make_data_dir(folder, hand, values):
+def make_data_dir(folder, hand, values, handmade=()):
     """A data folder: the repository's scenes and configs, the hand with `values` for every object."""
     if folder.exists():
         shutil.rmtree(folder)
@@ -64,11 +64,17 @@ def make_data_dir(folder, hand, values):
     for f in (ROOT / "scenes").glob("*.yaml"):
         shutil.copy(f, folder / "scenes" / f.name)
     os.symlink(ROOT / "scenes" / "objects", folder / "scenes" / "objects")
+    if handmade:
+        (folder / "scenes" / "dev").mkdir()
+        for f in handmade:
+            shutil.copy(ROOT / f, folder / f)
     # The protocol without its frozen preshapes and parameters: the candidate is what runs.
     (folder / "configs").mkdir()
     protocol = yaml.safe_load((ROOT / "configs" / "protocol.yaml").read_text())
     protocol.pop("preshapes", None)
     protocol.pop("params", None)
+    if handmade:  # the dev versions of the hand-made scenes instead of the reported ones
+        protocol["table2"]["handmade"] = [{"id": Path(f).stem, "file": f, "object": "A"} for f in handmade]
     (folder / "configs" / "protocol.yaml").write_text(yaml.safe_dump(protocol, sort_keys=False))
     hand_dir = folder / "hands" / hand
     hand_dir.mkdir(parents=True)
@@ -88,12 +94,12 @@ def run_candidate(args, name, values):
     done = folder / "done"
     if done.exists() and done.read_text().strip() == "ok":
         return name, "ok"  # a failed candidate is tried again
-    make_data_dir(data, args.hand, values)
+    make_data_dir(data, args.hand, values, args.handmade)
     if bench.exists():
         shutil.rmtree(bench)
     cmd = [str(args.binary), "bench", "--protocol", str(data / "configs" / "protocol.yaml"), "--split", "dev", "--methods", "ga", "--hands", args.hand,
            "--objects", args.objects, "--scenes", str(args.first_scene + args.scenes), "--runs", str(args.runs),
-           "--no-handmade", "--table1-runs", "0", "--fig9-seeds", "0",
+           *([] if args.handmade else ["--no-handmade"]), "--table1-runs", "0", "--fig9-seeds", "0",
            "--params", str(Path(args.params).resolve()), "--out", str(bench)]
     env = dict(os.environ, GRASPSYNTH_DATA=str(data))
     p = subprocess.run(cmd, env=env, capture_output=True, text=True)
@@ -112,15 +118,23 @@ def summarise(args, names):
             for r in rows:
                 if r["object"] != obj or r["experiment"] != "table2":
                     continue
-                index = int(r["scene"].rsplit("-", 1)[1])
-                if index < args.first_scene:
+                tail = r["scene"].rsplit("-", 1)[1]
+                if tail.isdigit() and int(tail) < args.first_scene:
                     continue
                 per_scene.setdefault(r["scene"], []).append(r["valid"] == "1")
-            rates = [sum(v) / len(v) for v in per_scene.values()]
-            n = len(rates)
-            mean = sum(rates) / n if n else float("nan")
-            se = (math.sqrt(sum((x - mean) ** 2 for x in rates) / (n - 1) / n) if n > 1 else float("nan"))
-            out.append({"candidate": name, "object": obj, "scenes": n, "percent": 100 * mean, "se": 100 * se})
+            groups = {"generated": [k for k in per_scene if k.rsplit("-", 1)[1].isdigit()]}
+            for k in per_scene:
+                if not k.rsplit("-", 1)[1].isdigit():  # a dev hand-made scene: grouped by kind (1-rack-d00 -> 1-rack)
+                    groups.setdefault(k.rsplit("-", 1)[0], []).append(k)
+            for group, scenes in groups.items():
+                if group != "generated" and not scenes:
+                    continue
+                rates = [sum(per_scene[k]) / len(per_scene[k]) for k in scenes]
+                n = len(rates)
+                mean = sum(rates) / n if n else float("nan")
+                se = (math.sqrt(sum((x - mean) ** 2 for x in rates) / (n - 1) / n) if n > 1 else float("nan"))
+                out.append({"candidate": name, "object": obj if group == "generated" else obj + ":" + group,
+                            "scenes": n, "percent": 100 * mean, "se": 100 * se})
     return out
 
 
@@ -176,6 +190,9 @@ def main():
     ap.add_argument("--runs", type=int, default=2)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--candidates", help="a YAML map name -> joint values, instead of the grid")
+    ap.add_argument("--handmade", nargs="*", default=[],
+                    help="dev hand-made scenes (paths from the repository root, e.g. scenes/dev/*.yaml; "
+                         "scripts/dev_handmade_scenes.py) run for object A as well, reported per kind")
     ap.add_argument("--params", default=str(ROOT / "configs" / "glpk.yaml"),
                     help="the parameters every bench runs with (default configs/glpk.yaml)")
     ap.add_argument("--binary", default=str(BINARY), help="the graspsynth to run (default build/apps/graspsynth)")
@@ -197,7 +214,7 @@ def main():
     table = summarise(args, list(grid))
     write_csv(Path(args.out) / "sweep.csv", table,
               "# GA on dev scenes %d-%d, %d runs each (scene as unit)\n" % (args.first_scene, args.first_scene + args.scenes - 1, args.runs))
-    for obj in args.objects.split(","):
+    for obj in dict.fromkeys(r["object"] for r in table):
         ranked = sorted((r for r in table if r["object"] == obj and r["scenes"]), key=lambda r: -r["percent"])
         print("object %s:" % obj, ", ".join("%s %.1f±%.1f" % (r["candidate"], r["percent"], r["se"]) for r in ranked[:6]))
     if args.confirm:

@@ -55,7 +55,14 @@ preshapes:
   # a grid of spreads {0, pi/3, pi/2} x proximal values {0.6 .. 1.4} (all three fingers alike) run
   # with the GA on scenes 0-9, the best three per object re-run on scenes 10-19 and the best of
   # those kept (results/README.md, "Choosing the preshapes"). configs/protocol.yaml freezes them.
-  dev_s00_p100:   # the T: spread 0, inner links 33 deg short of vertical (outward): F1+F2 against F3
+  dev_s00_p130:   # the T, chosen again with the dev versions of scenes 1-3 (scenes/dev, scripts/
+                  # dev_handmade_scenes.py; docs/fidelity.md): spread 0, inner links 0.27 rad short of
+                  # vertical; fingertip surfaces about 40 mm apart at the tips, a pinch of the 50 mm bar
+    f1_spread: 0.0
+    f1_prox: 1.3
+    f2_prox: 1.3
+    f3_prox: 1.3
+  dev_s00_p100:   # the T's first pick (generated scenes only): spread 0, inner links 33 deg short of vertical (outward): F1+F2 against F3
                   # across a 50 mm bar with room to spare; fingertips bent 0.333 + 0.733 further
     f1_spread: 0.0
     f1_prox: 1.0

@@ -43,6 +43,8 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
   visit({"cost", "fit_at", &p.cost.fit_at, {}, {"pose", "backoff"}, "where the candidate is evaluated"});
   visit({"cost", "safety_set", &p.cost.safety_set, {}, {"nearest", "radius"},
          "which object samples S counts: each match within gamma, or all within gamma"});
+  visit({"cost", "fit_set", &p.cost.fit_set, {}, {"min", "all"},
+         "which hand samples F averages: the smaller of the fingertips' and all, or all"});
 
   visit({"ga", "population", &p.ga.population, Range{2, 1e6}, {}, "individuals per generation"});
   visit({"ga", "parent_fraction", &p.ga.parent_fraction, unit_open, {}, "fraction kept as parents"});

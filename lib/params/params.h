@@ -61,6 +61,11 @@ struct CostParams {
   /// is within γ) or "radius" (the paper's sentence read literally: every object sample within γ
   /// of any hand sample of the set, each counted once).
   std::string safety_set{"nearest"};
+  /// Which hand samples F averages over: "min" (SPEC §3.3: the fingertip (distal) samples' mean
+  /// and all samples' mean, the smaller) or "all" (all samples only: no fingertip-only fit, so a
+  /// pose whose fingertips touch while the palm hangs in the air or sits in the object costs as
+  /// much as its whole hand's misfit).
+  std::string fit_set{"min"};
 };
 
 /// The genetic algorithm (SPEC §3.5).

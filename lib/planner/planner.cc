@@ -178,8 +178,8 @@ CostTerms CostModel::Fit(const Hpo& hpo) const {
   CostTerms terms;
   const double f_all = n_all ? sum_all / n_all : std::numeric_limits<double>::infinity();
   const double f_distal = n_distal ? sum_distal / n_distal : std::numeric_limits<double>::infinity();
-  terms.distal_set = f_distal < f_all;
-  terms.fit = std::min(f_all, f_distal);
+  terms.distal_set = params_.fit_set == "min" && f_distal < f_all;
+  terms.fit = terms.distal_set ? f_distal : f_all;
   terms.safety = terms.distal_set ? unsafe_distal : unsafe_all;
   terms.approach = 1;
   terms.cost = terms.fit + params_.safety_weight * terms.safety;

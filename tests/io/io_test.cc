@@ -318,9 +318,10 @@ TEST(Protocol, ThePapersProtocolFileSaysThePapersProtocol) {
   EXPECT_EQ(p->SplitOfSeed(1)->name, "dev");
   EXPECT_EQ(p->FindSplit("dev")->tune_scenes, 20);
   EXPECT_EQ(p->SplitOfSeed(2)->table1_scene, "generated");
-  EXPECT_EQ(p->SplitOfSeed(3), nullptr);
+  EXPECT_EQ(p->SplitOfSeed(3)->name, "final");
+  EXPECT_EQ(p->SplitOfSeed(4), nullptr);
   // The preshapes frozen on the dev split, and no parameter file (the paper's parameters).
-  EXPECT_EQ(p->PreshapeFor("barrett", "A"), "dev_s00_p100");
+  EXPECT_EQ(p->PreshapeFor("barrett", "A"), "dev_s00_p130");
   EXPECT_EQ(p->PreshapeFor("barrett", "D"), "dev_s90_p080");
   EXPECT_EQ(p->PreshapeFor("barrett", "E"), "");
   EXPECT_EQ(p->PreshapeFor("shadow", "A"), "");
@@ -356,7 +357,7 @@ TEST(Protocol, FrozenPreshapesAndParamsReadBackAndNameOnlyTheProtocolsHands) {
   EXPECT_EQ(again->preshapes, p->preshapes);
   // Preshapes for a hand the protocol does not run are a located error.
   std::string bad = testing::ReadText(testing::SourceDir() / "configs/protocol.yaml");
-  bad.replace(bad.find("  barrett: {A: dev_s00_p100"), 10, "  shadow: ");
+  bad.replace(bad.find("  barrett: {A: dev_s00_p130"), 10, "  shadow: ");
   EXPECT_FALSE(ParseProtocol(bad, "p.yaml", kMethods, d));
   EXPECT_THAT(d.FormatAll(), HasSubstr("preshapes for hand 'shadow', which is not one of the protocol's hands"));
 

@@ -163,6 +163,7 @@ Params Unusual() {
   p.cost.direction_weight = 2.0 / 7.0;
   p.cost.hull_matches = "fixed_part";
   p.cost.safety_set = "radius";
+  p.cost.fit_set = "all";
   p.cost.approach_check = "backoff";
   p.cost.fit_at = "backoff";
   p.ga.population = 1000000;

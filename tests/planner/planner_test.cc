@@ -62,6 +62,10 @@ TEST(CostModel, FitIsTheMeanOfUnsquaredSixDimensionalDistances) {
   std::vector<bool> distal(hand.size());
   for (size_t i = 0; i < hand.size(); ++i) distal[i] = i % 3 == 0;
   const CostModel model(object, std::vector<char>(object.size(), 0), MakeHand(hand, distal), kCylinder, CostParams{});
+  CostParams all_params;
+  all_params.fit_set = "all";
+  const CostModel all_only(object, std::vector<char>(object.size(), 0), MakeHand(hand, distal), kCylinder, all_params);
+  int tips_were_better = 0;
   for (int k = 0; k < 20; ++k) {
     Hpo hpo;
     hpo.p = Eigen::Vector3d(rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05), rng.Uniform(-0.05, 0.05));
@@ -84,7 +88,13 @@ TEST(CostModel, FitIsTheMeanOfUnsquaredSixDimensionalDistances) {
     EXPECT_NEAR(t.fit, std::min(all, tips), 1e-12);
     EXPECT_EQ(t.distal_set, tips < all);
     EXPECT_NEAR(t.cost, t.fit, 1e-15);  // S = 0: nothing unsafe
+    // fit_set "all": the all-samples mean, whichever is smaller.
+    const CostTerms a = all_only.Fit(hpo);
+    EXPECT_NEAR(a.fit, all, 1e-12);
+    EXPECT_FALSE(a.distal_set);
+    tips_were_better += tips < all;
   }
+  EXPECT_GT(tips_were_better, 0);  // the case where the two rules differ was met
 }
 
 TEST(CostModel, PerfectFitIsZeroAndTheBetterSetIsUsed) {

@@ -161,7 +161,7 @@ TEST(Protocol, ACustomProtocolRunsWhatItSaysOnTheTestSplit) {
   std::ostringstream out, err;
   EXPECT_EQ(cli::Main({"bench", "--protocol", protocol.string(), "--split", "test", "--seed", "1", "--out", (dir / "x").string()}, out, err), 2);
   EXPECT_NE(err.str().find("--split test runs seed 2, not --seed 1"), std::string::npos) << err.str();
-  EXPECT_EQ(cli::Main({"bench", "--protocol", protocol.string(), "--split", "final", "--out", (dir / "x").string()}, out, err), 2);
+  EXPECT_EQ(cli::Main({"bench", "--protocol", protocol.string(), "--split", "nosuch", "--out", (dir / "x").string()}, out, err), 2);
   // A run count for a method that does not run (this protocol's Table I has no random sampling;
   // --methods leaves out the GA) is a usage error, not silently ignored.
   std::ostringstream out3, err3;

@@ -4,7 +4,11 @@
 // yet (measured and printed here, asserted when they do; see docs/design.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 #include "run/run.h"
 #include "util/test_util.h"
@@ -27,7 +31,7 @@ std::unique_ptr<CollisionShape> ShapeOf(const BodyGeometry& g) {
   return std::make_unique<CollisionShape>(c);
 }
 
-class PaperScene : public ::testing::TestWithParam<const char*> {};
+class PaperScene : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PaperScene, LoadsWithNoTwoBodiesTouchingAndMeetsTheDifficultyCriterion) {
   auto scene = Load(GetParam());
@@ -47,13 +51,28 @@ TEST_P(PaperScene, LoadsWithNoTwoBodiesTouchingAndMeetsTheDifficultyCriterion) {
   int clear = 0;
   for (double c : models.maps.cylinder) clear += c > scene->hand->sidecar().cylinder.length;
   const double fraction = static_cast<double>(clear) / models.maps.cylinder.size();
-  std::printf("%s: %d of %zu object samples (%.1f %%) clear the fixed part\n", GetParam(), clear,
+  std::printf("%s: %d of %zu object samples (%.1f %%) clear the fixed part\n", GetParam().c_str(), clear,
               models.maps.cylinder.size(), 100 * fraction);
   EXPECT_LE(fraction, 0.20);
   EXPECT_GT(clear, 0);  // but not closed off entirely
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, PaperScene, ::testing::Values("1-dish-rack.yaml", "2-table-of-mugs.yaml", "3-shelf.yaml"));
+INSTANTIATE_TEST_SUITE_P(Scenes, PaperScene, ::testing::Values(std::string("1-dish-rack.yaml"), std::string("2-table-of-mugs.yaml"), std::string("3-shelf.yaml")));
+// Their dev versions (scripts/dev_handmade_scenes.py), on which the T's preshape is chosen, are
+// held to the same: no touching bodies, as hard by the same criterion.
+std::vector<std::string> DevScenes() {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(testing::SourceDir() / "scenes" / "dev"))
+    if (entry.path().extension() == ".yaml") names.push_back("dev/" + entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+INSTANTIATE_TEST_SUITE_P(DevScenes, PaperScene, ::testing::ValuesIn(DevScenes()));
+TEST(PaperScenes, EachKindHasEightDevVersions) {
+  int kinds[3] = {0, 0, 0};
+  for (const std::string& name : DevScenes()) ++kinds[name[4] - '1'];
+  for (int count : kinds) EXPECT_EQ(count, 8);
+}
 
 TEST(PaperScenes, TheGaFindsValidGraspsInEachScene) {
   Params params;

@@ -132,7 +132,7 @@ TEST(Scene, UnknownPreshapeListsTheAvailableOnes) {
   const Loaded l = LoadText(text);
   EXPECT_FALSE(l.scene.has_value());
   EXPECT_NE(l.messages.find("at 'preshape': preshape 'cup' is not in '"), std::string::npos) << l.messages;
-  EXPECT_NE(l.messages.find("(it has: mug, mug_wide, t_shape, statue, box, bottle, dev_s00_p100, dev_s60_p120, dev_s90_p100, dev_s90_p080)"), std::string::npos) << l.messages;
+  EXPECT_NE(l.messages.find("(it has: mug, mug_wide, t_shape, statue, box, bottle, dev_s00_p130, dev_s00_p100, dev_s60_p120, dev_s90_p100, dev_s90_p080)"), std::string::npos) << l.messages;
 }
 
 TEST(Scene, ParamsOverridesAreStrict) {
@@ -141,7 +141,7 @@ TEST(Scene, ParamsOverridesAreStrict) {
   EXPECT_EQ(ok.scene->params.cost.match_radius, 0.03);
   const Loaded bad = LoadText(MugScene("", "params: {cost: {match_radius: 0.03, gama: 1}}\n"));
   EXPECT_FALSE(bad.scene.has_value());
-  EXPECT_NE(bad.messages.find("at 'params.cost.gama': unknown key 'gama' (expected one of: approach_check, direction_weight, fit_at, hull_matches, match_radius, safety_set, safety_weight)"), std::string::npos)
+  EXPECT_NE(bad.messages.find("at 'params.cost.gama': unknown key 'gama' (expected one of: approach_check, direction_weight, fit_at, fit_set, hull_matches, match_radius, safety_set, safety_weight)"), std::string::npos)
       << bad.messages;
 }
 
