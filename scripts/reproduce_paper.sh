@@ -4,7 +4,8 @@
 # from a second thread, whole runs do), with the GLPK backend (configs/glpk.yaml), and is
 # resumable: run it again after an interruption and finished runs are kept.
 #   scripts/reproduce_paper.sh [extra graspsynth bench options...]
-# Environment: SHARDS (default nproc), OUT (default results/full/bench), BUILD (default build).
+# Environment: SHARDS (default nproc), OUT (default results/full/bench), BUILD (default build),
+# SPLIT (default final: the protocol's split whose scenes no choice saw, configs/protocol.yaml).
 # The committed raw rows are xz-compressed (their CSV is ~70 MB): `xz -dk results/full/bench/*/*.xz`
 # before resuming or re-tabulating them.
 # The full protocol (configs/protocol.yaml) takes hours on 2 cores; scripts/slurm_bench.sh and
@@ -14,6 +15,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD:-"$root/build"}
 out=${OUT:-"$root/results/full/bench"}
 shards=${SHARDS:-$(nproc)}
+split=${SPLIT:-final}
 "$root/scripts/build.sh" "$build" >/dev/null
 start=$(date +%s)
 pids=()
@@ -21,7 +23,7 @@ for k in $(seq 1 "$shards"); do
   dir="$out/$k-of-$shards"
   resume=()
   [ -f "$dir/raw-$k-of-$shards.csv" ] && resume=(--resume)
-  "$build/apps/graspsynth" bench --protocol "$root/configs/protocol.yaml" --threads 1 --shard "$k/$shards" \
+  "$build/apps/graspsynth" bench --protocol "$root/configs/protocol.yaml" --split "$split" --threads 1 --shard "$k/$shards" \
     --params "$root/configs/glpk.yaml" --table-cache "$out/tables-cache" --out "$dir" "${resume[@]}" "$@" \
     2> >(sed "s/^/[shard $k] /" >&2) &
   pids+=($!)
