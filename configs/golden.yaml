@@ -32,4 +32,5 @@ splits:
 
 # The frozen choices of configs/protocol.yaml, so that the slice runs what the protocol runs.
 preshapes:
-  barrett: {A: dev_s00_p130, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+  barrett: {A: t_shape, B: dev_s90_p120, C: dev_s90_p080, D: statue}
+params: configs/frozen.yaml

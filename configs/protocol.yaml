@@ -51,8 +51,9 @@ splits:
   final: {seed: 3, table1_scene: generated}
 
 # The choices frozen on the dev split (docs/fidelity.md): each object's preshape, in every scene
-# of that object (the hand-made scenes 1-3 too), whatever the scene file names. An optional
-# `params: FILE` would name a parameter file the protocol runs with; the frozen choices need none
-# (every parameter is the paper's, configs/paper.yaml).
+# of that object (the hand-made scenes 1-3 too), whatever the scene file names, chosen with the
+# cost of configs/frozen.yaml; and that parameter file, which the protocol runs with (on top of
+# the paper's parameters; a bench's --params goes on top of it).
 preshapes:
-  barrett: {A: dev_s00_p130, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+  barrett: {A: t_shape, B: dev_s90_p120, C: dev_s90_p080, D: statue}
+params: configs/frozen.yaml

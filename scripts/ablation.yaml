@@ -50,3 +50,10 @@ rows:
     against: preshapes
     preshapes: {A: dev_s00_p100, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
     params: {cost: {fit_set: all}}
+  frozen:             # the frozen protocol: the preshapes row with the T's second pick (dev versions of scenes 1-3)
+    against: preshapes
+    preshapes: {A: dev_s00_p130, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+  fit_all_repicked:   # F over all hand samples, with every object's preshape chosen again under it (sweep + confirmation)
+    against: frozen
+    preshapes: {A: t_shape, B: dev_s90_p120, C: dev_s90_p080, D: statue}
+    params: {cost: {fit_set: all}}

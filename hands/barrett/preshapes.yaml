@@ -86,3 +86,9 @@ preshapes:
     f1_prox: 0.8
     f2_prox: 0.8
     f3_prox: 0.8
+  dev_s90_p120:   # chosen for the small mug under cost.fit_set: all (docs/fidelity.md): spread pi/2,
+                  # inner links 0.37 rad outward of vertical
+    f1_spread: 1.5707963268
+    f1_prox: 1.2
+    f2_prox: 1.2
+    f3_prox: 1.2

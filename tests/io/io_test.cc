@@ -320,12 +320,12 @@ TEST(Protocol, ThePapersProtocolFileSaysThePapersProtocol) {
   EXPECT_EQ(p->SplitOfSeed(2)->table1_scene, "generated");
   EXPECT_EQ(p->SplitOfSeed(3)->name, "final");
   EXPECT_EQ(p->SplitOfSeed(4), nullptr);
-  // The preshapes frozen on the dev split, and no parameter file (the paper's parameters).
-  EXPECT_EQ(p->PreshapeFor("barrett", "A"), "dev_s00_p130");
-  EXPECT_EQ(p->PreshapeFor("barrett", "D"), "dev_s90_p080");
+  // The preshapes frozen on the dev split, and the parameter file chosen with them.
+  EXPECT_EQ(p->PreshapeFor("barrett", "A"), "t_shape");
+  EXPECT_EQ(p->PreshapeFor("barrett", "D"), "statue");
   EXPECT_EQ(p->PreshapeFor("barrett", "E"), "");
   EXPECT_EQ(p->PreshapeFor("shadow", "A"), "");
-  EXPECT_EQ(p->params, "");
+  EXPECT_EQ(p->params, "configs/frozen.yaml");
   // Written and read back, it is the same protocol.
   const std::optional<Protocol> again = ParseProtocol(ProtocolYaml(*p), "written.yaml", kMethods, d);
   ASSERT_TRUE(again) << d.FormatAll();
@@ -346,7 +346,7 @@ TEST(Protocol, ABrokenProtocolSaysWhereAndWhatWasExpected) {
 
 TEST(Protocol, FrozenPreshapesAndParamsReadBackAndNameOnlyTheProtocolsHands) {
   std::string text = testing::ReadText(testing::SourceDir() / "configs/protocol.yaml");
-  text += "params: configs/glpk.yaml\n";
+  text.replace(text.find("params: configs/frozen.yaml"), 27, "params: configs/glpk.yaml");
   Diagnostics d;
   const std::optional<Protocol> p = ParseProtocol(text, "p.yaml", kMethods, d);
   ASSERT_TRUE(p) << d.FormatAll();
@@ -357,7 +357,7 @@ TEST(Protocol, FrozenPreshapesAndParamsReadBackAndNameOnlyTheProtocolsHands) {
   EXPECT_EQ(again->preshapes, p->preshapes);
   // Preshapes for a hand the protocol does not run are a located error.
   std::string bad = testing::ReadText(testing::SourceDir() / "configs/protocol.yaml");
-  bad.replace(bad.find("  barrett: {A: dev_s00_p130"), 10, "  shadow: ");
+  bad.replace(bad.find("  barrett: {A: t_shape"), 10, "  shadow: ");
   EXPECT_FALSE(ParseProtocol(bad, "p.yaml", kMethods, d));
   EXPECT_THAT(d.FormatAll(), HasSubstr("preshapes for hand 'shadow', which is not one of the protocol's hands"));
 
@@ -386,6 +386,7 @@ TEST(BenchContext, ReadsWhatItWritesAndTheFirstVersionAsThePapersProtocol) {
               Protocol paper = *p;
               paper.splits.clear();
               paper.preshapes.clear();  // the first version had no frozen choices,
+              paper.params.clear();
               paper.table1_methods = {{"ga", 63}, {"random", 1}};  // ran random sampling once
               paper.table2_methods.erase(std::remove_if(paper.table2_methods.begin(), paper.table2_methods.end(),
                                                         [](const auto& m) { return m.first == "table_own"; }),

@@ -132,7 +132,7 @@ TEST(Scene, UnknownPreshapeListsTheAvailableOnes) {
   const Loaded l = LoadText(text);
   EXPECT_FALSE(l.scene.has_value());
   EXPECT_NE(l.messages.find("at 'preshape': preshape 'cup' is not in '"), std::string::npos) << l.messages;
-  EXPECT_NE(l.messages.find("(it has: mug, mug_wide, t_shape, statue, box, bottle, dev_s00_p130, dev_s00_p100, dev_s60_p120, dev_s90_p100, dev_s90_p080)"), std::string::npos) << l.messages;
+  EXPECT_NE(l.messages.find("(it has: mug, mug_wide, t_shape, statue, box, bottle, dev_s00_p130, dev_s00_p100, dev_s60_p120, dev_s90_p100, dev_s90_p080, dev_s90_p120)"), std::string::npos) << l.messages;
 }
 
 TEST(Scene, ParamsOverridesAreStrict) {

@@ -27,8 +27,9 @@ protocol:
     dev: {seed: 1, tune_scenes: 20, table1_scene: "scenes/4{object}-seed7.yaml"}
     test: {seed: 2, tune_scenes: 0, table1_scene: "generated"}
     final: {seed: 3, tune_scenes: 0, table1_scene: "generated"}
+  params: "configs/frozen.yaml"
   preshapes:
-    barrett: {A: dev_s00_p130, B: dev_s60_p120, C: dev_s90_p100, D: dev_s90_p080}
+    barrett: {A: t_shape, B: dev_s90_p120, C: dev_s90_p080, D: statue}
 params:
   cost.zeta: 0.02
   force_closure.solver: glpk
