@@ -1,11 +1,8 @@
 // graspsynth scene: writes a generated scene to stdout.
-#include <optional>
 #include <ostream>
 #include <stdexcept>
 
 #include "cli.h"
-#include "core/diagnostics.h"
-#include "hand/hand.h"
 #include "scene/random_scene.h"
 
 namespace graspsynth::cli {
@@ -71,23 +68,7 @@ int SceneCommand(const std::vector<std::string>& args, std::ostream& out, std::o
   scene.objects_dir = std::filesystem::absolute(scene.objects_dir).lexically_normal();
   scene.scene_dir = std::filesystem::absolute(scene.scene_dir).lexically_normal();
   scene.hand = std::filesystem::absolute(scene.hand).lexically_normal();
-  if (options.Has("preshape")) {
-    scene.preshape = options.values.at("preshape");
-    // The scene names the preshape; a name the hand does not have fails here, not at its first load.
-    Diagnostics diagnostics;
-    const std::optional<Hand> hand = Hand::Load(scene.hand, diagnostics);
-    if (!hand) {
-      err << diagnostics.FormatAll() << "graspsynth scene: the hand '" << scene.hand.string() << "' could not be loaded\n";
-      return 2;
-    }
-    if (!hand->FindPreshape(scene.preshape)) {
-      std::vector<std::string> names;
-      for (const Preshape& p : hand->preshapes()) names.push_back(p.name);
-      err << "graspsynth scene: --preshape '" << scene.preshape << "' is not in '" << hand->sidecar().preshapes.string()
-          << "' (it has: " << JoinNames(names) << ")\n";
-      return 2;
-    }
-  }
+  if (options.Has("preshape")) scene.preshape = options.values.at("preshape");
   if (scene.object_mesh.empty() && LibraryObjectName(scene.object).empty()) {
     return usage_error("unknown --object '" + scene.object + "' (expected A, B, C, D or a library object name)");
   }

@@ -11,7 +11,6 @@ Reads complete jobs only (scripts/raw_rows.py).
 
 import argparse
 import collections
-import math
 import sys
 from pathlib import Path
 
@@ -37,8 +36,7 @@ def compare(base, other):
         b = [other[obj][s] for s in scenes]
         d = [y - x for x, y in zip(a, b)]
         n = len(d)
-        mean = sum(d) / n
-        se = math.sqrt(sum((x - mean) ** 2 for x in d) / (n - 1) / n) if n > 1 else float("nan")
+        mean, se = raw_rows.mean_se(d)
         z = mean / se if se > 0 else float("nan")
         out.append((obj, n, 100 * sum(a) / n, 100 * sum(b) / n, 100 * mean, 100 * se, z))
     return out

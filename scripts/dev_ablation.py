@@ -81,10 +81,7 @@ def table1(rows, obj):
             rnd.append(r["valid"] == "1")
     if not runs or not rnd:
         return None
-    rates = [sum(v) / len(v) for v in runs.values()]
-    n = len(rates)
-    ga = sum(rates) / n
-    se_ga = math.sqrt(sum((x - ga) ** 2 for x in rates) / (n - 1) / n) if n > 1 else float("nan")
+    ga, se_ga = raw_rows.mean_se([sum(v) / len(v) for v in runs.values()])
     p = sum(rnd) / len(rnd)
     se_r = math.sqrt(p * (1 - p) / len(rnd))
     z = (ga - p) / math.hypot(se_ga, se_r) if math.hypot(se_ga, se_r) > 0 else float("nan")

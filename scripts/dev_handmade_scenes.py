@@ -22,7 +22,6 @@ import random
 from pathlib import Path
 
 T_HALF = (0.15, 0.025, 0.15)   # the T's bounding half-extents (x, y, z); cross-bar z 0.10..0.15, stem |x| <= 0.025
-CROSS_BOTTOM = 0.10
 SUPPORT_Z = -0.152
 BOX_HALF = (0.10, 0.05, 0.10)  # objects/box_big_1
 MUGS = {  # mesh: (radius of the body, reach of the handle along local +x, half height)
@@ -85,8 +84,9 @@ def rack(rng):
     return what, text
 
 
-def boxes_of(centre_xy):
-    return [(centre_xy[0] - BOX_HALF[0], centre_xy[0] + BOX_HALF[0], centre_xy[1] - BOX_HALF[1], centre_xy[1] + BOX_HALF[1])]
+def box_rect(centre_xy):
+    """A box of crockery's outline in plan: (x0, x1, y0, y1)."""
+    return (centre_xy[0] - BOX_HALF[0], centre_xy[0] + BOX_HALF[0], centre_xy[1] - BOX_HALF[1], centre_xy[1] + BOX_HALF[1])
 
 
 def mug_discs(x, y, yaw, stem):
@@ -113,12 +113,7 @@ def table(rng):
     shifts = [rng.uniform(-0.08, 0.08), rng.uniform(-0.08, 0.08)]  # along x (-0.06, 0.06)
     box_z = SUPPORT_Z + 0.002 + BOX_HALF[2]
     centres = [(shifts[0], -(T_HALF[1] + gaps[0] + BOX_HALF[1])), (shifts[1], T_HALF[1] + gaps[1] + BOX_HALF[1])]
-    text = box_mesh_text = ""
-    for name, c in zip(("box_front", "box_back"), centres):
-        box_mesh_text += ("  - name: %s\n    mesh: ../objects/box_big_1.obj\n    collision: ../objects/box_big_1_pieces.obj\n"
-                          "    decomposition: ../objects/box_big_1_primitives.yaml\n"
-                          "    pose: {position: [%s, %s, %s], orientation: [1, 0, 0, 0]}\n" % (name, f(c[0]), f(c[1]), f(box_z)))
-    text += box_mesh_text
+    text = "".join(mesh(name, "box_big_1", (c[0], c[1], box_z), 0.0) for name, c in zip(("box_front", "box_back"), centres))
     t_cross = (-T_HALF[0], T_HALF[0], -T_HALF[1], T_HALF[1])   # in plan, the T is one rectangle
     # A mug on each box, level with the cross-bar: its body on the box top, clear of the T.
     for k, c in enumerate(centres):
@@ -136,7 +131,7 @@ def table(rng):
         text += mesh("%s_on_%s" % (stem, ("front_box", "back_box")[k]), stem, (x, y, top + half + 0.0005), yaw)
     # Four mugs on the table around the stem (under the cross-bar, which is higher than any
     # mug), clear of the stem, the boxes and each other.
-    rects = [(-0.025, 0.025, -T_HALF[1], T_HALF[1])] + [r for c in centres for r in boxes_of(c)]
+    rects = [(-0.025, 0.025, -T_HALF[1], T_HALF[1])] + [box_rect(c) for c in centres]
     placed = []
     for k in range(4):
         stem = rng.choice(sorted(MUGS))

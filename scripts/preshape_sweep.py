@@ -2,6 +2,7 @@
 """Choose a preshape per object on the dev split: run the GA with each candidate of a grid.
 
     scripts/preshape_sweep.py --out /tmp/sweep --confirm      # the procedure that chose them
+    scripts/preshape_sweep.py --report DIR/sweep.csv             # a sweep CSV as Markdown tables
     scripts/preshape_sweep.py --out /tmp/sweep [--hand barrett] [--scenes 10] [--runs 2]
                               [--first-scene 0] [--jobs 2] [--candidates FILE.yaml]
                               [--objects A,B,C,D] [--params FILE] [--binary FILE] [--confirm]
@@ -129,13 +130,52 @@ def summarise(args, names):
             for group, scenes in groups.items():
                 if group != "generated" and not scenes:
                     continue
-                rates = [sum(per_scene[k]) / len(per_scene[k]) for k in scenes]
-                n = len(rates)
-                mean = sum(rates) / n if n else float("nan")
-                se = (math.sqrt(sum((x - mean) ** 2 for x in rates) / (n - 1) / n) if n > 1 else float("nan"))
+                mean, se = raw_rows.mean_se([sum(per_scene[k]) / len(per_scene[k]) for k in scenes])
                 out.append({"candidate": name, "object": obj if group == "generated" else obj + ":" + group,
-                            "scenes": n, "percent": 100 * mean, "se": 100 * se})
+                            "scenes": len(scenes), "percent": 100 * mean, "se": 100 * se})
     return out
+
+
+def kinds_means(table):
+    """For an object also run on dev hand-made scenes (rows 'A:1-rack', ...): per candidate, each
+    kind's percent and the mean over its kinds, generated scenes included, equal weights (the
+    rule the T's preshape is chosen by: the kinds of scene it is reported in). Best first."""
+    by = {}
+    for r in table:
+        obj, _, kind = r["object"].partition(":")
+        by.setdefault(obj, {}).setdefault(r["candidate"], {})[kind or "generated"] = r
+    out = {}
+    for obj, candidates in by.items():
+        if not any(len(kinds) > 1 for kinds in candidates.values()):
+            continue
+        ranked = [(sum(k["percent"] for k in kinds.values()) / len(kinds), name, kinds) for name, kinds in candidates.items()]
+        out[obj] = sorted(ranked, key=lambda t: -t[0])
+    return out
+
+
+def markdown(table):
+    """The sweep as Markdown tables: per object, candidates best first, ± one SE (scene as unit);
+    for an object with hand-made kinds, one column per kind and their mean (kinds_means)."""
+    lines = []
+    kinds = kinds_means(table)
+    for obj in dict.fromkeys(r["object"].partition(":")[0] for r in table):
+        if obj in kinds:
+            names = list(kinds[obj][0][2])
+            lines += ["", "object %s:" % obj, "", "| candidate | " + " | ".join("%s (%d)" % (k, kinds[obj][0][2][k]["scenes"]) for k in names) + " | mean of the kinds |",
+                      "|---|" + "---|" * (len(names) + 1)]
+            for mean, name, ks in kinds[obj]:
+                lines.append("| `%s` | " % name + " | ".join("%.1f ± %.1f" % (ks[k]["percent"], ks[k]["se"]) if k in ks else "–" for k in names)
+                             + " | %.1f |" % mean)
+        else:
+            ranked = sorted((r for r in table if r["object"] == obj), key=lambda r: -r["percent"])
+            lines += ["", "object %s:" % obj, "", "| candidate | percent valid (scenes) |", "|---|---|"]
+            lines += ["| `%s` | %.1f ± %.1f (%d) |" % (r["candidate"], r["percent"], r["se"], r["scenes"]) for r in ranked]
+    return "\n".join(lines[1:])
+
+
+def read_csv(path):
+    return [{"candidate": r["candidate"], "object": r["object"], "scenes": int(r["scenes"]),
+             "percent": float(r["percent"]), "se": float(r["se"])} for r in raw_rows.read_rows(path)]
 
 
 def write_csv(path, table, comment):
@@ -182,7 +222,7 @@ def confirm(args, grid, table):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", required=True)
+    ap.add_argument("--out", help="the sweep's folder (required unless --report)")
     ap.add_argument("--hand", default="barrett")
     ap.add_argument("--objects", default="A,B,C,D")
     ap.add_argument("--scenes", type=int, default=10)
@@ -196,9 +236,15 @@ def main():
     ap.add_argument("--params", default=str(ROOT / "configs" / "glpk.yaml"),
                     help="the parameters every bench runs with (default configs/glpk.yaml)")
     ap.add_argument("--binary", default=str(BINARY), help="the graspsynth to run (default build/apps/graspsynth)")
+    ap.add_argument("--report", metavar="CSV", help="only print a sweep CSV (this script's) as Markdown tables")
     ap.add_argument("--confirm", action="store_true",
                     help="then re-run the best three per object on dev scenes 10-19 (3 runs) and pick the best")
     args = ap.parse_args()
+    if args.report:
+        print(markdown(read_csv(args.report)))
+        return
+    if not args.out:
+        ap.error("--out is required")
     if args.first_scene + args.scenes > 20:
         sys.exit("preshape_sweep.py: the dev split tunes on generated scenes 0-19 only")
     if args.candidates:
@@ -217,6 +263,8 @@ def main():
     for obj in dict.fromkeys(r["object"] for r in table):
         ranked = sorted((r for r in table if r["object"] == obj and r["scenes"]), key=lambda r: -r["percent"])
         print("object %s:" % obj, ", ".join("%s %.1f±%.1f" % (r["candidate"], r["percent"], r["se"]) for r in ranked[:6]))
+    for obj, ranked in kinds_means(table).items():
+        print("object %s, mean of its kinds:" % obj, ", ".join("%s %.1f" % (name, mean) for mean, name, _ in ranked[:6]))
     if args.confirm:
         confirm(args, grid, table)
 

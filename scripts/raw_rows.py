@@ -3,6 +3,18 @@ xz), shared by the scripts that read them."""
 import csv
 import glob
 import lzma
+import math
+
+
+def mean_se(values):
+    """The mean of per-unit values (a run's or a scene's rate: the unit of every interval) and its
+    standard error over the units; nan for the mean with no units, for the SE with fewer than two."""
+    n = len(values)
+    if n == 0:
+        return float("nan"), float("nan")
+    mean = sum(values) / n
+    se = math.sqrt(sum((x - mean) ** 2 for x in values) / (n - 1) / n) if n > 1 else float("nan")
+    return mean, se
 
 
 def raw_files(dirs):

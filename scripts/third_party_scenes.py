@@ -35,6 +35,9 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import raw_rows  # noqa: E402
+
 ROOT = Path(__file__).resolve().parent.parent
 
 # (mesh file under --external, scene seed, preshape, why this preshape)
@@ -112,10 +115,7 @@ def report(out):
         rows.setdefault(scene, {}).setdefault(method, []).append((valid, validated))
     def estimate(runs):
         rates = [100.0 * v / n for v, n in runs if n]
-        if not rates:
-            return float("nan"), float("nan"), 0
-        mean = sum(rates) / len(rates)
-        se = math.sqrt(sum((x - mean) ** 2 for x in rates) / (len(rates) - 1) / len(rates)) if len(rates) > 1 else float("nan")
+        mean, se = raw_rows.mean_se(rates)
         return mean, se, len(rates)
 
     lines = ["scene,ga_runs,ga_percent,ga_se,random_runs,random_percent,random_se,z,verdict"]

@@ -247,6 +247,12 @@ const Preshape* Hand::FindPreshape(const std::string& name) const {
   return nullptr;
 }
 
+std::vector<std::string> Hand::PreshapeNames() const {
+  std::vector<std::string> names;
+  for (const Preshape& p : preshapes_) names.push_back(p.name);
+  return names;
+}
+
 int Hand::ClosingSign(const std::string& joint) const {
   for (const auto& [name, sign] : sidecar_.closing)
     if (name == joint) return sign;

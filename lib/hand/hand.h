@@ -84,6 +84,8 @@ class Hand {
   const std::vector<Preshape>& preshapes() const { return preshapes_; }
   /// nullptr when absent.
   const Preshape* FindPreshape(const std::string& name) const;
+  /// The preshapes' names, in the file's order (for "it has: ..." messages).
+  std::vector<std::string> PreshapeNames() const;
 
   /// Joints with a value of their own (every non-fixed joint that follows no coupling).
   std::vector<std::string> ActuatedJoints() const;

@@ -90,6 +90,9 @@ CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, Ha
     throw std::invalid_argument(
         "CostModel: needs object samples, one safety cost per sample, one distal (and fixed) flag per hand sample");
   }
+  fingertip_fit_ = params_.fit_set == "min";
+  check_backoff_ = params_.approach_check == "backoff";
+  fit_at_backoff_ = params_.fit_at == "backoff";
   const double a = params_.direction_weight;
   index_ = std::make_unique<Index>(object_samples_, object_samples_.size(), a);
   surface_count = std::min(surface_count, object_samples_.size());
@@ -178,7 +181,7 @@ CostTerms CostModel::Fit(const Hpo& hpo) const {
   CostTerms terms;
   const double f_all = n_all ? sum_all / n_all : std::numeric_limits<double>::infinity();
   const double f_distal = n_distal ? sum_distal / n_distal : std::numeric_limits<double>::infinity();
-  terms.distal_set = params_.fit_set == "min" && f_distal < f_all;
+  terms.distal_set = fingertip_fit_ && f_distal < f_all;
   terms.fit = terms.distal_set ? f_distal : f_all;
   terms.safety = terms.distal_set ? unsafe_distal : unsafe_all;
   terms.approach = 1;
@@ -195,7 +198,7 @@ CostTerms CostModel::Evaluate(const Hpo& hpo, ContactQuery& query) const {
     return Blocked(0);
   }
   CostTerms terms = Fit(hpo);
-  if (params_.approach_check == "backoff" && !PathClear(hpo, terms.depth, query)) return Blocked(terms.depth);
+  if (check_backoff_ && !PathClear(hpo, terms.depth, query)) return Blocked(terms.depth);
   return terms;
 }
 
@@ -223,7 +226,7 @@ bool CostModel::PathClear(const Hpo& hpo, double distance, ContactQuery& query) 
 }
 
 Candidate CostModel::Assess(const Hpo& hpo, ContactQuery& query) const {
-  if (params_.fit_at != "backoff") return {hpo, Evaluate(hpo, query)};
+  if (!fit_at_backoff_) return {hpo, Evaluate(hpo, query)};
   if (query.MaxPenetration(*cylinder_shape_, hpo.Pose(), BodyFilter::kObstacles, Against::kPieces) > 0) {
     return {hpo, Blocked(0)};
   }

@@ -100,6 +100,10 @@ class CostModel {
   size_t surface_count_{SIZE_MAX};        ///< how many object samples are on the true surface (with surface_index_)
   std::unique_ptr<Index> unsafe_index_;   ///< over the unsafe object samples, when S counts all within γ
   std::unique_ptr<CollisionShape> cylinder_shape_;
+  // The string options, read once (every cost evaluation branches on them).
+  bool fingertip_fit_{true};   ///< fit_set "min": the fingertips' mean may stand for F
+  bool check_backoff_{false};  ///< approach_check "backoff"
+  bool fit_at_backoff_{false};  ///< fit_at "backoff"
 };
 
 /// Seeds (paper Eq. 1): among samples whose CylCM exceeds `cylinder_length`, draw `count` with

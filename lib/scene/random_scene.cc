@@ -11,6 +11,7 @@
 #include "core/pose.h"
 #include "geometry/convex_hull.h"
 #include "geometry/mesh_io.h"
+#include "hand/hand.h"
 #include "world/world.h"
 
 namespace graspsynth {
@@ -86,6 +87,18 @@ std::string RandomSceneYaml(const RandomSceneOptions& options) {
     throw std::invalid_argument("unknown object '" + options.object +
                                 "' (expected A, B, C, D or one of: t_shape, mug_small, mug_large, dog_statue, "
                                 "box_big_1, box_big_2, pitcher, ketchup)");
+  }
+  // The preshape the scene will name must be one of the hand's: say so now, not at the scene's
+  // first load.
+  const std::string preshape = options.preshape.empty() ? DefaultPreshapeFor(object) : options.preshape;
+  {
+    Diagnostics diagnostics;
+    const std::optional<Hand> hand = Hand::Load(options.hand, diagnostics);
+    if (!hand) throw std::invalid_argument(diagnostics.FormatAll() + "the hand '" + options.hand.string() + "' could not be loaded");
+    if (!hand->FindPreshape(preshape)) {
+      throw std::invalid_argument("preshape '" + preshape + "' is not in '" + hand->sidecar().preshapes.string() +
+                                  "' (it has: " + JoinNames(hand->PreshapeNames()) + ")");
+    }
   }
   const std::filesystem::path objects_rel = options.objects_dir.lexically_proximate(options.scene_dir);
   const std::filesystem::path hand_rel = options.hand.lexically_proximate(options.scene_dir);
@@ -191,7 +204,7 @@ std::string RandomSceneYaml(const RandomSceneOptions& options) {
     out << "    pose: {position: " << Vec(b.position) << ", orientation: " << Vec(b.orientation) << "}\n";
   }
   out << "hand: " << hand_rel.generic_string() << "\n";
-  out << "preshape: " << (options.preshape.empty() ? DefaultPreshapeFor(object) : options.preshape) << "\n";
+  out << "preshape: " << preshape << "\n";
   return out.str();
 }
 

@@ -28,7 +28,8 @@ struct RandomSceneOptions {
 
 /// The scene as YAML text. Throws std::runtime_error when the library files are missing or an
 /// obstacle cannot be placed within max_attempts, std::invalid_argument for an unknown object, an
-/// object mesh that does not read or has no volume, or an object mesh without a preshape.
+/// object mesh that does not read or has no volume, an object mesh without a preshape, a hand that
+/// does not load, or a preshape (given, or the object's class default) the hand does not have.
 std::string RandomSceneYaml(const RandomSceneOptions& options);
 
 /// The seed of generated scene `index` of `object` in a benchmark with seed `base` (SplitMix64

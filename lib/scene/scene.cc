@@ -231,10 +231,8 @@ std::optional<Scene> LoadScene(const std::filesystem::path& path, const Params& 
   if (scene.hand && preshape_value && !scene.preshape.empty()) {
     const Preshape* preshape = scene.hand->FindPreshape(scene.preshape);
     if (!preshape) {
-      std::vector<std::string> names;
-      for (const Preshape& p : scene.hand->preshapes()) names.push_back(p.name);
       preshape_value->Error("preshape '" + scene.preshape + "' is not in '" + scene.hand->sidecar().preshapes.string() +
-                            "' (it has: " + JoinNames(names) + ")");
+                            "' (it has: " + JoinNames(scene.hand->PreshapeNames()) + ")");
     } else {
       const Admissibility a = CheckAdmissible(*scene.hand, *preshape, scene.params);
       if (!a.admissible) preshape_value->Error("preshape '" + scene.preshape + "' is not admissible: " + a.explanation);

@@ -10,12 +10,12 @@ obstacles:
     mesh: ../objects/box_big_1.obj
     collision: ../objects/box_big_1_pieces.obj
     decomposition: ../objects/box_big_1_primitives.yaml
-    pose: {position: [0.0768, -0.0856, -0.0500], orientation: [1, 0, 0, 0]}
+    pose: {position: [0.0768, -0.0856, -0.0500], orientation: [1.000000000, 0, 0, 0.000000000]}
   - name: box_back
     mesh: ../objects/box_big_1.obj
     collision: ../objects/box_big_1_pieces.obj
     decomposition: ../objects/box_big_1_primitives.yaml
-    pose: {position: [0.0069, 0.0904, -0.0500], orientation: [1, 0, 0, 0]}
+    pose: {position: [0.0069, 0.0904, -0.0500], orientation: [1.000000000, 0, 0, 0.000000000]}
   - name: mug_small_on_front_box
     mesh: ../objects/mug_small.obj
     collision: ../objects/mug_small_pieces.obj

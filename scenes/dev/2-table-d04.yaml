@@ -10,12 +10,12 @@ obstacles:
     mesh: ../objects/box_big_1.obj
     collision: ../objects/box_big_1_pieces.obj
     decomposition: ../objects/box_big_1_primitives.yaml
-    pose: {position: [-0.0516, -0.0947, -0.0500], orientation: [1, 0, 0, 0]}
+    pose: {position: [-0.0516, -0.0947, -0.0500], orientation: [1.000000000, 0, 0, 0.000000000]}
   - name: box_back
     mesh: ../objects/box_big_1.obj
     collision: ../objects/box_big_1_pieces.obj
     decomposition: ../objects/box_big_1_primitives.yaml
-    pose: {position: [-0.0645, 0.0839, -0.0500], orientation: [1, 0, 0, 0]}
+    pose: {position: [-0.0645, 0.0839, -0.0500], orientation: [1.000000000, 0, 0, 0.000000000]}
   - name: mug_large_on_front_box
     mesh: ../objects/mug_large.obj
     collision: ../objects/mug_large_pieces.obj

@@ -220,7 +220,7 @@ TEST(SceneCommand, BadObjectMeshUsageExitsTwoWithOneMessage) {
       {{"scene", "--object-mesh", (dir / "missing.ply").string(), "--preshape", "mug", "--seed", "1"}, "missing.ply: no such file"},
       {{"scene", "--object-mesh", flat, "--preshape", "mug", "--seed", "1"}, "flat or degenerate"},
       {{"scene", "--object-mesh", junk, "--preshape", "mug", "--seed", "1"}, "junk.obj"},
-      {{"scene", "--object-mesh", mug, "--preshape", "mugg", "--seed", "1"}, "--preshape 'mugg' is not in"},
+      {{"scene", "--object-mesh", mug, "--preshape", "mugg", "--seed", "1"}, "preshape 'mugg' is not in"},
       {{"scene", "--object", "B", "--preshape", "mugg", "--seed", "1"}, "(it has: mug, mug_wide, t_shape"},
   };
   for (const auto& [args, message] : cases) {

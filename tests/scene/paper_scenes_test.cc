@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -68,10 +69,21 @@ std::vector<std::string> DevScenes() {
   return names;
 }
 INSTANTIATE_TEST_SUITE_P(DevScenes, PaperScene, ::testing::ValuesIn(DevScenes()));
-TEST(PaperScenes, EachKindHasEightDevVersions) {
-  int kinds[3] = {0, 0, 0};
-  for (const std::string& name : DevScenes()) ++kinds[name[4] - '1'];
-  for (int count : kinds) EXPECT_EQ(count, 8);
+// The committed dev scenes are exactly what their generator writes (so the scenes a choice was
+// made on can be made again from the script and its seed).
+TEST(PaperScenes, TheDevScenesAreTheGeneratorsOutput) {
+  const auto dir = testing::FreshTempDir("dev_scenes");
+  const std::string command = "python3 " + (testing::SourceDir() / "scripts/dev_handmade_scenes.py").string() +
+                              " --out " + (dir / "dev").string() + " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::vector<std::string> written;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "dev")) written.push_back("dev/" + entry.path().filename().string());
+  std::sort(written.begin(), written.end());
+  EXPECT_EQ(written, DevScenes());
+  for (const std::string& name : written) {
+    EXPECT_EQ(testing::ReadText(dir / name), testing::ReadText(testing::SourceDir() / "scenes" / name)) << name;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(PaperScenes, TheGaFindsValidGraspsInEachScene) {
