@@ -21,6 +21,7 @@ const char kUsage[] =
     "  bench             run the paper's benchmark protocol (sharded, resumable), raw rows\n"
     "  tables DIR...     the paper's tables (CSV) from the raw rows of benches/shards\n"
     "  verify SCENE GRASPS  re-check valid grasps with the independent verifier (or --bench DIR)\n"
+    "  export SCENE GRASPS  the scene and its grasps as binary glTF and a viewer page\n"
     "\n"
     "Run 'graspsynth COMMAND --help' for a command's options. Exit status: 0 ok, 1 the job\n"
     "failed, 2 bad usage or bad input.\n";
@@ -100,7 +101,8 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   if (command == "bench") return BenchCommand(args, out, err);
   if (command == "tables") return TablesCommand(args, out, err);
   if (command == "verify") return VerifyCommand(args, out, err);
-  err << "graspsynth: unknown command '" << command << "' (expected one of: run, check, scene, bench, tables, verify)\n\n" << kUsage;
+  if (command == "export") return ExportCommand(args, out, err);
+  err << "graspsynth: unknown command '" << command << "' (expected one of: run, check, scene, bench, tables, verify, export)\n\n" << kUsage;
   return 2;
 }
 

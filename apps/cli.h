@@ -20,6 +20,7 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
 int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int TablesCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int VerifyCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 /// A non-negative decimal integer, the whole string; false otherwise.
 bool ParseUnsigned(const std::string& text, uint64_t* value);

@@ -1,6 +1,6 @@
 # One target per stage; the allowed edges are listed in lib/README.md.
 graspsynth_stage(core
-  SOURCES core/diagnostics.cc core/yaml_reader.cc core/pose.cc core/files.cc core/number.cc
+  SOURCES core/diagnostics.cc core/yaml_reader.cc core/pose.cc core/files.cc core/number.cc core/content_hash.cc
   DEPS Eigen3::Eigen yaml-cpp)
 graspsynth_stage(geometry
   SOURCES geometry/mesh.cc geometry/primitive.cc geometry/mesh_io.cc geometry/sampling.cc
@@ -49,6 +49,11 @@ graspsynth_stage(methods
 graspsynth_stage(run
   SOURCES run/run.cc
   DEPS graspsynth::methods graspsynth::io)
+# The export of a scene and its grasps: binary glTF (tinygltf, Debian's shared library) and the
+# self-contained viewer page.
+graspsynth_stage(export
+  SOURCES export/scene_export.cc
+  DEPS graspsynth::scene graspsynth::io TinyGLTF::TinyGLTF)
 graspsynth_stage(protocol
   SOURCES protocol/bench.cc protocol/tables.cc
   DEPS graspsynth::run graspsynth::io)

@@ -71,3 +71,14 @@ graspsynth_test(verify_test SOURCES verify/verify_test.cc
   DEPS graspsynth::verify graspsynth::hand graspsynth::geometry graspsynth::forceclosure)
 graspsynth_test(verify_end_to_end_test SOURCES verify/verify_end_to_end_test.cc DEPS graspsynth_cli
   PROPERTIES COST 2000)
+
+# The export (lib/export, `graspsynth export`) read back by an independent glTF reader in Python,
+# and the viewer page in headless Chromium (skipped, exit 77, where Chromium is absent).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME export_glb_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/export/export_test.py $<TARGET_FILE:graspsynth>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/export_work)
+add_test(NAME viewer_browser_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.py $<TARGET_FILE:graspsynth>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_work)
+set_tests_properties(viewer_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 COST 1000)

@@ -173,4 +173,9 @@ double DistanceToMesh(const Mesh& mesh, const Eigen::Vector3d& p) {
   return best;
 }
 
+void HashMesh(ContentHash& hash, const Mesh& mesh) {
+  for (const Eigen::Vector3d& v : mesh.vertices) hash.Bytes(v.data(), 3 * sizeof(double));
+  for (const Eigen::Vector3i& t : mesh.triangles) hash.Bytes(t.data(), 3 * sizeof(int));
+}
+
 }  // namespace graspsynth

@@ -4,6 +4,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "core/content_hash.h"
+
 namespace graspsynth {
 
 /// An indexed triangle mesh in its own frame. Triangles are counter-clockwise seen from outside
@@ -56,5 +58,8 @@ Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Ve
 
 /// Distance from p to the closest point on the mesh (every triangle).
 double DistanceToMesh(const Mesh& mesh, const Eigen::Vector3d& p);
+
+/// Adds the mesh's vertices and triangles, bit for bit, to a content hash.
+void HashMesh(ContentHash& hash, const Mesh& mesh);
 
 }  // namespace graspsynth

@@ -262,7 +262,7 @@ std::string WriteGraspJson(const GraspFile& f) {
   Json top;
   top["schema"] = f.schema;
   top["validated"] = f.validated;
-  top["scene"] = f.scene, top["hand"] = f.hand, top["urdf"] = f.urdf;
+  top["scene"] = f.scene, top["scene_digest"] = f.scene_digest, top["hand"] = f.hand, top["urdf"] = f.urdf;
   top["preshape"] = f.preshape, top["method"] = f.method, top["seed"] = f.seed;
   Json params = Json::object();
   for (const auto& [key, value] : f.params) params[key] = ParamJson(value);
@@ -308,6 +308,7 @@ GraspFile ReadGraspJson(const std::string& text, const std::string& origin) {
   if (f.schema.rfind("graspsynth.grasps/", 0) != 0) Fail(origin, "schema", "expected graspsynth.grasps/1, found '" + f.schema + "'");
   f.validated = GetBool(j, "validated", origin, "");
   f.scene = GetString(j, "scene", origin, ""), f.hand = GetString(j, "hand", origin, "");
+  if (j.contains("scene_digest")) f.scene_digest = GetString(j, "scene_digest", origin, "");
   f.urdf = GetString(j, "urdf", origin, ""), f.preshape = GetString(j, "preshape", origin, "");
   f.method = GetString(j, "method", origin, "");
   const Json& seed = Get(j, "seed", origin, "");

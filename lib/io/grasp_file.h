@@ -85,6 +85,8 @@ struct GraspFile {
   std::string schema{"graspsynth.grasps/1"};
   bool validated{false};  ///< whether the run validated its grasps (run --validate 0: not)
   std::string scene, hand, urdf, preshape, method;
+  /// SceneDigest of the scene the run planned in (empty in files written before it existed).
+  std::string scene_digest;
   uint64_t seed{0};
   /// Every parameter in force, flattened (key → value as text; numbers are written as numbers).
   std::vector<std::pair<std::string, std::string>> params;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/content_hash.h"
+
 namespace graspsynth {
 
 /// One grasp of a table.
@@ -40,20 +42,5 @@ std::optional<GraspTableFile> ReadGraspTableFile(const std::string& text);
 
 /// The version line the file carries; part of every table cache key.
 const char* GraspTableFileVersion();
-
-/// FNV-1a, 64 bits: the content hash behind cache keys.
-class ContentHash {
- public:
-  void Bytes(const void* data, size_t n);
-  /// The text and a terminating zero byte, so that ("ab", "c") and ("a", "bc") differ.
-  void Text(const std::string& s);
-  /// A file's bytes as Text (an unreadable file hashes as empty).
-  void File(const std::string& path);
-  /// 16 lower-case hex digits.
-  std::string Hex() const;
-
- private:
-  uint64_t h_{14695981039346656037ull};  // the FNV-1a 64-bit offset basis
-};
 
 }  // namespace graspsynth

@@ -24,11 +24,6 @@ using internal::SubsampleInOrder;
 // so that tables cached by an older build are rebuilt, not reused.
 constexpr char kTableBuildRevision[] = "build 2: hulls of nearly coplanar wrenches retried joggled";
 
-void HashMesh(ContentHash& f, const graspsynth::Mesh& m) {
-  for (const Eigen::Vector3d& v : m.vertices) f.Bytes(v.data(), 3 * sizeof(double));
-  for (const Eigen::Vector3i& t : m.triangles) f.Bytes(t.data(), 3 * sizeof(int));
-}
-
 // The object in its own frame: its centroid (area-weighted over the surface) and max radius.
 void ObjectFrameStats(const Mesh& mesh, Eigen::Vector3d* centroid, double* radius) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();

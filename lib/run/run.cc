@@ -118,6 +118,7 @@ GraspFile MakeGraspFile(const Scene& scene, const std::string& scene_path, const
   GraspFile f;
   f.validated = r.validated;
   f.scene = scene_path;
+  f.scene_digest = SceneDigest(scene);
   f.hand = hand.name();
   f.urdf = hand.sidecar().urdf.string();
   f.preshape = scene.preshape;

@@ -265,6 +265,18 @@ ObjectSamples SampleSceneObject(const Scene& scene) {
   return samples;
 }
 
+std::string SceneDigest(const Scene& scene) {
+  ContentHash hash;
+  auto add = [&](const SceneBody& body) {
+    hash.Text(body.name);
+    hash.Bytes(body.X_WB.matrix().data(), 16 * sizeof(double));
+    HashMesh(hash, body.geometry->surface);
+  };
+  add(scene.object);
+  for (const SceneBody& obstacle : scene.obstacles) add(obstacle);
+  return hash.Hex();
+}
+
 std::string SceneSummary(const Scene& scene) {
   std::ostringstream out;
   auto describe = [&](const SceneBody& b) {

@@ -55,6 +55,12 @@ std::unique_ptr<World> MakeWorld(const Scene& scene, const WorldParams& params =
 /// samples (exact normals for primitives) and hull samples, at params.sampling.object_spacing.
 ObjectSamples SampleSceneObject(const Scene& scene);
 
+/// A fingerprint of what the scene places in the world (16 hex digits): every body's name, pose
+/// and surface, bit for bit. Two loads of one scene agree wherever its files are; a scene with
+/// another seed, clutter or object differs. The grasp file records it, so that tools reading a
+/// grasp file (export, verify) can tell it belongs to the scene they are given.
+std::string SceneDigest(const Scene& scene);
+
 /// A short human-readable summary (what `check -v` prints).
 std::string SceneSummary(const Scene& scene);
 

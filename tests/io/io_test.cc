@@ -158,6 +158,7 @@ GraspFile SomeGraspFile() {
   GraspFile f;
   f.validated = true;
   f.scene = "scenes/4B-seed7.yaml", f.hand = "barrett", f.urdf = "hands/barrett/barrett.urdf", f.preshape = "mug";
+  f.scene_digest = "3ca0234fb8332cee";
   f.method = "ga", f.seed = 7;
   f.params = {{"cost.zeta", "0.02"}, {"force_closure.rho", "8"}, {"force_closure.solver", "glpk"}, {"ga.population", "160"}};
   f.object.mesh = "objects/mug_small.obj";

@@ -67,6 +67,26 @@ TEST(Scene, TheBundledSceneLoads) {
   EXPECT_NE(summary.find("object samples O_dp"), std::string::npos) << summary;
 }
 
+TEST(Scene, TheDigestNamesTheBodiesTheirPosesAndMeshes) {
+  Diagnostics d;
+  auto b = LoadScene(SourceDir() / "scenes/4B-seed7.yaml", Params{}, d);
+  auto b_again = LoadScene(SourceDir() / "scenes/4B-seed7.yaml", Params{}, d);
+  auto alone = LoadScene(SourceDir() / "scenes/mug_small_alone.yaml", Params{}, d);
+  ASSERT_TRUE(b && b_again && alone);
+  const std::string digest = SceneDigest(*b);
+  EXPECT_EQ(digest.size(), 16u);
+  EXPECT_EQ(SceneDigest(*b_again), digest);
+  // The same object at the same pose without its clutter is another scene.
+  EXPECT_NE(SceneDigest(*alone), digest);
+  // So is an obstacle moved by a micrometre, or renamed.
+  Scene moved = *b;
+  moved.obstacles[3].X_WB.translation().x() += 1e-6;
+  EXPECT_NE(SceneDigest(moved), digest);
+  Scene renamed = *b;
+  renamed.obstacles[0].name += "_x";
+  EXPECT_NE(SceneDigest(renamed), digest);
+}
+
 TEST(Scene, AMinimalSceneWithAPrimitiveObstacle) {
   const Loaded l = LoadText(MugScene());
   ASSERT_TRUE(l.scene.has_value()) << l.messages;
