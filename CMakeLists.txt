@@ -25,6 +25,7 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(assimp REQUIRED)
 find_package(urdfdom REQUIRED)
+pkg_check_modules(URDFDOM_PC QUIET urdfdom)  # its CMake package has no version file
 find_package(yaml-cpp REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(nanoflann REQUIRED)
@@ -34,6 +35,8 @@ find_package(TinyGLTF REQUIRED)
 find_package(Threads REQUIRED)
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
+file(STRINGS ${GLPK_INCLUDE_DIR}/glpk.h glpk_version_lines REGEX "^#define GLP_M(AJ|IN)OR_VERSION")
+string(REGEX REPLACE ".*GLP_MAJOR_VERSION +([0-9]+).*GLP_MINOR_VERSION +([0-9]+).*" "\\1.\\2" GLPK_VERSION "${glpk_version_lines}")
 add_library(graspsynth_glpk INTERFACE IMPORTED)
 target_include_directories(graspsynth_glpk INTERFACE ${GLPK_INCLUDE_DIR})
 target_link_libraries(graspsynth_glpk INTERFACE ${GLPK_LIBRARY})
@@ -53,6 +56,14 @@ endfunction()
 
 add_subdirectory(lib)
 add_subdirectory(apps)
+
+# `cmake --install build --prefix DIR`: the tool in DIR/bin, its data (hands, scenes, configs, the
+# viewer) in DIR/share/graspsynth, where the installed binary finds it ($GRASPSYNTH_DATA overrides).
+include(GNUInstallDirs)
+install(TARGETS graspsynth RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY hands scenes configs viewer DESTINATION ${CMAKE_INSTALL_DATADIR}/graspsynth)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} PATTERN "*.html" EXCLUDE)
 
 if(GRASPSYNTH_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

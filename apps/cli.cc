@@ -4,6 +4,9 @@
 
 #include <cstdlib>
 #include <ostream>
+#include <system_error>
+
+#include "protocol/bench.h"
 
 namespace graspsynth::cli {
 namespace {
@@ -23,13 +26,20 @@ const char kUsage[] =
     "  verify SCENE GRASPS  re-check valid grasps with the independent verifier (or --bench DIR)\n"
     "  export SCENE GRASPS  the scene and its grasps as binary glTF and a viewer page\n"
     "\n"
-    "Run 'graspsynth COMMAND --help' for a command's options. Exit status: 0 ok, 1 the job\n"
-    "failed, 2 bad usage or bad input.\n";
+    "Run 'graspsynth COMMAND --help' for a command's options; 'graspsynth --version' for what\n"
+    "built it. Exit status: 0 ok, 1 the job failed, 2 bad usage or bad input.\n";
 
 }  // namespace
 
 std::filesystem::path DataDir() {
   if (const char* env = std::getenv("GRASPSYNTH_DATA"); env && *env) return env;
+  // An installed binary: PREFIX/bin/graspsynth with its data in PREFIX/share/graspsynth.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "graspsynth";
+    if (std::filesystem::is_regular_file(installed / "configs" / "paper.yaml", ec)) return installed;
+  }
   return GRASPSYNTH_SOURCE_DIR;
 }
 
@@ -93,6 +103,14 @@ int Main(const std::vector<std::string>& args, std::ostream& out, std::ostream& 
   const std::string& command = args[0];
   if (command == "--help" || command == "-h" || command == "help") {
     out << kUsage;
+    return 0;
+  }
+  if (command == "--version" || command == "-V" || command == "version") {
+    const BuildIdentity build = ThisBuild();
+    out << build.tool << "\n"
+        << "git " << build.git << ", " << build.build_type << " build\n"
+        << "data " << DataDir().string() << "\n"
+        << "with " << build.dependencies << "\n";
     return 0;
   }
   if (command == "run") return RunCommand(args, out, err);

@@ -25,7 +25,8 @@ int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::
 /// A non-negative decimal integer, the whole string; false otherwise.
 bool ParseUnsigned(const std::string& text, uint64_t* value);
 
-/// The source tree holding hands/, scenes/ and configs/ ($GRASPSYNTH_DATA or the build's source dir).
+/// The folder holding hands/, scenes/, configs/ and viewer/: $GRASPSYNTH_DATA if set; else, for an
+/// installed binary (PREFIX/bin), PREFIX/share/graspsynth; else the source tree it was built from.
 std::filesystem::path DataDir();
 
 /// One long option: `--name` (with a value when has_value).

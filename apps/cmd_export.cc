@@ -6,13 +6,14 @@
 #include "core/files.h"
 #include "export/scene_export.h"
 #include "io/grasp_file.h"
+#include "methods/scene_models.h"
 
 namespace graspsynth::cli {
 namespace {
 
 const char kExportHelp[] =
-    "usage: graspsynth export SCENE.yaml GRASPS.json [--valid | --all | --rank N]\n"
-    "                         [--out FILE.glb] [--html FILE.html]\n"
+    "usage: graspsynth export SCENE.yaml GRASPS.json [--valid | --all | --rank N[,N...]]\n"
+    "                         [--samples] [--threads N] [--out FILE.glb] [--html FILE.html]\n"
     "\n"
     "Writes the scene (object, clutter, support) and the hand posed at each chosen grasp of a grasp\n"
     "file from 'graspsynth run --out GRASPS.json' as one binary glTF 2.0 file: the hand at the end\n"
@@ -23,7 +24,11 @@ const char kExportHelp[] =
     "\n"
     "  --valid        the grasps validation called valid (the default)\n"
     "  --all          every grasp the run proposed, valid or not\n"
-    "  --rank N       the grasp of rank N only\n"
+    "  --rank N,...   the grasps of these ranks only (valid or not)\n"
+    "  --samples      the object samples too, coloured by ConCM safety (red: unsafe, ConCM below\n"
+    "                 beta; yellow to green: safe) and, as a second layer, by CylCM (paper Figs. 8\n"
+    "                 and 3); computes the scene's clearance maps with its own parameters\n"
+    "  --threads N    threads for the clearance maps (default 1; the maps do not depend on it)\n"
     "  --out FILE     the .glb file\n"
     "  --html FILE    a viewer page with the model and the scripts inside (three.js from Debian's\n"
     "                 libjs-three, or $GRASPSYNTH_THREE): opens offline by double-clicking;\n"
@@ -45,7 +50,7 @@ std::vector<std::filesystem::path> ViewerScripts() {
 
 int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const ParsedOptions options =
-      ParseOptions(args, {{"help"}, {"valid"}, {"all"}, {"rank", true}, {"out", true}, {"html", true}});
+      ParseOptions(args, {{"help"}, {"valid"}, {"all"}, {"rank", true}, {"samples"}, {"threads", true}, {"out", true}, {"html", true}});
   auto usage_error = [&](const std::string& message) {
     err << "graspsynth export: " << message << "\n\n" << kExportHelp;
     return 2;
@@ -58,12 +63,25 @@ int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::
   if (options.positional.size() != 2) return usage_error("expected SCENE.yaml and GRASPS.json");
   if (options.Has("valid") + options.Has("all") + options.Has("rank") > 1) return usage_error("give one of --valid, --all and --rank");
   GraspSelection selection = options.Has("all") ? GraspSelection::kAll : GraspSelection::kValid;
-  uint64_t rank = 0;
+  std::vector<int> ranks;
   if (options.Has("rank")) {
-    if (!ParseUnsigned(options.values.at("rank"), &rank) || rank < 1 || rank > 1000000)
-      return usage_error("--rank '" + options.values.at("rank") + "' is not an integer in [1, 1000000]");
+    const std::string& text = options.values.at("rank");
+    size_t start = 0;
+    while (true) {
+      const size_t comma = text.find(',', start);
+      const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      uint64_t rank = 0;
+      if (!ParseUnsigned(item, &rank) || rank < 1 || rank > 1000000)
+        return usage_error("--rank '" + text + "': '" + item + "' is not an integer in [1, 1000000]");
+      ranks.push_back(static_cast<int>(rank));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
     selection = GraspSelection::kRank;
   }
+  uint64_t threads = 1;
+  if (options.Has("threads") && (!ParseUnsigned(options.values.at("threads"), &threads) || threads < 1 || threads > 256))
+    return usage_error("--threads '" + options.values.at("threads") + "' is not an integer in [1, 256]");
   const std::filesystem::path glb_path = options.Has("out") ? options.values.at("out") : "";
   const std::filesystem::path html_path = options.Has("html") ? options.values.at("html") : "";
   if (glb_path.empty() && html_path.empty()) return usage_error("give --out FILE.glb, --html FILE.html or both");
@@ -79,7 +97,7 @@ int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::
   try {
     if (!std::filesystem::is_regular_file(grasps_path)) throw std::invalid_argument(grasps_path.string() + ": no such file");
     file = ReadGraspJson(ReadFile(grasps_path), grasps_path.string());
-    chosen = SelectGrasps(file, selection, static_cast<int>(rank), grasps_path.string());
+    chosen = SelectGrasps(file, selection, ranks, grasps_path.string());
     Diagnostics diagnostics;
     const std::optional<Scene> scene = LoadScene(scene_path, Params{}, diagnostics);
     if (!scene) {
@@ -87,7 +105,19 @@ int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::
       return 2;
     }
     CheckGraspFileScene(file, *scene, grasps_path.string());
-    glb = ExportGlb(*scene, file, chosen, &counts);
+    SampleLayer samples;
+    if (options.Has("samples")) {
+      const SceneModels models = PrepareScene(*scene, static_cast<int>(threads));
+      const HandSidecar& sidecar = scene->hand->sidecar();
+      for (const DirectedPoint& p : models.samples.combined) samples.points.push_back(p.p);
+      samples.cone = models.maps.cone;
+      samples.cylinder = models.maps.cylinder;
+      samples.unsafe = models.maps.unsafe;
+      samples.cone_cap = sidecar.l_max;
+      samples.cylinder_cap = sidecar.l_max + sidecar.cylinder.length;
+      samples.beta = scene->params.clearance.safety_threshold;
+    }
+    glb = ExportGlb(*scene, file, chosen, &counts, options.Has("samples") ? &samples : nullptr);
     if (!html_path.empty()) {
       const std::filesystem::path page_template = DataDir() / "viewer" / "viewer.html";
       std::vector<std::string> scripts;
@@ -116,7 +146,9 @@ int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::
   out << "graspsynth export: " << chosen.size() << " grasp" << (chosen.size() == 1 ? "" : "s") << " (ranks";
   for (size_t k : chosen) out << " " << file.grasps[k].rank;
   out << "), " << counts.nodes << " nodes, " << counts.meshes << " meshes, " << counts.triangles << " triangles, " << counts.contacts
-      << " contacts\n";
+      << " contacts";
+  if (counts.samples) out << ", " << counts.samples << " samples";
+  out << "\n";
   if (!glb_path.empty()) out << "  wrote " << glb_path.string() << "\n";
   if (!html_path.empty()) out << "  wrote " << html_path.string() << " (open it in a browser)\n";
   return 0;

@@ -67,4 +67,4 @@ add_dependencies(graspsynth_protocol graspsynth_git_hash)
 target_include_directories(graspsynth_protocol PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(graspsynth_protocol PRIVATE
   GRASPSYNTH_VERSION="${PROJECT_VERSION}" GRASPSYNTH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  GRASPSYNTH_DEPENDENCIES="Eigen ${Eigen3_VERSION}, Bullet ${BULLET_VERSION}, Ipopt ${IPOPT_VERSION}, assimp ${assimp_VERSION}, yaml-cpp ${yaml-cpp_VERSION}, nlohmann-json ${nlohmann_json_VERSION}")
+  GRASPSYNTH_DEPENDENCIES="Eigen ${Eigen3_VERSION}, Bullet ${BULLET_VERSION}, Ipopt ${IPOPT_VERSION}, assimp ${assimp_VERSION}, yaml-cpp ${yaml-cpp_VERSION}, nlohmann-json ${nlohmann_json_VERSION}, urdfdom ${URDFDOM_PC_VERSION}, qhull ${Qhull_VERSION}, FCL ${fcl_VERSION}, tinygltf ${TinyGLTF_VERSION}, GLPK ${GLPK_VERSION}")

@@ -67,5 +67,21 @@ for name in 1-dish-rack 2-table-of-mugs 3-shelf 4A-seed7 4B-seed7 4C-seed7 4D-se
   echo "![$name: seed 1's grasps]($name-sheet.png)" >> "$out/README.md.tmp"
   echo >> "$out/README.md.tmp"
 done
+# Fig. 8 and Fig. 3: the samples of scene 4B coloured by the clearance maps, without the clutter.
+"$graspsynth" export "$root/scenes/4B-seed7.yaml" "$work/4B-seed7-1.json" --rank 1 --samples --html "$work/samples.html" >/dev/null
+for map in concm cylcm; do
+  "$root/scripts/render.sh" "$work/samples.html" "$out/4B-seed7-$map.png" --samples "$map" --hide clutter,hand,open,contacts --size 800x560
+done
+{
+  echo "## The clearance maps (paper Figs. 8 and 3)"
+  echo
+  echo "The object samples of scene 4B (\`graspsynth export --samples\`), the clutter hidden. Left, ConCM"
+  echo "safety: red where the cone map is below β (unsafe), yellow to green from β to its cap. Right,"
+  echo "CylCM: dark at 0, yellow at its cap."
+  echo
+  echo "| ConCM safety | CylCM |"
+  echo "|---|---|"
+  echo "| ![4B ConCM](4B-seed7-concm.png) | ![4B CylCM](4B-seed7-cylcm.png) |"
+} >> "$out/README.md.tmp"
 mv "$out/README.md.tmp" "$out/README.md"
 echo "pictures.sh: wrote $(ls "$out"/*.png | wc -l) PNGs and README.md in $out"

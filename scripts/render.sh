@@ -8,13 +8,14 @@
 #   --grasp R                       the grasp of rank R (default: the first in the page)
 #   --sheet                         a contact sheet of the first 16 grasps, coloured by valid / reason
 #   --hide LIST                     comma-separated: clutter, contacts, open, hand (the panel is always hidden)
+#   --samples concm|cylcm           the object samples coloured by a clearance map (a page from export --samples)
 #   --size WxH                      pixels (default 1000x700)
 # Environment: GRASPSYNTH (default build/apps/graspsynth), CHROMIUM (default chromium).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 [ $# -ge 2 ] || usage
-page= out= view=iso grasp= sheet= hide=panel size=1000x700 tmp=
+page= out= view=iso grasp= sheet= hide=panel size=1000x700 samples=
 if [[ "$1" == *.html ]]; then
   page=$1 out=$2; shift 2
 else
@@ -28,10 +29,12 @@ while [ $# -gt 0 ]; do
     --sheet) sheet=1; shift ;;
     --hide) hide="panel,${2:?--hide needs a list}"; shift 2 ;;
     --size) size=${2:?--size needs WxH}; shift 2 ;;
+    --samples) samples=${2:?--samples needs concm or cylcm}; shift 2 ;;
     *) echo "render.sh: unknown option '$1'" >&2; usage ;;
   esac
 done
 case "$view" in iso|front|top|approach) ;; *) echo "render.sh: --view '$view' is not one of iso, front, top, approach" >&2; exit 2 ;; esac
+case "$samples" in ''|concm|cylcm) ;; *) echo "render.sh: --samples '$samples' is not concm or cylcm" >&2; exit 2 ;; esac
 [[ "$size" =~ ^[0-9]+x[0-9]+$ ]] || { echo "render.sh: --size '$size' is not WxH" >&2; exit 2; }
 [[ "$out" == *.png ]] || { echo "render.sh: '$out' must end in .png" >&2; exit 2; }
 browser=${CHROMIUM:-$(command -v chromium || command -v chromium-browser || true)}
@@ -42,6 +45,7 @@ trap 'rm -rf "$work"' EXIT
 if [ -z "$page" ]; then
   selection=(--valid)
   [ -n "$sheet$grasp" ] && selection=(--all)
+  [ -n "$samples" ] && selection+=(--samples)
   "${GRASPSYNTH:-$root/build/apps/graspsynth}" export "$scene" "$grasps" "${selection[@]}" --html "$work/page.html" >/dev/null
   page=$work/page.html
 fi
@@ -49,6 +53,7 @@ fi
 fragment="view=$view&hide=$hide"
 [ -n "$grasp" ] && fragment+="&grasp=$grasp"
 [ -n "$sheet" ] && fragment+="&sheet=1"
+[ -n "$samples" ] && fragment+="&samples=$samples"
 flags=(--headless=new --user-data-dir="$work/profile" --no-first-run --hide-scrollbars --window-size="${size/x/,}"
        --virtual-time-budget=30000 --screenshot="$work/shot.png")
 [ "$(id -u)" -eq 0 ] && flags+=(--no-sandbox)   # Chromium will not start its sandbox as root

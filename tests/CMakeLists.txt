@@ -82,3 +82,7 @@ add_test(NAME viewer_browser_test
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.py $<TARGET_FILE:graspsynth>
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_work)
 set_tests_properties(viewer_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 COST 1000)
+
+# cmake --install into a temporary prefix: the installed binary finds its data there.
+add_test(NAME install_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/install_test.sh ${CMAKE_BINARY_DIR}
+                                   ${CMAKE_CURRENT_BINARY_DIR}/install_work)

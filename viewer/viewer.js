@@ -4,6 +4,7 @@
 //   grasp=R          show the grasp of rank R (default: the first in the file)
 //   view=V           iso (default), front, top or approach (along the grasp's approach direction)
 //   hide=A,B         hide parts: clutter, contacts, open, hand, panel
+//   samples=M        the object samples (export --samples) coloured by concm (safety) or cylcm
 //   all=1            every grasp at once
 //   sheet=1          a contact sheet: up to 16 grasps side by side, the hand coloured by outcome
 //   selftest=1       check the page from inside (what the browser test reads)
@@ -86,7 +87,7 @@
     // Frame the object and the shown hand: their bounding sphere fills the view.
     var box = new THREE.Box3();
     if (objectNode) box.expandByObject(objectNode);
-    if (grasps.length && grasps[i].closed) box.expandByObject(grasps[i].closed);
+    if (grasps.length && grasps[i].closed && hidden.indexOf('hand') < 0) box.expandByObject(grasps[i].closed);
     var sphere = new THREE.Sphere(centre.clone(), radius);
     if (!box.isEmpty()) box.getBoundingSphere(sphere);
     var fov = THREE.MathUtils ? THREE.MathUtils.degToRad(camera.fov) : THREE.Math.degToRad(camera.fov);
@@ -115,6 +116,19 @@
       if (g.contacts) g.contacts.visible = show('contacts') && document.getElementById('show-contacts').checked;
     });
     document.getElementById('panel').classList.toggle('hidden', !show('panel'));
+    var layer = document.getElementById('samples').value;
+    ['concm', 'cylcm'].forEach(function (m) {
+      var node = model.getObjectByName(sanitized('samples/' + m));
+      if (node) node.visible = layer === m;
+    });
+    // Coloured samples read better on a grey object.
+    if (objectNode) objectNode.traverse(function (o) {
+      if (!o.isMesh) return;
+      if (!o.userData.colour) o.userData.colour = o.material.color.clone();
+      o.material.color.copy(layer === 'none' ? o.userData.colour : new THREE.Color(0xb8b8b8));
+    });
+    var legend = { none: '', concm: 'red: unsafe (ConCM < β); yellow → green: safe', cylcm: 'dark → yellow: CylCM 0 → cap' };
+    document.getElementById('samples-legend').textContent = legend[layer] || '';
   }
 
   function fmt(x, digits) { return typeof x === 'number' ? x.toFixed(digits) : '–'; }
@@ -260,7 +274,7 @@
     // Where the hand projects: the hand alone, white on black.
     var saved = { background: renderer.getClearColor().getHex(), visible: [] };
     model.traverse(function (o) { saved.visible.push([o, o.visible]); });
-    model.traverse(function (o) { if (o.isMesh || o.isLineSegments) o.visible = false; });
+    model.traverse(function (o) { if (o.isMesh || o.isLineSegments || o.isPoints) o.visible = false; });
     var white = new THREE.MeshBasicMaterial({ color: 0xffffff, side: THREE.DoubleSide });
     var swapped = [];
     handParts.forEach(function (p) {
@@ -279,6 +293,19 @@
     checks.push({ name: 'hand drawn', ok: inMask >= 200 && inside >= 0.3 * inMask && outside <= 0.01 * mask.length,
                   detail: inMask + ' pixels where the hand projects, ' + inside + ' of them change when it is hidden; ' + outside + ' change elsewhere' });
     applyVisibility();
+    if (expected.samples) {
+      var layers = [];
+      model.traverse(function (o) { if (o.isPoints) layers.push(o.geometry.attributes.position.count); });
+      checks.push({ name: 'samples', ok: layers.length === 2 && layers.every(function (n) { return n === expected.samples; }),
+                    detail: layers.length + ' sample layers of ' + layers.join(', ') + ' points, ' + expected.samples + ' expected' });
+      var chooser = document.getElementById('samples'), before = chooser.value;
+      chooser.value = 'none'; applyVisibility();
+      var without = pixels();
+      chooser.value = 'concm'; applyVisibility();
+      var drawn = differing(without, pixels(), null);
+      chooser.value = before; applyVisibility();
+      checks.push({ name: 'samples drawn', ok: drawn >= 100, detail: drawn + ' pixels change when the ConCM samples are shown' });
+    }
     if (grasps.length >= 2) {
       // A GA's grasps can be near-copies of each other: switch to the one whose approach differs
       // most from the first, so that the picture must change.
@@ -328,6 +355,11 @@
     });
     fillTable();
     document.getElementById('show-all').checked = settings.all === '1';
+    if (model.getObjectByName('samples')) {
+      document.getElementById('samples-row').classList.remove('hidden');
+      model.traverse(function (o) { if (o.isPoints) { o.material.size = 5; o.material.sizeAttenuation = false; } });
+      if (settings.samples === 'concm' || settings.samples === 'cylcm') document.getElementById('samples').value = settings.samples;
+    }
     var start = 0;
     if (settings.grasp) grasps.forEach(function (g, i) { if (String(g.rank) === settings.grasp) start = i; });
     if (sheetMode) document.getElementById('sheet').classList.remove('hidden');
@@ -338,7 +370,7 @@
     if (settings.selftest === '1') selftest(JSON.parse(document.getElementById('counts').textContent));
   }
 
-  ['show-clutter', 'show-contacts', 'show-open', 'show-all'].forEach(function (id) {
+  ['show-clutter', 'show-contacts', 'show-open', 'show-all', 'samples'].forEach(function (id) {
     document.getElementById(id).addEventListener('change', function () { applyVisibility(); draw(); });
   });
   Array.prototype.forEach.call(document.querySelectorAll('button[data-view]'), function (b) {
@@ -356,6 +388,11 @@
     else if (e.key === 'n') select(current + 1);
     else if (e.key === 'p') select(current - 1);
     else if (e.key === 's') document.getElementById('sheet-button').click();
+    else if (e.key === 'm' && model && model.getObjectByName('samples')) {
+      var select = document.getElementById('samples');
+      select.selectedIndex = (select.selectedIndex + 1) % select.options.length;
+      applyVisibility(); draw();
+    }
   });
   window.addEventListener('resize', function () {
     renderer.setSize(window.innerWidth, window.innerHeight);

@@ -198,8 +198,11 @@ bool YamlValue::AsExistingPath(std::filesystem::path* out) const {
   p = p.lexically_normal();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(p, ec)) {
-    Error("file '" + p.string() + "' does not exist (paths are relative to the folder of '" +
-          context_->path.string() + "')");
+    if (std::filesystem::path(text).is_relative())
+      Error("file '" + p.string() + "' does not exist (paths are relative to the folder of '" + context_->path.string() +
+            "'; a scene from 'graspsynth scene' saved in another folder needs --out FILE or --relative-to DIR)");
+    else
+      Error("file '" + p.string() + "' does not exist");
     return false;
   }
   *out = p;

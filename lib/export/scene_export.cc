@@ -74,6 +74,26 @@ class Builder {
     return AddMesh(name, ends, indices, TINYGLTF_MODE_LINE, {material}, 0);
   }
 
+  // Points with a colour each (linear RGB in [0, 1]), drawn as POINTS.
+  int AddPoints(const std::string& name, const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3f>& colours,
+                int material) {
+    std::vector<uint32_t> indices(points.size());
+    for (size_t k = 0; k < points.size(); ++k) indices[k] = static_cast<uint32_t>(k);
+    const int mesh = AddMesh(name, points, indices, TINYGLTF_MODE_POINTS, {material}, 0);
+    std::vector<float> rgb;
+    rgb.reserve(3 * colours.size());
+    for (const Eigen::Vector3f& c : colours)
+      for (int k = 0; k < 3; ++k) rgb.push_back(c[k]);
+    tinygltf::Accessor colour;
+    colour.bufferView = AddView(rgb.data(), rgb.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
+    colour.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    colour.count = colours.size();
+    colour.type = TINYGLTF_TYPE_VEC3;
+    model_.accessors.push_back(colour);
+    model_.meshes[mesh].primitives[0].attributes["COLOR_0"] = static_cast<int>(model_.accessors.size()) - 1;
+    return mesh;
+  }
+
   // A node under `parent` (-1: a root of the scene); X is its pose in the parent.
   int AddNode(const std::string& name, int parent, int mesh = -1, const Eigen::Isometry3d& X = Eigen::Isometry3d::Identity(),
               Value extras = Value()) {
@@ -222,13 +242,20 @@ std::string Base64(const std::string& bytes) {
   return out;
 }
 
+// Linear interpolation between two colours, t clamped to [0, 1].
+Eigen::Vector3f Blend(const Eigen::Vector3f& a, const Eigen::Vector3f& b, double t) {
+  const float s = static_cast<float>(std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0));
+  return (1 - s) * a + s * b;
+}
+
 void ReplaceAll(std::string* text, const std::string& from, const std::string& to) {
   for (size_t at = text->find(from); at != std::string::npos; at = text->find(from, at + to.size())) text->replace(at, from.size(), to);
 }
 
 }  // namespace
 
-std::vector<size_t> SelectGrasps(const GraspFile& file, GraspSelection selection, int rank, const std::string& origin) {
+std::vector<size_t> SelectGrasps(const GraspFile& file, GraspSelection selection, const std::vector<int>& ranks,
+                                 const std::string& origin) {
   std::vector<size_t> chosen;
   int candidates = 0, validated = 0;
   for (size_t k = 0; k < file.grasps.size(); ++k) {
@@ -237,12 +264,14 @@ std::vector<size_t> SelectGrasps(const GraspFile& file, GraspSelection selection
     ++candidates;
     validated += g.validated;
     if (selection == GraspSelection::kAll || (selection == GraspSelection::kValid && g.validated && g.valid) ||
-        (selection == GraspSelection::kRank && g.rank == rank))
+        (selection == GraspSelection::kRank && std::find(ranks.begin(), ranks.end(), g.rank) != ranks.end()))
       chosen.push_back(k);
   }
   if (candidates == 0) throw std::invalid_argument(origin + ": the file has no grasps (the run proposed no candidate)");
-  if (chosen.empty() && selection == GraspSelection::kRank)
-    throw std::invalid_argument(origin + ": no grasp of rank " + std::to_string(rank) + " (the file has ranks " + RankList(file) + ")");
+  if (selection == GraspSelection::kRank)
+    for (int rank : ranks)
+      if (std::none_of(chosen.begin(), chosen.end(), [&](size_t k) { return file.grasps[k].rank == rank; }))
+        throw std::invalid_argument(origin + ": no grasp of rank " + std::to_string(rank) + " (the file has ranks " + RankList(file) + ")");
   if (chosen.empty()) {
     if (validated == 0)
       throw std::invalid_argument(origin + ": no grasp was validated (run --validate 0), so none is known to be valid; use --all or --rank N");
@@ -286,7 +315,8 @@ void CheckGraspFileScene(const GraspFile& file, const Scene& scene, const std::s
   }
 }
 
-std::string ExportGlb(const Scene& scene, const GraspFile& file, const std::vector<size_t>& chosen, ExportCounts* counts) {
+std::string ExportGlb(const Scene& scene, const GraspFile& file, const std::vector<size_t>& chosen, ExportCounts* counts,
+                      const SampleLayer* samples) {
   Builder b;
   const int object_material = b.AddMaterial("object", 0.90, 0.55, 0.15);
   const int clutter_material = b.AddMaterial("clutter", 0.62, 0.64, 0.68);
@@ -312,6 +342,35 @@ std::string ExportGlb(const Scene& scene, const GraspFile& file, const std::vect
   for (const SceneBody& o : scene.obstacles)
     b.AddNode(o.name, clutter, b.AddTriangleMesh(o.name, o.geometry->surface, clutter_material), o.X_WB,
               Value(Value::Object{{"role", Text("clutter")}}));
+
+  int sample_count = 0;
+  if (samples && !samples->points.empty()) {
+    const size_t n = samples->points.size();
+    if (samples->cone.size() != n || samples->cylinder.size() != n || samples->unsafe.size() != n)
+      throw std::invalid_argument("ExportGlb: the sample layer's maps are not index-aligned with its points");
+    const int sample_material = b.AddMaterial("samples", 1.0, 1.0, 1.0);
+    const Eigen::Vector3f red(0.85f, 0.10f, 0.10f), yellow(0.95f, 0.85f, 0.15f), green(0.10f, 0.60f, 0.25f);
+    const Eigen::Vector3f dark(0.20f, 0.10f, 0.45f);
+    std::vector<Eigen::Vector3f> safety(n), cylinder(n);
+    int unsafe = 0;
+    for (size_t k = 0; k < n; ++k) {
+      unsafe += samples->unsafe[k] != 0;
+      safety[k] = samples->unsafe[k] ? red
+                                     : Blend(yellow, green, (samples->cone[k] - samples->beta) /
+                                                                std::max(1e-9, samples->cone_cap - samples->beta));
+      cylinder[k] = Blend(dark, yellow, samples->cylinder[k] / std::max(1e-9, samples->cylinder_cap));
+    }
+    const int group = b.AddNode("samples", world, -1, Eigen::Isometry3d::Identity(),
+                                Value(Value::Object{{"count", Value(static_cast<int>(n))}}));
+    b.AddNode("samples/concm", group, b.AddPoints("samples/concm", samples->points, safety, sample_material),
+              Eigen::Isometry3d::Identity(),
+              Value(Value::Object{{"map", Text("ConCM")}, {"beta", Num(samples->beta)}, {"cap", Num(samples->cone_cap)},
+                                  {"unsafe", Value(unsafe)}}));
+    b.AddNode("samples/cylcm", group, b.AddPoints("samples/cylcm", samples->points, cylinder, sample_material),
+              Eigen::Isometry3d::Identity(),
+              Value(Value::Object{{"map", Text("CylCM")}, {"cap", Num(samples->cylinder_cap)}}));
+    sample_count = static_cast<int>(n);
+  }
 
   const KinematicModel& model = scene.hand->model();
   std::vector<int> link_mesh(model.links().size(), -1), open_mesh(model.links().size(), -1);
@@ -376,11 +435,13 @@ std::string ExportGlb(const Scene& scene, const GraspFile& file, const std::vect
   c.triangles = b.triangles();
   c.grasps = static_cast<int>(chosen.size());
   c.contacts = contacts;
+  c.samples = sample_count;
   world_extras["counts"] = Value(Value::Object{{"nodes", Value(c.nodes)},
                                                {"meshes", Value(c.meshes)},
                                                {"triangles", Value(c.triangles)},
                                                {"grasps", Value(c.grasps)},
-                                               {"contacts", Value(c.contacts)}});
+                                               {"contacts", Value(c.contacts)},
+                                               {"samples", Value(c.samples)}});
   b.node(world).extras = Value(world_extras);
   if (counts) *counts = c;
   return b.Glb();
@@ -403,7 +464,8 @@ std::string ViewerPage(const std::string& page_template, const std::vector<std::
   }
   const std::string counts_json = "{\"nodes\": " + std::to_string(counts.nodes) + ", \"meshes\": " + std::to_string(counts.meshes) +
                                   ", \"triangles\": " + std::to_string(counts.triangles) + ", \"grasps\": " +
-                                  std::to_string(counts.grasps) + ", \"contacts\": " + std::to_string(counts.contacts) + "}";
+                                  std::to_string(counts.grasps) + ", \"contacts\": " + std::to_string(counts.contacts) +
+                                  ", \"samples\": " + std::to_string(counts.samples) + "}";
   for (const char* key : {"@TITLE@", "@SCRIPTS@", "@MODEL@", "@COUNTS@"})
     if (page_template.find(key) == std::string::npos) throw std::runtime_error(std::string("the viewer template has no ") + key);
   // Placeholders are replaced in an order that keeps inserted text from being searched again.

@@ -111,6 +111,14 @@ std::vector<Unit> PlanUnits(const BenchOptions& o) {
   return units;
 }
 
+}  // namespace
+
+BuildIdentity ThisBuild() {
+  return {std::string("graspsynth ") + GRASPSYNTH_VERSION, GRASPSYNTH_GIT_HASH, GRASPSYNTH_BUILD_TYPE, GRASPSYNTH_DEPENDENCIES};
+}
+
+namespace {
+
 // The split of the bench's seed, as the context and every row record it.
 std::string SplitName(const BenchOptions& o) {
   const ProtocolSplit* split = o.protocol.SplitOfSeed(o.seed);
@@ -119,10 +127,11 @@ std::string SplitName(const BenchOptions& o) {
 
 BenchContext ContextOf(const BenchOptions& o) {
   BenchContext c;
-  c.tool = std::string("graspsynth ") + GRASPSYNTH_VERSION;
-  c.git = GRASPSYNTH_GIT_HASH;
-  c.build_type = GRASPSYNTH_BUILD_TYPE;
-  c.dependencies = GRASPSYNTH_DEPENDENCIES;
+  const BuildIdentity build = ThisBuild();
+  c.tool = build.tool;
+  c.git = build.git;
+  c.build_type = build.build_type;
+  c.dependencies = build.dependencies;
   c.seed = o.seed;
   c.split = SplitName(o);
   c.protocol = o.protocol;

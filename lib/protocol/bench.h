@@ -54,6 +54,13 @@ Protocol ApplyOverrides(Protocol protocol, const ProtocolOverrides& overrides);
 /// The paper's protocol file in a data folder (configs/protocol.yaml).
 std::filesystem::path DefaultProtocolFile(const std::filesystem::path& data_dir);
 
+/// What built this binary, as `graspsynth --version` prints it and every bench.yaml records it:
+/// "graspsynth 0.1.0", the git commit at build time, the build type, the dependencies' versions.
+struct BuildIdentity {
+  std::string tool, git, build_type, dependencies;
+};
+BuildIdentity ThisBuild();
+
 /// What the bench reports as it goes.
 struct BenchProgress {
   int units_done{0}, units_total{0};

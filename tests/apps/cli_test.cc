@@ -197,6 +197,42 @@ TEST(SceneCommand, SameArgumentsSameBytes) {
   EXPECT_NE(c.out.find("preshape: statue"), std::string::npos);
 }
 
+TEST(SceneCommand, OutWritesAFileThatLoadsFromWhereItIsSaved) {
+  // A scene saved outside scenes/ with --out names its meshes and hand relative to its own folder,
+  // so it loads there; the same scene on stdout (paths relative to scenes/) saved there does not.
+  const auto dir = testing::FreshTempDir("scene_out");
+  const std::filesystem::path file = dir / "sub" / "mine.yaml";
+  std::filesystem::create_directories(file.parent_path());
+  const Result r = Cli({"scene", "--object", "B", "--seed", "7", "--out", file.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote " + file.string()), std::string::npos) << r.out;
+  const Result check = Cli({"check", file.string()});
+  EXPECT_EQ(check.status, 0) << check.err;
+  testing::WriteText(dir / "sub" / "stdout.yaml", Cli({"scene", "--object", "B", "--seed", "7"}).out);
+  const Result moved = Cli({"check", (dir / "sub" / "stdout.yaml").string()});
+  EXPECT_EQ(moved.status, 2);
+  EXPECT_NE(moved.err.find("needs --out FILE or --relative-to DIR"), std::string::npos) << moved.err;
+  // Bad uses: both placements at once, a folder as the file; nothing written.
+  const Result both = Cli({"scene", "--object", "B", "--seed", "7", "--out", file.string(), "--relative-to", dir.string()});
+  EXPECT_EQ(both.status, 2);
+  EXPECT_NE(both.err.find("not both"), std::string::npos) << both.err;
+  const Result folder = Cli({"scene", "--object", "B", "--seed", "7", "--out", dir.string()});
+  EXPECT_EQ(folder.status, 2);
+  EXPECT_NE(folder.err.find("must name a file"), std::string::npos) << folder.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, VersionNamesTheToolItsCommitAndDependencies) {
+  for (const char* flag : {"--version", "-V"}) {
+    const Result r = Cli({flag});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("graspsynth ", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find("git "), std::string::npos) << r.out;
+    for (const char* dep : {"Eigen ", "Bullet ", "Ipopt ", "GLPK 5.", "tinygltf "}) EXPECT_NE(r.out.find(dep), std::string::npos) << dep;
+    EXPECT_EQ(r.err, "");
+  }
+}
+
 TEST(SceneCommand, BadUsageExitsTwoAndWritesNothing) {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"scene", "--object", "Z", "--seed", "1"}, {"scene", "--object", "B", "--seed", "-3"},

@@ -283,7 +283,8 @@ TEST(YamlReaderTest, ExistingPathIsRelativeToTheYamlFolder) {
   EXPECT_EQ(diag.items()[0].Format(), yaml.string() + ":2:8: error: at 'other': file '" +
                                           (dir / "scenes" / "nope.obj").string() +
                                           "' does not exist (paths are relative to the folder of '" + yaml.string() +
-                                          "')");
+                                          "'; a scene from 'graspsynth scene' saved in another folder needs --out FILE or "
+                                          "--relative-to DIR)");
 }
 
 TEST(YamlReaderTest, MissingYamlFile) {

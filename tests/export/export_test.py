@@ -153,6 +153,33 @@ def main():
     check(contacts_checked == printed['contacts'], 'contacts checked %d, printed %d' % (contacts_checked, printed['contacts']))
     print('checked %d contacts: at most %.3f mm from their link\'s exported surface' % (contacts_checked, 1000 * max_distance))
 
+    # --samples: the object samples as two POINTS layers with a colour each; ConCM's red ones are
+    # as many as the layer says are unsafe, and the count is what the command printed.
+    samples_glb = os.path.join(work, 'samples.glb')
+    r = run([graspsynth, 'export', scene_path, grasps_path, '--rank', str(valid[0]['rank']), '--samples', '--threads', '2',
+             '--out', samples_glb])
+    if check(r.returncode == 0, 'export --samples failed: ' + r.stderr):
+        m = re.search(r'(\d+) samples', r.stdout)
+        printed_samples = int(m.group(1)) if m else -1
+        with open(samples_glb, 'rb') as f:
+            sglb = glb_reader.Glb(f.read())
+        for layer in ('samples/concm', 'samples/cylcm'):
+            if not check(layer in sglb.by_name, 'no node ' + layer):
+                continue
+            node = sglb.nodes[sglb.by_name[layer]]
+            prim = sglb.gltf['meshes'][node['mesh']]['primitives'][0]
+            check(prim.get('mode') == 0, layer + ': not POINTS')
+            points = sglb.accessor(prim['attributes']['POSITION'])
+            colours = sglb.accessor(prim['attributes']['COLOR_0'])
+            check(len(points) == printed_samples == len(colours) and printed_samples > 100,
+                  '%s: %d points, %d colours, %d printed' % (layer, len(points), len(colours), printed_samples))
+            if layer == 'samples/concm':
+                red = sum(1 for c in colours if c[0] > 0.8 and c[1] < 0.2)
+                check(red == node['extras']['unsafe'] and 0 < red < len(colours),
+                      'ConCM: %d red samples, %d unsafe' % (red, node['extras']['unsafe']))
+                print('samples: %d, %d of them unsafe (ConCM < beta)' % (len(points), red))
+        check(sglb.nodes[sglb.by_name['world']]['extras']['counts']['samples'] == printed_samples, 'world extras.counts.samples')
+
     # Bad input: exit 2, a message, and the output file untouched.
     def bad(name, args, needle):
         sentinel = os.path.join(work, 'bad.glb')
@@ -177,12 +204,15 @@ def main():
         return path
 
     bad('rank that does not exist', [scene_path, grasps_path, '--rank', '999'], 'rank 999')
+    bad('one rank of two does not exist', [scene_path, grasps_path, '--rank', '1,999'], 'rank 999')
+    bad('rank that is not a number', [scene_path, grasps_path, '--rank', '1,x'], "'x' is not an integer")
     bad('grasp file of another scene', [os.path.join(source, 'scenes', '4A-seed7.yaml'), grasps_path], 'digest')
     bad('no grasps', [scene_path, edited('empty', lambda d: d.update(grasps=[]))], 'no grasps')
     bad('no valid grasp', [scene_path, edited('invalid', lambda d: [g.update(valid=False, reason='not_force_closure')
                                                                    for g in d['grasps']])], 'valid')
     bad('missing scene', [os.path.join(work, 'nowhere.yaml'), grasps_path], 'nowhere.yaml')
     bad('missing grasp file', [scene_path, os.path.join(work, 'nowhere.json')], 'nowhere.json')
+    bad('zero threads', [scene_path, grasps_path, '--samples', '--threads', '0'], '--threads')
     bad('malformed grasp file', [scene_path, edited('malformed', lambda d: d.update(grasps='x'))], 'grasps')
 
 

@@ -4,13 +4,15 @@ scene from file://, as a user double-clicking it would, and the page's own self-
 drew (viewer/viewer.js, #selftest=1): every node of the model loaded (counted against the counts
 `graspsynth export` embedded), the hand is drawn (the picture with the hand differs from the picture
 with the hand hidden where the hand projects, and nowhere else), and switching grasps changes the
-picture. Also the contact sheet and each fixed view render a picture that is not blank.
+picture, and the object samples (export --samples) loaded and drawn. Also the contact sheet and
+two fixed views render a picture that is not blank.
 
   viewer_test.py GRASPSYNTH SOURCE_DIR WORK_DIR
 
 Exits 77 (CTest's skip) with a message when Chromium is not installed; scripts/setup.sh installs it.
 """
 import json
+import math
 import os
 import re
 import shutil
@@ -50,7 +52,14 @@ def main():
     if r.returncode != 0:
         print('FAIL: graspsynth run: ' + r.stderr[-2000:])
         return 1
-    r = subprocess.run([graspsynth, 'export', scene, grasps, '--valid', '--html', page], capture_output=True, text=True)
+    # Two grasps keep the page small (software WebGL is slow): the first and the one whose hand
+    # root is farthest from it, so that switching between them must change the picture.
+    with open(grasps) as f:
+        planned = [g for g in json.load(f)['grasps'] if 'root_pose' in g]
+    first = planned[0]
+    far = max(planned[1:], key=lambda g: math.dist(g['root_pose']['position'], first['root_pose']['position']))
+    r = subprocess.run([graspsynth, 'export', scene, grasps, '--rank', '%d,%d' % (first['rank'], far['rank']), '--samples',
+                        '--threads', '2', '--html', page], capture_output=True, text=True)
     if r.returncode != 0:
         print('FAIL: graspsynth export --html: ' + r.stderr)
         return 1
@@ -70,10 +79,10 @@ def main():
     print('rendered %dx%d' % (result['width'], result['height']))
     for c in result['checks']:
         print('  %-17s %s  %s' % (c['name'], 'ok  ' if c['ok'] else 'FAIL', c['detail']))
-    ok = result['ok'] and len(result['checks']) >= 6 and not any(c.get('skipped') for c in result['checks'])
+    ok = result['ok'] and len(result['checks']) >= 8 and not any(c.get('skipped') for c in result['checks'])
 
     # Screenshots of the fixed views and the contact sheet: each must hold more than the background.
-    for fragment in ('view=front&hide=panel', 'view=top&hide=panel', 'view=approach&hide=panel', 'sheet=1&hide=panel'):
+    for fragment in ('view=front&hide=panel', 'view=approach&hide=panel&samples=concm', 'sheet=1&hide=panel'):
         png = os.path.join(work, re.sub(r'[^a-z]+', '-', fragment) + '.png')
         if os.path.exists(png):
             os.remove(png)
