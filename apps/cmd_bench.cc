@@ -227,7 +227,10 @@ int TablesCommand(const std::vector<std::string>& args, std::ostream& out, std::
     const auto tables = MakeTables(dirs);
     std::filesystem::create_directories(to);
     for (const auto& [name, text] : tables) WriteFileAtomically(to / name, text);
-    out << "graspsynth tables: wrote " << tables.size() << " tables in " << to.string() << "\n";
+    int csv = 0;
+    for (const auto& entry : tables) csv += entry.first.size() > 4 && entry.first.substr(entry.first.size() - 4) == ".csv";
+    out << "graspsynth tables: wrote " << csv << " tables (plain CSV), their notes (tables.md) and the bench's context (bench.yaml) in "
+        << to.string() << "\n";
   } catch (const std::exception& e) {
     err << "graspsynth tables: " << e.what() << "\n";
     return 2;

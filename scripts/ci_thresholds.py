@@ -16,6 +16,7 @@ explicit, visible change of this file. The behaviour itself is guarded by the go
 (tests/protocol/golden_rows_test.cc). ga_beats_random says whether the GA's lead in Table I is
 significant with the run as the unit (z_vs_random >= 2).
 """
+import argparse
 import math
 import sys
 from pathlib import Path
@@ -40,7 +41,12 @@ def cell(row):
 
 
 def main():
-    tables = Path(sys.argv[1] if len(sys.argv) > 1 else "results/full")
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("tables", nargs="?", default="results/full", metavar="TABLES_DIR",
+                    help="the tables of the full protocol (default results/full)")
+    tables = Path(ap.parse_args().tables)
+    if not (tables / "table1_ga_vs_random.csv").is_file():
+        sys.exit(f"ci_thresholds.py: {tables}/table1_ga_vs_random.csv: no such file (give the folder `graspsynth tables` wrote)")
     t1 = read_rows(tables / "table1_ga_vs_random.csv")
     t2 = read_rows(tables / "table2_scenes.csv")
     t3 = read_rows(tables / "table3_baselines.csv")

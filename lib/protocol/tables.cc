@@ -111,9 +111,9 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
   const std::optional<BenchContext> bench = ReadBenchContext(dirs[0] / "bench.yaml", MethodNames(), diagnostics);
   if (!bench) throw std::runtime_error(diagnostics.FormatAll());
   const int fig8_grasps = bench->protocol.fig8_grasps;
-  std::string header;
-  std::istringstream lines(context);
-  for (std::string line; std::getline(lines, line);) header += "# " + line + "\n";
+  // Each table's notes are written as '#' lines while it is made; at the end they move to tables.md
+  // and the CSVs keep their header line and rows only (see the end of this function).
+  const std::string header;
 
   // Raw rows of complete jobs, each job once.
   std::vector<RawRow> rows;
@@ -323,6 +323,26 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     }
     out.emplace_back("fig8_contact_safety.csv", t);
   }
+  // Plain CSVs, so that any reader (pandas.read_csv, a spreadsheet) takes them as they are: the
+  // notes move to tables.md, the bench's context to bench.yaml beside them.
+  std::string notes = "# The tables\n\nWritten by `graspsynth tables` from the raw rows of a bench (its shards merged, each job once).\n"
+                      "The bench's context (tool, commit, protocol, split, every parameter) is `bench.yaml` beside them.\n\n"
+                      "Jobs that failed (reason `error`, left out of Tables I-III): " + std::to_string(failed_jobs) + ".\n";
+  for (auto& [name, text] : out) {
+    std::string csv, said;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("# ", 0) == 0) {
+        if (line.rfind("# jobs that failed", 0) != 0) said += line.substr(2) + "\n";
+      } else {
+        csv += line + "\n";
+      }
+    }
+    notes += "\n## " + name + "\n\n" + (said.empty() ? std::string("(no notes)\n") : said);
+    text = csv;
+  }
+  out.emplace_back("tables.md", notes);
+  out.emplace_back("bench.yaml", context);
   return out;
 }
 

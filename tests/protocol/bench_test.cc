@@ -63,7 +63,7 @@ std::filesystem::path Bench::dir_, Bench::params_;
 std::map<std::string, std::string> Bench::reference_;
 
 TEST_F(Bench, TablesAreTheSameForAnyThreadCountAndSharding) {
-  ASSERT_EQ(reference_.size(), 5u);
+  ASSERT_EQ(reference_.size(), 7u);  // five tables (timings aside), tables.md, bench.yaml
   EXPECT_NE(reference_.at("table1_ga_vs_random.csv").find("barrett,A,random,1008,"), std::string::npos);
   EXPECT_NE(reference_.at("table3_baselines.csv").find("barrett,4A,primitives,"), std::string::npos);
   auto two = SmallBench(dir_ / "two-threads", params_);
@@ -78,9 +78,18 @@ TEST_F(Bench, TablesAreTheSameForAnyThreadCountAndSharding) {
     shards.push_back(dir_ / ("shard" + std::to_string(k)));
   }
   EXPECT_EQ(Tables(shards), reference_);
-  // The written tables carry the bench's context.
-  EXPECT_NE(reference_.at("table2_scenes.csv").find("# git: "), std::string::npos);
-  EXPECT_NE(reference_.at("table2_scenes.csv").find("#   ga.convergence_top: 16"), std::string::npos);
+  // The bench's context goes beside the tables, their notes to tables.md; each CSV is its header
+  // line and rows only, as any CSV reader (pandas.read_csv) wants it.
+  EXPECT_NE(reference_.at("bench.yaml").find("git: "), std::string::npos);
+  EXPECT_NE(reference_.at("bench.yaml").find("  ga.convergence_top: 16"), std::string::npos);
+  EXPECT_NE(reference_.at("tables.md").find("## table2_scenes.csv\n\npercent: mean over scenes"), std::string::npos)
+      << reference_.at("tables.md");
+  EXPECT_NE(reference_.at("tables.md").find("Jobs that failed (reason `error`, left out of Tables I-III): 0."), std::string::npos);
+  for (const auto& [name, text] : reference_) {
+    if (name.size() < 4 || name.substr(name.size() - 4) != ".csv") continue;
+    EXPECT_EQ(text.find('#'), std::string::npos) << name;
+    EXPECT_EQ(text.rfind("hand,", 0), 0u) << name << ": " << text.substr(0, 80);
+  }
 }
 
 TEST_F(Bench, AKilledBenchResumesToTheSameTablesWithoutDuplicates) {
