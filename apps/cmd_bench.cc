@@ -3,11 +3,13 @@
 
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <ostream>
 #include <sstream>
 
 #include "cli.h"
 #include "core/files.h"
+#include "io/raw_rows.h"
 #include "methods/method.h"
 #include "protocol/bench.h"
 #include "scene/random_scene.h"
@@ -16,7 +18,7 @@ namespace graspsynth::cli {
 namespace {
 
 const char kBenchHelp[] =
-    "usage: graspsynth bench [--protocol FILE] [--split NAME] [--scenes N] [--runs N] [--hands LIST]\n"
+    "usage: graspsynth bench [--quick | --protocol FILE] [--split NAME] [--scenes N] [--runs N] [--hands LIST]\n"
     "                        [--objects LIST] [--methods LIST] [--seed N] [--threads N] [--shard K/N]\n"
     "                        [--resume] [--out DIR]\n"
     "                        [--table1-runs N] [--random-runs N] [--fig9-seeds N] [--no-handmade]\n"
@@ -37,6 +39,9 @@ const char kBenchHelp[] =
     "Clearance maps are computed once per scene. The rows do not depend on --threads or on the\n"
     "sharding; merge shards with 'graspsynth tables DIR...'.\n"
     "\n"
+    "  --quick           a few minutes' bench that fills every table with a small sample\n"
+    "                    (configs/quick.yaml with configs/quick-params.yaml; not numbers to\n"
+    "                    report) and writes the tables into --out\n"
     "  --protocol FILE   the protocol to run (default configs/protocol.yaml); the flags below\n"
     "                    change single values of it\n"
     "  --split NAME      run the protocol's split NAME (dev, test): sets the bench seed\n"
@@ -90,7 +95,7 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
       args, {{"help", false}, {"scenes", true}, {"runs", true}, {"hands", true}, {"objects", true}, {"methods", true},
              {"seed", true}, {"threads", true}, {"shard", true}, {"resume", false}, {"out", true}, {"table1-runs", true}, {"random-runs", true},
              {"fig9-seeds", true}, {"no-handmade", false}, {"params", true}, {"table-cache", true},
-             {"protocol", true}, {"split", true}});
+             {"protocol", true}, {"split", true}, {"quick", false}});
   auto usage_error = [&](const std::string& message) {
     err << "graspsynth bench: " << message << "\n\n" << kBenchHelp;
     return 2;
@@ -101,6 +106,8 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
     return 0;
   }
   if (!options.positional.empty()) return usage_error("unexpected argument '" + options.positional[0] + "'");
+  const bool quick = options.Has("quick");
+  if (quick && options.Has("protocol")) return usage_error("give --quick or --protocol, not both");
   BenchOptions b;
   b.data_dir = DataDir();
   b.out = options.Has("out") ? std::filesystem::path(options.values.at("out")) : std::filesystem::path("bench-out");
@@ -147,11 +154,14 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
   if (options.Has("table-cache")) b.table_cache = options.values.at("table-cache");
   {
     Diagnostics d;
-    b.protocol_file = options.Has("protocol") ? options.values.at("protocol") : DefaultProtocolFile(b.data_dir).string();
+    b.protocol_file = quick                   ? (b.data_dir / "configs" / "quick.yaml").string()
+                      : options.Has("protocol") ? options.values.at("protocol")
+                                                : DefaultProtocolFile(b.data_dir).string();
     std::optional<Protocol> protocol = LoadProtocol(b.protocol_file, MethodNames(), d);
     // The protocol's own parameter file first, then --params on top of it.
     if (protocol && !protocol->params.empty()) LoadParamsFile(b.data_dir / protocol->params, &b.params, d);
     if (options.Has("params")) LoadParamsFile(options.values.at("params"), &b.params, d);
+    else if (quick) LoadParamsFile(b.data_dir / "configs" / "quick-params.yaml", &b.params, d);
     err << d.FormatAll();
     if (d.HasErrors() || !protocol) return 2;
     if (options.Has("split")) {
@@ -206,8 +216,36 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
     return 2;
   }
   if (terminal) err << "\n";
-  out << "graspsynth bench: rows in " << (b.out / ("raw-" + std::to_string(b.shard) + "-of-" + std::to_string(b.shards) + ".csv")).string()
-      << "\n";
+  // A summary of what was written.
+  const std::filesystem::path rows_file = b.out / ("raw-" + std::to_string(b.shard) + "-of-" + std::to_string(b.shards) + ".csv");
+  try {
+    const std::vector<RawRow> rows = ReadRawRows(rows_file);
+    std::map<std::string, std::pair<int, int>> by;  // experiment -> (validated, valid)
+    for (const RawRow& r : rows) {
+      if (r.reason == "error") continue;
+      auto& [n, valid] = by[r.experiment];
+      ++n, valid += r.valid;
+    }
+    out << "graspsynth bench: " << rows.size() << " rows in " << rows_file.string() << ", "
+        << Clock(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()) << "\n";
+    for (const auto& [experiment, v] : by) {
+      char line[160];
+      std::snprintf(line, sizeof(line), "  %-7s %6d validated, %6d valid (%.1f %%, grasps pooled; the tables give run-level rates)\n",
+                    experiment.c_str(), v.first, v.second, v.first ? 100.0 * v.second / v.first : 0.0);
+      out << line;
+    }
+    if (quick && b.shards == 1) {
+      const auto tables = MakeTables({b.out});
+      for (const auto& [name, text] : tables) WriteFileAtomically(b.out / name, text);
+      out << "  tables (quick protocol, not numbers to report): " << b.out.string() << "/table*.csv, notes in tables.md\n";
+    } else {
+      out << "  make the tables with: graspsynth tables " << b.out.string() << (b.shards > 1 ? " <the other shards' folders>" : "")
+          << " --out DIR\n";
+    }
+  } catch (const std::exception& e) {
+    err << "graspsynth bench: " << e.what() << "\n";
+    return 1;
+  }
   return 0;
 }
 

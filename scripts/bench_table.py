@@ -1,9 +1,18 @@
 #!/usr/bin/env python3
-"""Prints the README's planner-benchmark table (medians) from results/planner_bench.json."""
+"""Prints the planner-benchmark table (medians) from Google Benchmark's JSON output.
+
+    scripts/bench_table.py [results/planner_bench.json]
+"""
+import argparse
 import json
+import os
 import sys
 
-path = sys.argv[1] if len(sys.argv) > 1 else "results/planner_bench.json"
+ap = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
+ap.add_argument("path", nargs="?", default="results/planner_bench.json", help="scripts/bench.sh's JSON (default %(default)s)")
+path = ap.parse_args().path
+if not os.path.isfile(path):
+    sys.exit(f"bench_table.py: {path}: no such file (make it with scripts/bench.sh)")
 d = json.load(open(path))
 rows = {}
 for b in d["benchmarks"]:

@@ -4,6 +4,8 @@ import csv
 import glob
 import lzma
 import math
+import os
+import sys
 
 
 def mean_se(values):
@@ -18,6 +20,11 @@ def mean_se(values):
 
 
 def raw_files(dirs):
+    """The raw-row files (plain or xz) of bench directories; exits with a message for a directory
+    that does not exist."""
+    for d in dirs:
+        if not os.path.isdir(d):
+            sys.exit(f"{d}: no such directory (expected a bench's output folder with raw-K-of-N.csv)")
     return [f for d in dirs for f in sorted(glob.glob(f"{d}/raw-*-of-*.csv") + glob.glob(f"{d}/raw-*-of-*.csv.xz"))]
 
 

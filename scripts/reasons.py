@@ -14,10 +14,14 @@ REASONS = ["ok", "not_force_closure", "too_few_contacts", "start_in_collision", 
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
+    if len(sys.argv) < 2 or sys.argv[1] in ("-h", "--help"):
+        print(__doc__.strip())
+        sys.exit(0 if len(sys.argv) >= 2 else 2)
+    files = raw_files(sys.argv[1:])
+    if not files:
+        sys.exit("reasons.py: no raw rows (raw-K-of-N.csv[.xz]) in " + ", ".join(sys.argv[1:]))
     counts = defaultdict(Counter)
-    for f in raw_files(sys.argv[1:]):
+    for f in files:
         with open_text(f) as fh:
             for r in csv.DictReader(fh):
                 group = r["scene"][:2] if r["scene"].startswith("4") else r["scene"]

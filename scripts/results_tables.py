@@ -68,9 +68,14 @@ def main():
 
     t1 = {(r["object"], r["method"]): r for r in rows("table1_ga_vs_random.csv")}
     validated = sorted({r["validated"] for r in t1.values()})
-    # The split the tables' rows come from (their context's `# split:` line; none: the dev split's).
-    with open(d / "table1_ga_vs_random.csv") as f:
-        split = next((line.split(":", 1)[1].strip() for line in f if line.startswith("# split:")), "dev")
+    # The split the tables' rows come from: bench.yaml beside them (tables written before that
+    # layout: their context's `# split:` line; neither: the dev split's).
+    split = None
+    if (d / "bench.yaml").is_file():
+        split = (yaml.safe_load(open(d / "bench.yaml")) or {}).get("split")
+    if split is None:
+        with open(d / "table1_ga_vs_random.csv") as f:
+            split = next((line.split(":", 1)[1].strip() for line in f if line.startswith("# split:")), "dev")
     pattern = protocol["splits"].get(split, {}).get("table1_scene", "generated")
     where = (f"the {split} split's scene `{pattern.replace('{object}', 'X')}`" if pattern != "generated"
              else f"the {split} split's generated scene 4X-t1")
@@ -85,6 +90,8 @@ def main():
         return f"{float(r['percent']):.2f} ± {float(r['ci95']):.2f}" if r.get("ci95") else f"{float(r['percent']):.2f}"
 
     for o, name in OBJECTS.items():
+        if (o, "ga") not in t1 or (o, "random") not in t1:
+            continue  # a bench of fewer objects
         ga, rs = paper["table1"][o]
         z = t1[(o, "ga")].get("z_vs_random") or ""
         print(f"| {name} | {ga} | {pm(t1[(o, 'ga')])} | {rs} | {pm(t1[(o, 'random')])} | {z} |")
@@ -94,10 +101,11 @@ def main():
     print("| scene | " + " | ".join(SCENES) + " |")
     print("|---|" + "---|" * len(SCENES))
     print("| paper | " + " | ".join(f"{paper['table2'][s]}" for s in SCENES) + " |")
-    print("| here | " + " | ".join(f"{float(t2[s]['percent']):.1f} ± {float(t2[s]['ci95']):.1f}" for s in SCENES) + " |")
-    print("| runs | " + " | ".join(t2[s]["runs"] for s in SCENES) + " |")
-    if all(t2[s].get("z_vs_table") is not None for s in SCENES):
-        print("| z, GA − grasp tables | " + " | ".join(t2[s]["z_vs_table"] or "–" for s in SCENES) + " |")
+    print("| here | " + " | ".join(f"{float(t2[s]['percent']):.1f} ± {float(t2[s]['ci95']):.1f}" if s in t2 else "–"
+                                   for s in SCENES) + " |")
+    print("| runs | " + " | ".join(t2[s]["runs"] if s in t2 else "–" for s in SCENES) + " |")
+    if all(t2[s].get("z_vs_table") is not None for s in SCENES if s in t2):
+        print("| z, GA − grasp tables | " + " | ".join((t2[s]["z_vs_table"] or "–") if s in t2 else "–" for s in SCENES) + " |")
 
     t3 = {(r["scene"], r["method"]): r for r in rows("table3_baselines.csv")}
     print("\nTable III (percent valid; each baseline once per scene, mean over scenes for 4X):\n")
@@ -119,7 +127,7 @@ def main():
     print("means over the generated scenes; the paper's on a 2.4 GHz dual core):\n")
     print("| object | CylCM | ConCM | cost fn | total | validation per grasp |")
     print("|---|---|---|---|---|---|")
-    for o in OBJECTS:
+    for o in [o for o in OBJECTS if o in t4]:
         p = paper["table4"][o]
         r = t4[o]
         print(f"| {o}, paper | {p[0]} | {p[1]} | {p[2]} | {p[3]} | {p[4]} |")
@@ -130,16 +138,17 @@ def main():
     print("\nFig. 8 (contacts of valid random-sampling grasps on samples the clearance map calls unsafe):\n")
     print("| object | grasps | contacts | on unsafe samples |")
     print("|---|---|---|---|")
-    for o in OBJECTS:
+    for o in [o for o in OBJECTS if o in f8]:
         r = f8[o]
         print(f"| {o} | {r['grasps']} | {r['contacts']} | {100 * float(r['fraction_unsafe']):.1f} % |")
 
     f9 = rows("fig9_cost_vs_success.csv")
-    bins = [r["cost_bin"] for r in f9 if r["object"] == "A"]
+    first = next((r["object"] for r in f9), "A")
+    bins = [r["cost_bin"] for r in f9 if r["object"] == first]
     print("\nFig. 9 (percent valid per cost decile of the seeds, 1 = cheapest; inf = blocked approach):\n")
     print("| object | " + " | ".join(bins) + " |")
     print("|---|" + "---|" * len(bins))
-    for o in OBJECTS:
+    for o in [o for o in OBJECTS if any(r["object"] == o for r in f9)]:
         by = {r["cost_bin"]: r for r in f9 if r["object"] == o}
         print(f"| {o} | " + " | ".join(f"{float(by[b]['percent_valid']):.1f}" if b in by else "-" for b in bins) + " |")
 

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libbullet-dev libassimp-dev liburdfdom-dev coinor-libipopt-dev
   libyaml-cpp-dev libqhull-dev libnanoflann-dev libglpk-dev libgtest-dev libgmock-dev
   libbenchmark-dev nlohmann-json3-dev libfcl-dev python3 python3-yaml git
-  libtinygltf-dev libjs-three chromium
+  libtinygltf-dev libjs-three chromium gnuplot-nox
 )
 
 missing=()

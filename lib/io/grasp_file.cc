@@ -254,6 +254,24 @@ GraspFileEntry ReadEntry(const Json& j, const std::string& origin, const std::st
 
 }  // namespace
 
+int NearCopyOf(const std::vector<GraspFileEntry>& grasps, size_t k) {
+  const GraspFileEntry& g = grasps[k];
+  if (!g.has_candidate) return 0;
+  const Eigen::Isometry3d X = g.X_WR.Isometry();
+  for (size_t i = 0; i < k; ++i) {
+    const GraspFileEntry& h = grasps[i];
+    if (!h.has_candidate || h.joints.size() != g.joints.size()) continue;
+    const Eigen::Isometry3d Y = h.X_WR.Isometry();
+    if ((X.translation() - Y.translation()).norm() > kNearCopyDistance) continue;
+    if (Eigen::AngleAxisd(X.linear().transpose() * Y.linear()).angle() > kNearCopyAngle) continue;
+    bool same_joints = true;
+    for (size_t d = 0; d < g.joints.size() && same_joints; ++d)
+      same_joints = g.joints[d].first == h.joints[d].first && std::abs(g.joints[d].second - h.joints[d].second) <= kNearCopyAngle;
+    if (same_joints) return h.rank;
+  }
+  return 0;
+}
+
 FilePose FilePose::Of(const Eigen::Isometry3d& X) { return {X.translation(), CanonicalQuat(X)}; }
 
 Eigen::Isometry3d FilePose::Isometry() const { return MakePose(position, orientation.normalized()); }
@@ -287,11 +305,30 @@ std::string WriteGraspJson(const GraspFile& f) {
   top["timings"] = Json{{"sampling_s", Num(t.sampling_s)}, {"cylcm_s", Num(t.cylcm_s)}, {"concm_s", Num(t.concm_s)},
                         {"cost_s", Num(t.cost_s)},         {"snap_s", Num(t.snap_s)},   {"total_s", Num(t.total_s)},
                         {"validation_s", Num(t.validation_s)}};
+  // What the numbers are, for a reader without the docs.
+  top["units"] = "metres, radians, seconds; quaternions [w, x, y, z] with w >= 0";
+  top["frames"] = Json{{"poses", "every pose, point and normal is in the scene's world frame"},
+                       {"hpo", "the hand's approach frame H: z the approach direction (out of the palm)"},
+                       {"root_pose", "the URDF root link's frame"},
+                       {"contacts", "points on the object's surface, normals pointing out of the object"}};
+  // The best valid grasp (the valid one of lowest rank), and near-copies marked: the GA's grasps
+  // often converge to a few poses, so a file's 16 grasps are not 16 different grasps.
+  const GraspFileEntry* best = nullptr;
+  for (const GraspFileEntry& g : f.grasps)
+    if (g.has_candidate && g.valid && (!best || g.rank < best->rank)) best = &g;
+  top["best_valid"] = best ? Json(best->rank) : Json(nullptr);
+  std::vector<Json> entries;
+  for (size_t k = 0; k < f.grasps.size(); ++k) {
+    Json j = EntryJson(f.grasps[k]);
+    const int copy = NearCopyOf(f.grasps, k);
+    if (copy > 0) j["duplicate_of"] = copy;
+    entries.push_back(j);
+  }
   // One top-level key per line and one grasp per line: readable, and diffable line by line.
   std::string out = "{\n";
   for (const auto& [key, value] : top.items()) out += "  " + Json(key).dump() + ": " + value.dump() + ",\n";
   out += "  \"grasps\": [";
-  for (size_t k = 0; k < f.grasps.size(); ++k) out += (k ? ",\n    " : "\n    ") + EntryJson(f.grasps[k]).dump();
+  for (size_t k = 0; k < entries.size(); ++k) out += (k ? ",\n    " : "\n    ") + entries[k].dump();
   out += f.grasps.empty() ? "]\n}\n" : "\n  ]\n}\n";
   return out;
 }
@@ -357,8 +394,9 @@ namespace {
 
 constexpr char kCsvHeader[] =
     "rank,cost,F,S,X,set,px,py,pz,qw,qx,qy,qz,planner_px,planner_py,planner_pz,planner_qw,planner_qx,planner_qy,"
-    "planner_qz,valid,reason,epsilon,contacts";
-constexpr size_t kCsvFields = 24;
+    "planner_qz,valid,reason,epsilon,contacts,preshape,root_px,root_py,root_pz,root_qw,root_qx,root_qy,root_qz,joints,"
+    "duplicate_of";
+constexpr size_t kCsvFields = 34;
 
 // A CSV number: null when not finite, as in the JSON form.
 std::string CsvNum(double x) { return std::isfinite(x) ? FormatDouble(x) : "null"; }
@@ -375,15 +413,23 @@ std::string CsvPose(const FilePose& X) {
 std::string WriteGraspCsv(const GraspFile& f) {
   std::ostringstream out;
   out << kCsvHeader << "\n";
-  for (const GraspFileEntry& g : f.grasps) {
+  auto joints = [](const GraspFileEntry& g) {
+    std::string text;
+    for (const auto& [name, value] : g.joints) text += (text.empty() ? "" : ";") + name + "=" + CsvNum(value);
+    return text;
+  };
+  for (size_t k = 0; k < f.grasps.size(); ++k) {
+    const GraspFileEntry& g = f.grasps[k];
     if (!g.has_candidate) {
       out << g.rank << ",,,,,,,,,,,,,,,,,,,," << (g.valid ? "true" : "false") << "," << g.reason << "," << CsvNum(g.epsilon) << ","
-          << g.contacts.size() << "\n";
+          << g.contacts.size() << "," << g.preshape << ",,,,,,,," << joints(g) << ",\n";
       continue;
     }
+    const int copy = NearCopyOf(f.grasps, k);
     out << g.rank << "," << CsvNum(g.cost) << "," << CsvNum(g.F) << "," << CsvNum(g.S) << "," << CsvNum(g.X) << "," << g.fit_set
         << "," << CsvPose(g.X_WH) << "," << CsvPose(g.planner_hpo) << "," << (g.valid ? "true" : "false") << "," << g.reason << ","
-        << CsvNum(g.epsilon) << "," << g.contacts.size() << "\n";
+        << CsvNum(g.epsilon) << "," << g.contacts.size() << "," << g.preshape << "," << CsvPose(g.X_WR) << "," << joints(g) << ","
+        << (copy > 0 ? std::to_string(copy) : "") << "\n";
   }
   return out.str();
 }
@@ -427,6 +473,15 @@ std::vector<GraspCsvRow> ReadGraspCsv(const std::string& text, const std::string
       r.reason = c[21];
       r.epsilon = num(c[22]);
       r.contacts = std::stoi(c[23]);
+      r.preshape = c[24];
+      if (r.has_candidate) r.X_WR = pose(25);
+      std::stringstream joints(c[32]);
+      for (std::string item; std::getline(joints, item, ';');) {
+        const size_t eq = item.find('=');
+        if (eq == std::string::npos) fail("joints: expected name=value;..., found '" + item + "'");
+        r.joints.emplace_back(item.substr(0, eq), num(item.substr(eq + 1)));
+      }
+      r.duplicate_of = c[33].empty() ? 0 : std::stoi(c[33]);
     } catch (const std::runtime_error&) {
       throw;
     } catch (const std::exception&) {

@@ -109,7 +109,16 @@ struct GraspFile {
   std::vector<GraspFileEntry> grasps;  ///< rank order
 };
 
-/// The JSON form: every SPEC §8 key on every grasp.
+/// Near-copies: a grasp whose URDF root is within 1 mm and 1° of an earlier grasp's and whose
+/// joints are within 1° of its joints.
+constexpr double kNearCopyDistance = 0.001;           // m
+constexpr double kNearCopyAngle = 3.14159265358979 / 180;  // rad
+/// The rank of the first grasp before grasps[k] that grasps[k] nearly copies, 0 when none.
+int NearCopyOf(const std::vector<GraspFileEntry>& grasps, size_t k);
+
+/// The JSON form: every key on every grasp, plus what a reader needs without the docs: units,
+/// frames, best_valid (the valid grasp of lowest rank, null when none) and, on a grasp that nearly
+/// copies an earlier one, duplicate_of (that grasp's rank).
 std::string WriteGraspJson(const GraspFile& file);
 /// Reads the JSON form; `origin` names the text in messages. Throws std::runtime_error with what
 /// was expected where (e.g. "grasps.json: grasps[3].contacts[0].normal: expected 3 numbers").
@@ -127,6 +136,10 @@ struct GraspCsvRow {
   std::string reason;
   double epsilon{0};
   int contacts{0};
+  std::string preshape;
+  FilePose X_WR;  ///< the URDF root link at the end
+  std::vector<std::pair<std::string, double>> joints;  ///< every URDF joint at the end, "name=value;..." in the file
+  int duplicate_of{0};  ///< NearCopyOf: the earlier grasp this one nearly copies, 0 when none
 };
 
 /// The CSV form: one row per grasp of the file.

@@ -222,6 +222,17 @@ TEST(SceneCommand, OutWritesAFileThatLoadsFromWhereItIsSaved) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(BenchCommand, QuickIsItsOwnProtocol) {
+  const Result both = Cli({"bench", "--quick", "--protocol", (SourceDir() / "configs/golden.yaml").string(), "--out", "/nonexistent/x"});
+  EXPECT_EQ(both.status, 2);
+  EXPECT_NE(both.err.find("give --quick or --protocol, not both"), std::string::npos) << both.err;
+  // The quick protocol and its parameters are bundled and valid.
+  for (const char* file : {"configs/quick.yaml", "configs/quick-params.yaml"}) {
+    const Result r = Cli({"check", (SourceDir() / file).string()});
+    EXPECT_EQ(r.status, 0) << file << ": " << r.err;
+  }
+}
+
 TEST(Cli, VersionNamesTheToolItsCommitAndDependencies) {
   for (const char* flag : {"--version", "-V"}) {
     const Result r = Cli({flag});

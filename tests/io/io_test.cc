@@ -218,6 +218,33 @@ TEST(GraspFile, TheJsonGoldenFileIsWhatTheWriterWritesAndReadsBackExactly) {
   EXPECT_EQ(*read.grasps[2].cylcm_score, 0.21);
   EXPECT_FALSE(read.grasps[3].has_candidate);
   EXPECT_EQ(read.grasps[3].reason, "no_candidate");
+  // What a reader needs without the docs: units, frames, the best valid grasp, near-copies marked
+  // (ranks 2 and 3 are rank 1's pose and joints).
+  EXPECT_NE(text.find("\"units\": \"metres, radians, seconds"), std::string::npos);
+  EXPECT_NE(text.find("\"frames\": {"), std::string::npos);
+  EXPECT_NE(text.find("\"best_valid\": 1,"), std::string::npos);
+  size_t copies = 0;
+  for (size_t at = text.find("\"duplicate_of\":1"); at != std::string::npos; at = text.find("\"duplicate_of\":1", at + 1)) ++copies;
+  EXPECT_EQ(copies, 2u);
+}
+
+TEST(GraspFile, NearCopiesAreWithinAMillimetreAndADegree) {
+  GraspFile f = SomeGraspFile();
+  EXPECT_EQ(NearCopyOf(f.grasps, 0), 0);
+  EXPECT_EQ(NearCopyOf(f.grasps, 1), 1);
+  EXPECT_EQ(NearCopyOf(f.grasps, 3), 0);  // no candidate
+  const Eigen::Isometry3d X = f.grasps[1].X_WR.Isometry();
+  f.grasps[1].X_WR = FilePose::Of(MakePose(X.translation() + Eigen::Vector3d(0, 0, 0.0009), Eigen::Quaterniond(X.linear())));
+  EXPECT_EQ(NearCopyOf(f.grasps, 1), 1);
+  f.grasps[1].X_WR = FilePose::Of(MakePose(X.translation() + Eigen::Vector3d(0, 0, 0.0011), Eigen::Quaterniond(X.linear())));
+  EXPECT_EQ(NearCopyOf(f.grasps, 1), 0);
+  f.grasps[1].X_WR = f.grasps[0].X_WR;
+  f.grasps[1].joints[1].second += 0.02;  // more than a degree
+  EXPECT_EQ(NearCopyOf(f.grasps, 1), 0);
+  // Rank 3 copies rank 1 still; a file without a valid grasp has best_valid null.
+  EXPECT_EQ(NearCopyOf(f.grasps, 2), 1);
+  for (GraspFileEntry& g : f.grasps) g.valid = false;
+  EXPECT_NE(WriteGraspJson(f).find("\"best_valid\": null,"), std::string::npos);
 }
 
 TEST(GraspFile, ThePathIsReadByItsJointNamesInAnyOrder) {
@@ -262,7 +289,14 @@ TEST(GraspFile, TheCsvGoldenFileIsWhatTheWriterWritesAndReadsBack) {
   EXPECT_TRUE(std::isnan(rows[2].cost));
   EXPECT_FALSE(rows[3].has_candidate);
   EXPECT_EQ(rows[3].reason, "no_candidate");
-  EXPECT_THAT([&] { ReadGraspCsv(text + "5,1\n", "g.csv"); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("g.csv:6: expected 24 fields")));
+  // Enough to rebuild a grasp: preshape, the URDF root pose and every joint; near-copies marked.
+  EXPECT_EQ(rows[0].preshape, "mug");
+  ExpectSamePose(rows[0].X_WR, f.grasps[0].X_WR, "csv root pose");
+  EXPECT_EQ(rows[0].joints, f.grasps[0].joints);
+  EXPECT_EQ(rows[3].joints, f.grasps[3].joints);
+  EXPECT_EQ(rows[0].duplicate_of, 0);
+  EXPECT_EQ(rows[1].duplicate_of, 1);
+  EXPECT_THAT([&] { ReadGraspCsv(text + "5,1\n", "g.csv"); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("g.csv:6: expected 34 fields")));
 }
 
 TEST(GraspTableFile, TheGoldenFileIsWhatTheWriterWritesAndReadsBackExactly) {
