@@ -152,7 +152,7 @@ int Check(const std::vector<std::string>& args, std::ostream& out, std::ostream&
     err << diagnostics.FormatAll();
     if (diagnostics.HasErrors()) {
       ++failed;
-      out << name << ": " << diagnostics.error_count() << " error(s)\n";
+      err << name << ": " << diagnostics.error_count() << " error" << (diagnostics.error_count() == 1 ? "" : "s") << "\n";
     } else {
       out << name << ": ok" << (kind == FileKind::kUrdf ? " (URDF without a sidecar)" : "") << "\n" << summary.str();
     }

@@ -1,4 +1,5 @@
 // graspsynth export: a scene and the grasps of its grasp file as binary glTF, and as a viewer page.
+#include <cmath>
 #include <cstdlib>
 #include <ostream>
 
@@ -14,6 +15,7 @@ namespace {
 const char kExportHelp[] =
     "usage: graspsynth export SCENE.yaml GRASPS.json [--valid | --all | --rank N[,N...]]\n"
     "                         [--samples] [--threads N] [--out FILE.glb] [--html FILE.html]\n"
+    "                         [--planner-yaml FILE.yaml [--standoff M]]\n"
     "\n"
     "Writes the scene (object, clutter, support) and the hand posed at each chosen grasp of a grasp\n"
     "file from 'graspsynth run --out GRASPS.json' as one binary glTF 2.0 file: the hand at the end\n"
@@ -33,7 +35,14 @@ const char kExportHelp[] =
     "  --html FILE    a viewer page with the model and the scripts inside (three.js from Debian's\n"
     "                 libjs-three, or $GRASPSYNTH_THREE): opens offline by double-clicking;\n"
     "                 orbit with the mouse, pick a grasp from the list, toggle clutter, contacts\n"
-    "                 and the open hand. At least one of --out and --html.\n"
+    "                 and the open hand.\n"
+    "  --planner-yaml FILE  the grasps for a motion planner: in the scene's robot_base frame (the\n"
+    "                 world without one), each grasp's URDF root pose where the fingers close, a\n"
+    "                 pre-grasp pose --standoff metres back along the approach (default 0.1), the\n"
+    "                 joints at both, and whether the straight approach between them is clear of the\n"
+    "                 clutter (checked every millimetre with the open hand). The convention is\n"
+    "                 written at the file's top.\n"
+    "At least one of --out, --html and --planner-yaml.\n"
     "\n"
     "The grasp file must come from a run on this scene (its scene digest is checked). Nothing is\n"
     "written on bad input. Exit status: 0 written, 1 a file could not be written, 2 bad input.\n";
@@ -50,7 +59,7 @@ std::vector<std::filesystem::path> ViewerScripts() {
 
 int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const ParsedOptions options =
-      ParseOptions(args, {{"help"}, {"valid"}, {"all"}, {"rank", true}, {"samples"}, {"threads", true}, {"out", true}, {"html", true}});
+      ParseOptions(args, {{"help"}, {"valid"}, {"all"}, {"rank", true}, {"samples"}, {"threads", true}, {"out", true}, {"html", true}, {"planner-yaml", true}, {"standoff", true}});
   auto usage_error = [&](const std::string& message) {
     err << "graspsynth export: " << message << "\n\n" << kExportHelp;
     return 2;
@@ -84,13 +93,26 @@ int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::
     return usage_error("--threads '" + options.values.at("threads") + "' is not an integer in [1, 256]");
   const std::filesystem::path glb_path = options.Has("out") ? options.values.at("out") : "";
   const std::filesystem::path html_path = options.Has("html") ? options.values.at("html") : "";
-  if (glb_path.empty() && html_path.empty()) return usage_error("give --out FILE.glb, --html FILE.html or both");
+  const std::filesystem::path planner_path = options.Has("planner-yaml") ? options.values.at("planner-yaml") : "";
+  if (glb_path.empty() && html_path.empty() && planner_path.empty())
+    return usage_error("give --out FILE.glb, --html FILE.html or --planner-yaml FILE.yaml");
+  if (!planner_path.empty() && planner_path.extension() != ".yaml")
+    return usage_error("--planner-yaml '" + planner_path.string() + "' must end in .yaml");
+  double standoff = 0.1;
+  if (options.Has("standoff")) {
+    if (planner_path.empty()) return usage_error("--standoff goes with --planner-yaml");
+    char* end = nullptr;
+    const std::string& text = options.values.at("standoff");
+    standoff = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(standoff) || standoff < 0 || standoff > 1)
+      return usage_error("--standoff '" + text + "' is not a number of metres in [0, 1]");
+  }
   if (!glb_path.empty() && glb_path.extension() != ".glb") return usage_error("--out '" + glb_path.string() + "' must end in .glb");
   if (!html_path.empty() && html_path.extension() != ".html")
     return usage_error("--html '" + html_path.string() + "' must end in .html");
 
   const std::filesystem::path scene_path = options.positional[0], grasps_path = options.positional[1];
-  std::string glb, page;
+  std::string glb, page, planner;
   ExportCounts counts;
   std::vector<size_t> chosen;
   GraspFile file;
@@ -118,6 +140,7 @@ int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::
       samples.beta = scene->params.clearance.safety_threshold;
     }
     glb = ExportGlb(*scene, file, chosen, &counts, options.Has("samples") ? &samples : nullptr);
+    if (!planner_path.empty()) planner = MotionPlannerYaml(*scene, file, chosen, standoff);
     if (!html_path.empty()) {
       const std::filesystem::path page_template = DataDir() / "viewer" / "viewer.html";
       std::vector<std::string> scripts;
@@ -139,6 +162,7 @@ int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::
   try {
     if (!glb_path.empty()) WriteFileAtomically(glb_path, glb);
     if (!html_path.empty()) WriteFileAtomically(html_path, page);
+    if (!planner_path.empty()) WriteFileAtomically(planner_path, planner);
   } catch (const std::exception& e) {
     err << "graspsynth export: " << e.what() << "\n";
     return 1;
@@ -151,6 +175,12 @@ int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::
   out << "\n";
   if (!glb_path.empty()) out << "  wrote " << glb_path.string() << "\n";
   if (!html_path.empty()) out << "  wrote " << html_path.string() << " (open it in a browser)\n";
+  if (!planner_path.empty()) {
+    int clear = 0;
+    for (size_t at = planner.find("approach: {clear: true"); at != std::string::npos; at = planner.find("approach: {clear: true", at + 1)) ++clear;
+    out << "  wrote " << planner_path.string() << " (" << clear << " of " << chosen.size() << " approaches clear from " << standoff
+        << " m back)\n";
+  }
   return 0;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <thread>
 #include <ostream>
 #include <sstream>
 
@@ -32,8 +33,8 @@ const char kHelpHead[] =
 const char kHelpTail[] =
     "                    (the baselines, table and primitives, use no snap and no refinement)\n"
     "  --seed N          the run's random seed (default 1)\n"
-    "  --threads N       threads for the clearance maps and validation (default 1; results do\n"
-    "                    not depend on it)\n"
+    "  --threads N       threads for the clearance maps and validation (default: this machine's\n"
+    "                    cores; results do not depend on it)\n"
     "  --validate N      validate the top N candidates (default: the method's 10 %: 16 for the GA,\n"
     "                    1008 for random sampling); 0 plans only and writes them not validated\n"
     "  --table-cache DIR where grasp tables are kept (default $GRASPSYNTH_CACHE, else\n"
@@ -68,6 +69,7 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
   if (options.Has("seed") && !ParseUnsigned(options.values.at("seed"), &run.seed)) {
     return usage_error("--seed '" + options.values.at("seed") + "' is not a non-negative integer");
   }
+  run.threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 256u));
   if (options.Has("threads")) {
     uint64_t threads = 0;
     if (!ParseUnsigned(options.values.at("threads"), &threads) || threads < 1 || threads > 256) {
@@ -136,9 +138,13 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
                 stats.seeds, stats.generations, stats.hit_generation_cap ? " (hit the cap)" : "", stats.evaluations, t.cost_s,
                 stats.evaluations ? 1e6 * t.cost_s / stats.evaluations : 0.0);
   out << line;
-  std::snprintf(line, sizeof(line), "  cost: best %.6g, median %.6g; %d to validate, %d with a finite cost; snap %.4f s; total %.3f s\n",
-                stats.best_cost, stats.median_cost, r.proposal.to_validate, static_cast<int>(r.proposal.grasps.size()), t.snap_s,
-                t.total_s);
+  if (std::isfinite(stats.best_cost)) {
+    std::snprintf(line, sizeof(line), "  cost: best %.6g, median %.6g; %d proposed, %d to validate; snap %.4f s\n", stats.best_cost,
+                  stats.median_cost, static_cast<int>(r.proposal.grasps.size()), r.proposal.to_validate, t.snap_s);
+  } else {
+    std::snprintf(line, sizeof(line), "  no cost (the method ranks by its own rule); %d proposed, %d to validate\n",
+                  static_cast<int>(r.proposal.grasps.size()), r.proposal.to_validate);
+  }
   out << line;
   if (r.validated) {
     int valid = 0;
@@ -171,6 +177,10 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
     }
     out << "  wrote " << out_path.string() << "\n";
   }
+  std::snprintf(line, sizeof(line), "  total %.3f s (planning %.3f s, validation %.3f s)\n", t.total_s, t.total_s - t.validation_s,
+                t.validation_s);
+  out << line;
+  if (out_path.empty()) out << "  no grasp file written (give --out FILE.json or FILE.csv to keep the grasps)\n";
   return r.proposal.grasps.empty() ? 1 : 0;
 }
 

@@ -53,7 +53,7 @@ graspsynth_stage(run
 # self-contained viewer page.
 graspsynth_stage(export
   SOURCES export/scene_export.cc
-  DEPS graspsynth::scene graspsynth::io TinyGLTF::TinyGLTF)
+  DEPS graspsynth::scene graspsynth::io graspsynth::validate TinyGLTF::TinyGLTF)
 graspsynth_stage(protocol
   SOURCES protocol/bench.cc protocol/tables.cc
   DEPS graspsynth::run graspsynth::io)

@@ -1,6 +1,10 @@
 #include "core/diagnostics.h"
 
+#include <algorithm>
+#include <map>
 #include <sstream>
+#include <tuple>
+#include <vector>
 
 namespace graspsynth {
 namespace {
@@ -65,8 +69,19 @@ void Diagnostics::Append(const Diagnostics& other) {
 }
 
 std::string Diagnostics::FormatAll() const {
+  // In the order of the files' lines (problems without a line first, in the order found), so
+  // that a reader fixes them top to bottom.
+  // Files keep the order they were first named in.
+  std::map<std::string, size_t> file_order;
+  for (const Diagnostic& d : items_) file_order.emplace(d.where.file, file_order.size());
+  std::vector<const Diagnostic*> sorted;
+  for (const Diagnostic& d : items_) sorted.push_back(&d);
+  std::stable_sort(sorted.begin(), sorted.end(), [&](const Diagnostic* a, const Diagnostic* b) {
+    return std::make_tuple(file_order.at(a->where.file), a->where.line, a->where.column) <
+           std::make_tuple(file_order.at(b->where.file), b->where.line, b->where.column);
+  });
   std::ostringstream out;
-  for (const Diagnostic& d : items_) out << d.Format() << '\n';
+  for (const Diagnostic* d : sorted) out << d->Format() << '\n';
   return out.str();
 }
 

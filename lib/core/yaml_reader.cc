@@ -1,5 +1,7 @@
 #include "core/yaml_reader.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -20,6 +22,44 @@ std::string Shown(const YAML::Node& node) {
   if (node.IsSequence()) return "a sequence";
   if (node.IsMap()) return "a mapping";
   return "nothing";
+}
+
+// Whether a scalar spells a non-finite number in any YAML way (nan, .nan, NaN, -inf, .Inf, ...),
+// so that every spelling gets the same message.
+bool SpellsNonFinite(const YAML::Node& node) {
+  if (!node.IsScalar()) return false;
+  std::string s;
+  for (char c : node.Scalar()) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.erase(0, 1);
+  if (!s.empty() && s[0] == '.') s.erase(0, 1);
+  return s == "nan" || s == "inf" || s == "infinity";
+}
+
+// Edit distance with adjacent transpositions (optimal string alignment), for "did you mean".
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    for (size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+// The allowed name closest to `key` when it is close enough to be a misspelling ("" otherwise):
+// no guess for keys of one or two characters, one edit up to four, two up to eight, three beyond.
+std::string Closest(const std::string& key, const std::vector<std::string>& allowed) {
+  const size_t limit = key.size() <= 2 ? 0 : key.size() <= 4 ? 1 : key.size() <= 8 ? 2 : 3;
+  std::string best;
+  size_t best_distance = limit + 1;
+  for (const std::string& name : allowed) {
+    const size_t d = EditDistance(key, name);
+    if (d < best_distance) best = name, best_distance = d;
+  }
+  return best;
 }
 
 }  // namespace
@@ -58,6 +98,10 @@ void YamlValue::Warning(const std::string& message) const {
 
 bool YamlValue::As(double* out, const Range& range) const {
   double x = 0.0;
+  if (SpellsNonFinite(node_)) {
+    Error("expected a finite number, got " + Shown(node_));
+    return false;
+  }
   if (!node_.IsScalar() || !YAML::convert<double>::decode(node_, x)) {
     Error("expected a number, got " + Shown(node_));
     return false;
@@ -282,8 +326,10 @@ void YamlMap::Finish() const {
       continue;
     }
     if (used_.count(key)) continue;
+    const std::string guess = Closest(key, allowed);
     value_.Child(item.first, path)
-        .Error("unknown key '" + key + "' (expected one of: " + JoinNames(allowed) + ")");
+        .Error("unknown key '" + key + "' (" + (guess.empty() ? "" : "did you mean '" + guess + "'? ") +
+               "expected one of: " + JoinNames(allowed) + ")");
   }
 }
 

@@ -12,6 +12,7 @@
 #include "core/number.h"
 #include "geometry/convex_hull.h"
 #include "geometry/primitive.h"
+#include "validate/validate.h"
 
 namespace graspsynth {
 namespace {
@@ -445,6 +446,78 @@ std::string ExportGlb(const Scene& scene, const GraspFile& file, const std::vect
   b.node(world).extras = Value(world_extras);
   if (counts) *counts = c;
   return b.Glb();
+}
+
+std::string MotionPlannerYaml(const Scene& scene, const GraspFile& file, const std::vector<size_t>& chosen, double standoff) {
+  const KinematicModel& model = scene.hand->model();
+  const Eigen::Isometry3d X_WF = scene.X_W_base.value_or(Eigen::Isometry3d::Identity());
+  const Eigen::Isometry3d X_FW = X_WF.inverse();
+  const std::unique_ptr<World> world = MakeWorld(scene);
+  const double tolerance = scene.params.validation.penetration_tolerance;
+  auto num = [](double x) { return std::isfinite(x) ? FormatDouble(x) : std::string(".nan"); };
+  auto vec = [&](const Eigen::Vector3d& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; };
+  auto pose = [&](const Eigen::Isometry3d& X) {
+    const FilePose p = FilePose::Of(X);
+    const Eigen::Quaterniond& q = p.orientation;
+    return "{position: " + vec(p.position) + ", orientation: [" + num(q.w()) + ", " + num(q.x()) + ", " + num(q.y()) + ", " +
+           num(q.z()) + "]}";
+  };
+  auto joints = [&](const std::vector<std::string>& names, const Eigen::VectorXd& q) {
+    std::string text = "{";
+    for (size_t d = 0; d < names.size(); ++d) text += (d ? ", " : "") + names[d] + ": " + num(q[d]);
+    return text + "}";
+  };
+  auto body_name = [&](int body) {
+    if (body < 0) return std::string("none");
+    if (body == world->object_index()) return scene.object.name;
+    const int obstacle = body - (body > world->object_index() ? 1 : 0);
+    return obstacle >= 0 && obstacle < static_cast<int>(scene.obstacles.size()) ? scene.obstacles[obstacle].name : "body " + std::to_string(body);
+  };
+  const std::vector<std::string> names = model.DofNames();
+  std::ostringstream out;
+  out << "# Grasps for a motion planner, written by graspsynth export --planner-yaml.\n"
+      << "# Units: metres, radians; orientations are quaternions [w, x, y, z].\n"
+      << "# frame: the frame every pose and direction is given in (robot_base: the scene's robot_base pose,\n"
+      << "#   given below in the world; world: the scene's world frame).\n"
+      << "# Per grasp: grasp_pose is the URDF root link (" << model.links()[model.root_link()].name << ") where the fingers close;\n"
+      << "#   pregrasp_pose the same orientation, standoff metres back against approach_direction (the\n"
+      << "#   hand's approach axis, out of the palm); pregrasp_joints the configuration the grasping\n"
+      << "#   controller starts from (open), grasp_joints where it stopped. approach.clear: the straight\n"
+      << "#   motion from pregrasp_pose to grasp_pose with the open hand touches no obstacle and sinks no\n"
+      << "#   deeper than " << FormatDouble(1000 * tolerance) << " mm into the object, checked every millimetre; else blocked_at (m from\n"
+      << "#   the pre-grasp pose) and the first (link, body) pair. valid / reason / epsilon: the validator's.\n";
+  out << "frame: " << (scene.X_W_base ? "robot_base" : "world") << "\n";
+  out << "robot_base_in_world: " << pose(X_WF) << "\n";
+  out << "scene: " << file.scene << "\n";
+  out << "hand: " << file.hand << "\n";
+  out << "urdf: " << file.urdf << "\n";
+  out << "standoff: " << num(standoff) << "\n";
+  out << "grasps:\n";
+  for (size_t k : chosen) {
+    const GraspFileEntry& g = file.grasps[k];
+    const Eigen::Isometry3d X_WR = g.X_WR.Isometry();
+    const Eigen::Vector3d approach = g.X_WH.Isometry().linear().col(2).normalized();
+    Eigen::Isometry3d X_pre = X_WR;
+    X_pre.translation() -= standoff * approach;
+    const Eigen::VectorXd q_open = ConfigurationOf(model, g.joints, g.path.empty() ? nullptr : &g.path.front());
+    const Eigen::VectorXd q_closed = ConfigurationOf(model, g.joints);
+    const ApproachCheck check = CheckStraightApproach(*scene.hand, *world, X_pre, X_WR, q_open, 0.001, tolerance);
+    out << "  - rank: " << g.rank << "\n"
+        << "    valid: " << (g.valid ? "true" : "false") << "\n"
+        << "    reason: " << g.reason << "\n"
+        << "    epsilon: " << num(g.epsilon) << "\n"
+        << "    preshape: " << g.preshape << "\n"
+        << "    grasp_pose: " << pose(X_FW * X_WR) << "\n"
+        << "    pregrasp_pose: " << pose(X_FW * X_pre) << "\n"
+        << "    approach_direction: " << vec(X_FW.linear() * approach) << "\n"
+        << "    pregrasp_joints: " << joints(names, q_open) << "\n"
+        << "    grasp_joints: " << joints(names, q_closed) << "\n"
+        << "    approach: {clear: " << (check.clear ? "true" : "false");
+    if (!check.clear)
+      out << ", blocked_at: " << num(check.blocked_at) << ", link: " << model.links()[check.link].name << ", body: " << body_name(check.body);
+    out << "}\n";
+  }
+  return out.str();
 }
 
 std::string ViewerPage(const std::string& page_template, const std::vector<std::string>& scripts, const std::string& glb,

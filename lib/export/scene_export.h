@@ -73,6 +73,13 @@ struct ExportCounts {
 std::string ExportGlb(const Scene& scene, const GraspFile& file, const std::vector<size_t>& chosen, ExportCounts* counts,
                       const SampleLayer* samples = nullptr);
 
+/// The chosen grasps for a motion planner, as YAML (the convention is written at its top): in the
+/// scene's robot_base frame (the world when it has none), each grasp's URDF root pose where the
+/// fingers close, a pre-grasp pose `standoff` metres back along the approach, the joints at both,
+/// and whether the straight approach from the pre-grasp pose with the open hand is clear of the
+/// clutter (CheckStraightApproach, every millimetre).
+std::string MotionPlannerYaml(const Scene& scene, const GraspFile& file, const std::vector<size_t>& chosen, double standoff);
+
 /// The viewer page: `page_template` with its placeholders replaced: @TITLE@ by the title,
 /// @SCRIPTS@ by each script inlined in a <script> element, @MODEL@ by the .glb in base64, and
 /// @COUNTS@ by the counts as JSON (what the page's self-test expects to find). One file that

@@ -216,6 +216,11 @@ std::optional<Scene> LoadScene(const std::filesystem::path& path, const Params& 
     params->Finish();
   }
 
+  if (auto base = root->Get("robot_base")) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    if (base->AsPose(&X)) scene.X_W_base = X;
+  }
+
   std::optional<YamlValue> preshape_value = root->Get("preshape", true);
   if (preshape_value) preshape_value->As(&scene.preshape);
   if (auto hand_value = root->Get("hand", true)) {

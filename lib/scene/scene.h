@@ -35,6 +35,9 @@ struct Scene {
   std::optional<Hand> hand;  ///< loaded from the scene's `hand` sidecar
   std::string preshape;
   Params params;  ///< defaults, then the params file given to LoadScene, then the scene's `params:`
+  /// `robot_base`: the robot's base frame in the world, when the scene gives one; exports for
+  /// motion planners state grasps in it (else in the world frame). Not part of SceneDigest.
+  std::optional<Eigen::Isometry3d> X_W_base;
 };
 
 /// Loads and checks a scene and the hand and preshape it names (the preshape must exist and be

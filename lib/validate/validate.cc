@@ -319,4 +319,35 @@ Validation Validator::Validate(const Eigen::Isometry3d& X_WH, const Eigen::Vecto
   return v;
 }
 
+ApproachCheck CheckStraightApproach(const Hand& hand, const World& world, const Eigen::Isometry3d& X_WR_from,
+                                    const Eigen::Isometry3d& X_WR_to, const Eigen::VectorXd& q, double step,
+                                    double object_tolerance) {
+  const HandShapes shapes(hand);
+  ContactQuery query(world);
+  const KinematicModel& model = hand.model();
+  const std::vector<Eigen::Isometry3d> X_RL = model.LinkPoses(q);
+  const Eigen::Vector3d a = X_WR_from.translation(), b = X_WR_to.translation();
+  const double length = (b - a).norm();
+  const int n = std::max(1, static_cast<int>(std::ceil(length / std::max(step, 1e-6))));
+  ApproachCheck result;
+  for (int k = 0; k <= n && result.clear; ++k) {
+    Eigen::Isometry3d X = X_WR_to;
+    X.translation() = a + (b - a) * (static_cast<double>(k) / n);
+    ++result.steps;
+    for (int l = 0; l < shapes.size() && result.clear; ++l) {
+      const CollisionShape* shape = shapes.link(l);
+      if (!shape) continue;
+      for (const Contact& c : query.Contacts(*shape, X * X_RL[l], BodyFilter::kAll, 0.0, Against::kSolid)) {
+        const bool blocked = world.body(c.body).is_object ? -c.distance > object_tolerance : c.distance <= 0;
+        if (!blocked) continue;
+        result.clear = false;
+        result.blocked_at = length * static_cast<double>(k) / n;
+        result.link = l, result.body = c.body;
+        break;
+      }
+    }
+  }
+  return result;
+}
+
 }  // namespace graspsynth

@@ -107,4 +107,19 @@ class Validator {
   double max_radius_;
 };
 
+/// A straight approach of the hand, for motion planners: the root moves in a straight line from
+/// X_WR_from to X_WR_to (orientation of X_WR_to throughout) with the joints fixed at q, checked
+/// every `step` metres and at both ends. Clear when no link touches an obstacle (signed distance
+/// <= 0, the validator's rule) and none sinks into the object deeper than `object_tolerance`.
+struct ApproachCheck {
+  bool clear{true};
+  double blocked_at{0};   ///< m from X_WR_from to the first blocked step
+  int link{-1};           ///< the first blocked pair: a link index and a world body index
+  int body{-1};
+  int steps{0};
+};
+ApproachCheck CheckStraightApproach(const Hand& hand, const World& world, const Eigen::Isometry3d& X_WR_from,
+                                    const Eigen::Isometry3d& X_WR_to, const Eigen::VectorXd& q, double step,
+                                    double object_tolerance);
+
 }  // namespace graspsynth

@@ -85,7 +85,7 @@ TEST(Check, ACorruptedCopyOfAnyBundledFileExitsTwoNamingFileAndLine) {
     EXPECT_EQ(r.status, 2) << relative;
     const std::string where = copy.string() + ":" + std::to_string(LineCount(text) + 1) + ":1: error: at 'bogus_key': unknown key";
     EXPECT_NE(r.err.find(where), std::string::npos) << relative << "\n" << r.err;
-    EXPECT_NE(r.out.find(copy.string() + ": 1 error(s)"), std::string::npos) << r.out;
+    EXPECT_NE(r.err.find(copy.string() + ": 1 error\n"), std::string::npos) << r.err;
     // A YAML syntax error on line 2.
     const size_t first_newline = text.find('\n');
     testing::WriteText(copy, text.substr(0, first_newline + 1) + "key: [unclosed\n" + text.substr(first_newline + 1));

@@ -71,7 +71,34 @@ TEST(YamlReaderTest, UnknownTopLevelKey) {
   root.Finish();
   ASSERT_EQ(diag.items().size(), 1u) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(),
-            "t.yaml:3:1: error: at 'scael': unknown key 'scael' (expected one of: mesh, scale)");
+            "t.yaml:3:1: error: at 'scael': unknown key 'scael' (did you mean 'scale'? expected one of: mesh, scale)");
+}
+
+TEST(YamlReaderTest, DidYouMeanOnlyForANearMiss) {
+  Diagnostics diag;
+  YamlMap root = ParseRoot("preshap: mug\nobstacle: []\nzzz: 1\nposition: 1\n", diag);
+  std::string preshape;
+  root.Optional("preshape", &preshape);
+  double x = 0;
+  root.Optional("obstacles", &x);
+  root.Optional("orientation", &x);
+  root.Finish();
+  const std::string all = diag.FormatAll();
+  EXPECT_THAT(all, HasSubstr("unknown key 'preshap' (did you mean 'preshape'?"));
+  EXPECT_THAT(all, HasSubstr("unknown key 'obstacle' (did you mean 'obstacles'?"));
+  EXPECT_THAT(all, HasSubstr("unknown key 'zzz' (expected one of"));
+  EXPECT_THAT(all, HasSubstr("unknown key 'position' (expected one of"));  // 'orientation' is far
+}
+
+TEST(YamlReaderTest, ProblemsAreListedInLineOrder) {
+  Diagnostics diag;
+  YamlMap root = ParseRoot("b: x\na: y\n", diag);
+  double a = 0, b = 0;
+  root.Optional("a", &a);  // line 2 is read first
+  root.Optional("b", &b);
+  root.Finish();
+  const std::string all = diag.FormatAll();
+  EXPECT_LT(all.find("t.yaml:1:"), all.find("t.yaml:2:")) << all;
 }
 
 TEST(YamlReaderTest, WrongTypeIsReported) {
@@ -135,18 +162,23 @@ TEST(YamlReaderTest, PositiveRangeMessage) {
 
 TEST(YamlReaderTest, NanAndInfinityAreRejected) {
   Diagnostics diag;
-  YamlMap root = ParseRoot("a: .nan\nb: .inf\nc: -.inf\nd: [0, .nan, 0]\n", diag);
+  YamlMap root = ParseRoot("a: .nan\nb: .inf\nc: -.inf\nd: [0, .nan, 0]\ne: nan\nf: -Infinity\n", diag);
   double a = 1, b = 1, c = 1;
   Eigen::Vector3d d(1, 1, 1);
   EXPECT_FALSE(root.Optional("a", &a));
   EXPECT_FALSE(root.Optional("b", &b));
   EXPECT_FALSE(root.Optional("c", &c));
   EXPECT_FALSE(root.Optional("d", &d));
+  double e = 1, f = 1;
+  EXPECT_FALSE(root.Optional("e", &e));  // every spelling gets the same message
+  EXPECT_FALSE(root.Optional("f", &f));
   root.Finish();
   EXPECT_EQ(a, 1);
   EXPECT_EQ(b, 1);
   EXPECT_EQ(c, 1);
-  ASSERT_EQ(diag.error_count(), 4) << diag.FormatAll();
+  ASSERT_EQ(diag.error_count(), 6) << diag.FormatAll();
+  EXPECT_EQ(diag.items()[4].Format(), "t.yaml:5:4: error: at 'e': expected a finite number, got 'nan'");
+  EXPECT_EQ(diag.items()[5].Format(), "t.yaml:6:4: error: at 'f': expected a finite number, got '-Infinity'");
   EXPECT_EQ(diag.items()[0].Format(), "t.yaml:1:4: error: at 'a': expected a finite number, got '.nan'");
   EXPECT_EQ(diag.items()[1].Format(), "t.yaml:2:4: error: at 'b': expected a finite number, got '.inf'");
   EXPECT_EQ(diag.items()[2].Format(), "t.yaml:3:4: error: at 'c': expected a finite number, got '-.inf'");

@@ -180,6 +180,50 @@ def main():
                 print('samples: %d, %d of them unsafe (ConCM < beta)' % (len(points), red))
         check(sglb.nodes[sglb.by_name['world']]['extras']['counts']['samples'] == printed_samples, 'world extras.counts.samples')
 
+    # --planner-yaml: poses from the grasp file, moved into robot_base, the pre-grasp pose the
+    # standoff back along the hpo's z axis, and with standoff 0 every valid grasp's approach clear
+    # (the validator found its open hand free of clutter there).
+    def quat_matrix(q):
+        w, x, y, z = q
+        return [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    def mat_vec(m, v):
+        return [sum(m[i][k] * v[k] for k in range(3)) for i in range(3)]
+    base_scene = os.path.join(work, 'with_base.yaml')
+    scenes_dir = os.path.dirname(os.path.abspath(scene_path))
+    with open(base_scene, 'w') as f:
+        text = open(scene_path).read().replace('mesh: objects/', 'mesh: %s/objects/' % scenes_dir)
+        text = text.replace('collision: objects/', 'collision: %s/objects/' % scenes_dir)
+        text = text.replace('decomposition: objects/', 'decomposition: %s/objects/' % scenes_dir)
+        text = text.replace('hand: ../hands/', 'hand: %s/hands/' % os.path.abspath(source))
+        f.write(text + 'robot_base: {position: [0.5, -0.2, 0.1], orientation: [0.7071067811865476, 0, 0, 0.7071067811865476]}\n')
+    base_R = quat_matrix([0.7071067811865476, 0, 0, 0.7071067811865476])
+    base_t = [0.5, -0.2, 0.1]
+    def to_base(p):
+        d = [p[i] - base_t[i] for i in range(3)]
+        return [sum(base_R[k][i] * d[k] for k in range(3)) for i in range(3)]  # R^T d
+    for scene_file, standoff, frame in ((scene_path, '0', 'world'), (base_scene, '0.1', 'robot_base')):
+        planner_path = os.path.join(work, 'planner-%s.yaml' % frame)
+        r = run([graspsynth, 'export', scene_file, grasps_path, '--valid', '--planner-yaml', planner_path, '--standoff', standoff])
+        if not check(r.returncode == 0, 'export --planner-yaml (%s) failed: %s' % (frame, r.stderr)):
+            continue
+        print(r.stdout.strip().splitlines()[-1])
+        doc = yaml.safe_load(open(planner_path))
+        check(doc['frame'] == frame, 'planner frame %s, expected %s' % (doc['frame'], frame))
+        check(len(doc['grasps']) == len(valid), 'planner grasps')
+        for entry, g in zip(doc['grasps'], valid):
+            want = g['root_pose']['position'] if frame == 'world' else to_base(g['root_pose']['position'])
+            check(math.dist(entry['grasp_pose']['position'], want) < 1e-9, 'rank %d grasp_pose position' % g['rank'])
+            approach_w = mat_vec(quat_matrix(g['hpo']['orientation']), [0, 0, 1])
+            approach = approach_w if frame == 'world' else [sum(base_R[k][i] * approach_w[k] for k in range(3)) for i in range(3)]
+            check(math.dist(entry['approach_direction'], approach) < 1e-9, 'rank %d approach direction' % g['rank'])
+            pre = [entry['grasp_pose']['position'][i] - float(standoff) * approach[i] for i in range(3)]
+            check(math.dist(entry['pregrasp_pose']['position'], pre) < 1e-9, 'rank %d pregrasp position' % g['rank'])
+            check(entry['grasp_joints'] == dict(g['joints']) if isinstance(g['joints'], dict) else True, 'rank %d joints' % g['rank'])
+            if standoff == '0':
+                check(entry['approach']['clear'] is True, 'rank %d: approach from the grasp itself blocked: %s' % (g['rank'], entry['approach']))
+
     # Bad input: exit 2, a message, and the output file untouched.
     def bad(name, args, needle):
         sentinel = os.path.join(work, 'bad.glb')
@@ -212,6 +256,8 @@ def main():
                                                                    for g in d['grasps']])], 'valid')
     bad('missing scene', [os.path.join(work, 'nowhere.yaml'), grasps_path], 'nowhere.yaml')
     bad('missing grasp file', [scene_path, os.path.join(work, 'nowhere.json')], 'nowhere.json')
+    bad('standoff without planner-yaml', [scene_path, grasps_path, '--standoff', '0.1'], '--standoff goes with --planner-yaml')
+    bad('negative standoff', [scene_path, grasps_path, '--planner-yaml', os.path.join(work, 'p.yaml'), '--standoff', '-1'], '--standoff')
     bad('zero threads', [scene_path, grasps_path, '--samples', '--threads', '0'], '--threads')
     bad('malformed grasp file', [scene_path, edited('malformed', lambda d: d.update(grasps='x'))], 'grasps')
 

@@ -120,7 +120,7 @@ TEST(Sidecar, UnknownJointInClosing) {
 
 TEST(Sidecar, UnknownKeyNamesTheAllowedOnes) {
   const std::string errors = LoadErrors(Replace(kSidecar, "l_max: 0.120\n", "l_max: 0.120\nlmax: 0.1\n"), kPreshapes);
-  EXPECT_NE(errors.find("barrett.yaml:20:1: error: at 'lmax': unknown key 'lmax' (expected one of: "), std::string::npos) << errors;
+  EXPECT_NE(errors.find("barrett.yaml:20:1: error: at 'lmax': unknown key 'lmax' (did you mean 'l_max'? expected one of: "), std::string::npos) << errors;
 }
 
 TEST(Sidecar, CylinderThatDoesNotBoundThePalm) {

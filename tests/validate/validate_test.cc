@@ -212,5 +212,30 @@ TEST_F(BarrettValidation, RefinementMovesAnInterpenetratingHandOutAndKeepsPalmCo
   EXPECT_GT(deepest, 0.010);
 }
 
+// The straight approach for motion planners: the open hand slid along +x at palm height toward a
+// plate across its path touches it when the palm cylinder (radius 45 mm about the root's z axis,
+// z 0 to 80 mm) reaches the plate's near face: from x = -0.30 with the face at x = -0.155, after
+// 0.100 m. The plate spans z 5 to 45 mm, below every finger link.
+TEST_F(BarrettValidation, AStraightApproachIsBlockedWhereThePalmMeetsAPlate) {
+  const Primitive plate = Primitive::Box({0.01, 0.4, 0.04});
+  const Primitive object = Primitive::Box({0.02, 0.02, 0.02});
+  const Eigen::Isometry3d from = At(-0.30, 0, 0), to = At(0, 0, 0);
+  {
+    const World world({{Body(object), At(0.5, 0.5, 0.5), true}, {Body(plate), At(-0.15, 0, 0.025), false}});
+    const ApproachCheck c = CheckStraightApproach(*hand_, world, from, to, q0_, 0.001, 0.001);
+    EXPECT_FALSE(c.clear);
+    EXPECT_NEAR(c.blocked_at, 0.100, 0.0015);
+    EXPECT_EQ(c.link, Link("palm"));
+    EXPECT_EQ(c.body, 1);
+  }
+  {
+    // The plate moved aside: clear, every millimetre checked.
+    const World world({{Body(object), At(0.5, 0.5, 0.5), true}, {Body(plate), At(-0.15, 0.5, 0.025), false}});
+    const ApproachCheck c = CheckStraightApproach(*hand_, world, from, to, q0_, 0.001, 0.001);
+    EXPECT_TRUE(c.clear);
+    EXPECT_EQ(c.steps, 301);
+  }
+}
+
 }  // namespace
 }  // namespace graspsynth
