@@ -1,11 +1,15 @@
 // graspsynth run: plans grasps in one scene and writes the grasp file (SPEC §8).
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <thread>
+#include <mutex>
 #include <ostream>
 #include <sstream>
+#include <thread>
 
 #include "cli.h"
 #include "core/files.h"
@@ -41,7 +45,8 @@ const char kHelpTail[] =
     "                    $XDG_CACHE_HOME/graspsynth, else ~/.cache/graspsynth)\n"
     "  --params FILE     parameters (default: built-in, = configs/paper.yaml); the scene's\n"
     "                    params: block applies on top\n"
-    "  --out FILE        the grasp file (.json or .csv); nothing is written on bad input\n";
+    "  --out FILE        the grasp file (.json or .csv); nothing is written on bad input\n"
+    "  --quiet           no progress line (there is none anyway when stderr is not a terminal)\n";
 
 std::string Help() { return kHelpHead + MethodHelp() + kHelpTail; }
 
@@ -50,7 +55,7 @@ std::string Help() { return kHelpHead + MethodHelp() + kHelpTail; }
 int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const ParsedOptions options = ParseOptions(args, {{"help", false}, {"hand", true}, {"preshape", true}, {"method", true},
                                                     {"seed", true}, {"threads", true}, {"validate", true},
-                                                    {"params", true}, {"table-cache", true}, {"out", true}});
+                                                    {"params", true}, {"table-cache", true}, {"out", true}, {"quiet", false}});
   auto usage_error = [&](const std::string& message) {
     err << "graspsynth run: " << message << "\n\n" << Help();
     return 2;
@@ -119,6 +124,28 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
   err << diagnostics.FormatAll();
   if (diagnostics.HasErrors() || !scene || !scene->hand) return 2;
 
+  // A progress line on a terminal for the long steps (building a grasp table, validating many
+  // grasps): count, rate and time left, redrawn at most five times a second.
+  std::mutex progress_mutex;
+  auto progress_start = std::chrono::steady_clock::now();
+  auto last_drawn = progress_start - std::chrono::seconds(1);
+  std::string progress_step;
+  if (::isatty(2) && !options.Has("quiet")) {
+    run.progress = [&](const char* step, long done, long total) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      const auto now = std::chrono::steady_clock::now();
+      if (progress_step != step) progress_step = step, progress_start = now;
+      if (done < total && now - last_drawn < std::chrono::milliseconds(200)) return;
+      last_drawn = now;
+      const double elapsed = std::chrono::duration<double>(now - progress_start).count();
+      const double rate = elapsed > 0 ? done / elapsed : 0;
+      const long left = rate > 0 ? std::lround((total - done) / rate) : 0;
+      char text[160];
+      std::snprintf(text, sizeof(text), "\r  %s: %ld/%ld (%.0f %%), %.1f/s, %ld:%02ld left   ", step, done, total,
+                    total ? 100.0 * done / total : 100.0, rate, left / 60, left % 60);
+      err << text << (done >= total ? "\n" : "") << std::flush;
+    };
+  }
   const RunResult r = RunMethod(*scene, run);
   const MethodStats& stats = r.proposal.stats;
   const RunTimings& t = r.timings;

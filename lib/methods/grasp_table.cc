@@ -1,6 +1,7 @@
 #include "methods/grasp_table.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -63,7 +64,8 @@ std::string GraspTableKey(const Scene& scene, const Params& params, const std::s
   return f.Hex();
 }
 
-GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads, const std::string& only_preshape) {
+GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads, const std::string& only_preshape,
+                           const Progress& progress) {
   const Hand& hand = *scene.hand;
   if (!only_preshape.empty() && !hand.FindPreshape(only_preshape)) {
     throw std::invalid_argument("BuildGraspTable: the hand has no preshape '" + only_preshape + "'");
@@ -121,9 +123,11 @@ GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads
   std::vector<std::vector<BaselineGrasp>> found(units.size());
   const int n = static_cast<int>(units.size());
   const int workers = std::max(1, std::min(threads, n));
+  std::atomic<long> done{0};
   RunWorkers(workers, [&](int w) {
     ContactQuery query(world);
     for (int u = w; u < n; u += workers) {
+      if (progress) progress("building the grasp table", ++done, n);
       const Eigen::VectorXd q = hand.Configuration(*units[u].preshape);
       const std::optional<double> travel = validator.ApproachDistance(units[u].X_start, q, start + 2 * radius, query);
       if (!travel) continue;
@@ -212,7 +216,7 @@ std::optional<GraspTable> FromTableFile(const GraspTableFile& file, const Hand& 
 }
 
 GraspTable CachedGraspTable(const Scene& scene, const Params& params, const std::filesystem::path& cache_dir, int threads,
-                            bool* rebuilt, const std::string& only_preshape) {
+                            bool* rebuilt, const std::string& only_preshape, const Progress& progress) {
   const std::string key = GraspTableKey(scene, params, only_preshape);
   const std::string object = scene.object.mesh.empty() ? scene.object.geometry->name : scene.object.mesh.stem().string();
   const std::filesystem::path file = cache_dir / (object + "-" + scene.hand->name() + "-" + key + ".table");
@@ -225,7 +229,7 @@ GraspTable CachedGraspTable(const Scene& scene, const Params& params, const std:
       return *table;
     }
   }
-  GraspTable table = BuildGraspTable(scene, params, threads, only_preshape);
+  GraspTable table = BuildGraspTable(scene, params, threads, only_preshape, progress);
   std::filesystem::create_directories(cache_dir);
   WriteFileAtomically(file, WriteGraspTableFile(ToTableFile(table, *scene.hand)));
   if (rebuilt) *rebuilt = true;
@@ -264,7 +268,7 @@ class GraspTableMethod final : public GraspMethod {
     const auto start = std::chrono::steady_clock::now();
     bool rebuilt = false;
     const GraspTable table = CachedGraspTable(scene, scene.params, options.table_cache.empty() ? DefaultTableCache() : options.table_cache,
-                                              options.threads, &rebuilt, own_preshape_ ? scene.preshape : "");
+                                              options.threads, &rebuilt, own_preshape_ ? scene.preshape : "", options.progress);
     const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto ranked = RankTable(table, *models.world, scene.object.X_WB, models.samples.combined, models.maps.cylinder);
     const int to_validate = options.validate > 0 ? options.validate : scene.params.baselines.table_replay;

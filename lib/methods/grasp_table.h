@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.h"
 #include "io/grasp_table_file.h"
 #include "methods/placement.h"
 #include "params/params.h"
@@ -40,12 +41,13 @@ std::string GraspTableKey(const Scene& scene, const Params& params, const std::s
 /// Builds the table of the scene's object (alone, at the identity) and hand, on `threads`
 /// threads; the result does not depend on the count. With `only_preshape`, that preshape's
 /// grasps only (the like-for-like table of a planner that uses one preshape).
-GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads, const std::string& only_preshape = "");
+GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads, const std::string& only_preshape = "",
+                           const Progress& progress = {});
 
 /// The table from `cache_dir` when its key matches, else built and written there (atomically).
 /// `*rebuilt` tells which.
 GraspTable CachedGraspTable(const Scene& scene, const Params& params, const std::filesystem::path& cache_dir, int threads,
-                            bool* rebuilt, const std::string& only_preshape = "");
+                            bool* rebuilt, const std::string& only_preshape = "", const Progress& progress = {});
 
 /// The table as the cache file's record (link indices as names) and back; the conversion fails
 /// (nullopt) when the file names a preshape or link the hand does not have.

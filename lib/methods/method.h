@@ -31,6 +31,7 @@ struct RunOptions {
   int threads{1};            ///< for the clearance maps and validation; results do not depend on it
   int validate{-1};          ///< how many candidates to validate; -1: the method's share (SPEC §3), 0: none
   std::filesystem::path table_cache;  ///< where grasp tables are kept (empty: DefaultTableCache(), grasp_table.h)
+  Progress progress;  ///< told how far the long steps (building a grasp table, validation) have got; may be empty
 };
 
 /// A grasp a method hands to validation.

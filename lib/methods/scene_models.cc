@@ -1,6 +1,7 @@
 #include "methods/scene_models.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <stdexcept>
 
@@ -40,14 +41,17 @@ std::vector<Hpo> SceneSeeds(const Scene& scene, const SceneModels& models, int c
 }
 
 std::vector<Validation> ValidateAll(const SceneModels& models, const std::vector<Eigen::Isometry3d>& X_WH,
-                                    const std::vector<Eigen::VectorXd>& q0, bool refine, int threads) {
+                                    const std::vector<Eigen::VectorXd>& q0, bool refine, int threads,
+                                    const Progress& progress) {
   std::vector<Validation> out(X_WH.size());
   const int n = static_cast<int>(X_WH.size());
   const int workers = std::max(1, std::min(threads, n));
+  std::atomic<long> done{0};
   RunWorkers(workers, [&](int w) {
     ContactQuery query(*models.world);
     for (int k = w; k < n; k += workers) {
       out[k] = models.validator->Validate(X_WH[k], q0.empty() ? models.preshape_q : q0[k], refine, query);
+      if (progress) progress("validating", ++done, n);
     }
   });
   return out;

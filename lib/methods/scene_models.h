@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/progress.h"
 #include "planner/planner.h"
 #include "scene/scene.h"
 #include "validate/validate.h"
@@ -37,6 +38,7 @@ std::vector<Hpo> SceneSeeds(const Scene& scene, const SceneModels& models, int c
 /// results are in the order given and do not depend on the thread count. An empty `q0` closes
 /// every grasp from the scene's preshape.
 std::vector<Validation> ValidateAll(const SceneModels& models, const std::vector<Eigen::Isometry3d>& X_WH,
-                                    const std::vector<Eigen::VectorXd>& q0, bool refine, int threads);
+                                    const std::vector<Eigen::VectorXd>& q0, bool refine, int threads,
+                                    const Progress& progress = {});
 
 }  // namespace graspsynth

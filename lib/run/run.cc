@@ -87,7 +87,7 @@ RunResult RunMethod(const Scene& scene, const SceneModels& models, const RunOpti
       poses.push_back(g.start.Pose());
       q0.push_back(g.q0);
     }
-    result.validations = ValidateAll(models, poses, q0, result.proposal.refine, options.threads);
+    result.validations = ValidateAll(models, poses, q0, result.proposal.refine, options.threads, options.progress);
     result.validated = true;
     result.timings.validation_s = SecondsSince(validation);
   }

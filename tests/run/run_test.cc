@@ -2,7 +2,9 @@
 // and a run is a function of its seed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "run/run.h"
 #include "scene/random_scene.h"
@@ -101,6 +103,32 @@ TEST(Run, ASeedDeterminesTheRun) {
   EXPECT_NE(ga[0].candidate.hpo.p, c.proposal.grasps[0].candidate.hpo.p);
   EXPECT_EQ(a.proposal.to_validate, 16);
   EXPECT_GE(a.proposal.stats.generations, scene->params.ga.convergence_generations);
+}
+
+TEST(Run, ProgressIsToldEveryValidationAndChangesNothing) {
+  auto scene = Load(testing::SourceDir() / "scenes/4B-seed7.yaml");
+  ASSERT_TRUE(scene.has_value());
+  const RunResult quiet = RunMethod(*scene, {"ga", 3, 2});
+  std::mutex mutex;
+  std::vector<long> done;
+  long total = 0;
+  RunOptions options{"ga", 3, 2};
+  options.progress = [&](const char* step, long d, long t) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    EXPECT_STREQ(step, "validating");
+    done.push_back(d);
+    total = t;
+  };
+  const RunResult told = RunMethod(*scene, options);
+  ASSERT_EQ(done.size(), 16u);
+  EXPECT_EQ(total, 16);
+  std::sort(done.begin(), done.end());
+  for (long k = 0; k < 16; ++k) EXPECT_EQ(done[k], k + 1);  // each count once, from any thread
+  ASSERT_EQ(told.validations.size(), quiet.validations.size());
+  for (size_t k = 0; k < told.validations.size(); ++k) {
+    EXPECT_EQ(told.validations[k].reason, quiet.validations[k].reason);
+    EXPECT_EQ(told.validations[k].epsilon, quiet.validations[k].epsilon);
+  }
 }
 
 }  // namespace
