@@ -1,6 +1,8 @@
 #include "io/raw_rows.h"
 
+#include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -116,6 +118,18 @@ std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version)
       throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": expected " + std::to_string(fields) +
                                " fields, found " + std::to_string(f.size()));
     }
+    // What a row says must be one of the things a row can say: a truncated or edited file is
+    // reported here with its line, not counted.
+    const auto where = [&] { return file.string() + ":" + std::to_string(number) + ": "; };
+    if (f[10] != "0" && f[10] != "1") throw std::runtime_error(where() + "valid: expected 0 or 1, found '" + f[10] + "'");
+    static const char* const kReasons[] = {"ok", "obstacle_collision", "not_force_closure", "too_few_contacts",
+                                           "start_in_collision", "no_candidate", "error"};
+    if (std::find(std::begin(kReasons), std::end(kReasons), f[11]) == std::end(kReasons))
+      throw std::runtime_error(where() + "reason: '" + f[11] +
+                               "' is not one of ok, obstacle_collision, not_force_closure, too_few_contacts, start_in_collision, "
+                               "no_candidate, error");
+    if ((f[10] == "1") != (f[11] == "ok"))
+      throw std::runtime_error(where() + "valid " + f[10] + " with reason '" + f[11] + "': a row is valid exactly when its reason is ok");
     try {
       RawRow r;
       r.hand = f[0], r.experiment = f[1], r.scene = f[2], r.object = f[3], r.method = f[4];

@@ -139,6 +139,24 @@ TEST(RawRows, ACutOffLastLineIsDroppedAndBrokenFilesSayWhere) {
   bad.replace(bad.find("0.0123456789"), 12, "zero");
   const auto number = testing::WriteText(dir / "number.csv", RawHeader() + "\n" + bad + "\n");
   EXPECT_THAT([&] { ReadRawRows(number); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("number.csv:2: a field is not a number")));
+  // A reason no row can have, a valid flag that is neither 0 nor 1, and a valid row whose reason is
+  // not ok: each reported with its line, not counted.
+  const RawRow row = SomeRows()[0];
+  const std::string line = FormatRawRow(row);
+  const std::string flag = row.valid ? ",1," + row.reason + "," : ",0," + row.reason + ",";
+  ASSERT_NE(line.find(flag), std::string::npos) << line;
+  auto with = [&](const std::string& replacement) {
+    std::string text = line;
+    text.replace(text.find(flag), flag.size(), replacement);
+    return RawHeader() + "\n" + text + "\n";
+  };
+  const auto reason = testing::WriteText(dir / "reason.csv", with(row.valid ? ",1,okk," : ",0,okk,"));
+  EXPECT_THAT([&] { ReadRawRows(reason); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("reason.csv:2: reason: 'okk' is not one of")));
+  const auto valid = testing::WriteText(dir / "valid.csv", with(",yes," + row.reason + ","));
+  EXPECT_THAT([&] { ReadRawRows(valid); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("valid.csv:2: valid: expected 0 or 1, found 'yes'")));
+  const auto mismatch = testing::WriteText(dir / "mismatch.csv", with(",1,not_force_closure,"));
+  EXPECT_THAT([&] { ReadRawRows(mismatch); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("mismatch.csv:2: valid 1 with reason 'not_force_closure'")));
   std::filesystem::remove_all(dir);
 }
 
