@@ -113,6 +113,7 @@ int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::
 
   const std::filesystem::path scene_path = options.positional[0], grasps_path = options.positional[1];
   std::string glb, page, planner;
+  int clear = 0;
   ExportCounts counts;
   std::vector<size_t> chosen;
   GraspFile file;
@@ -140,7 +141,7 @@ int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::
       samples.beta = scene->params.clearance.safety_threshold;
     }
     glb = ExportGlb(*scene, file, chosen, &counts, options.Has("samples") ? &samples : nullptr);
-    if (!planner_path.empty()) planner = MotionPlannerYaml(*scene, file, chosen, standoff);
+    if (!planner_path.empty()) planner = MotionPlannerYaml(*scene, file, chosen, standoff, &clear);
     if (!html_path.empty()) {
       const std::filesystem::path page_template = DataDir() / "viewer" / "viewer.html";
       std::vector<std::string> scripts;
@@ -176,8 +177,6 @@ int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::
   if (!glb_path.empty()) out << "  wrote " << glb_path.string() << "\n";
   if (!html_path.empty()) out << "  wrote " << html_path.string() << " (open it in a browser)\n";
   if (!planner_path.empty()) {
-    int clear = 0;
-    for (size_t at = planner.find("approach: {clear: true"); at != std::string::npos; at = planner.find("approach: {clear: true", at + 1)) ++clear;
     out << "  wrote " << planner_path.string() << " (" << clear << " of " << chosen.size() << " approaches clear from " << standoff
         << " m back)\n";
   }

@@ -448,7 +448,8 @@ std::string ExportGlb(const Scene& scene, const GraspFile& file, const std::vect
   return b.Glb();
 }
 
-std::string MotionPlannerYaml(const Scene& scene, const GraspFile& file, const std::vector<size_t>& chosen, double standoff) {
+std::string MotionPlannerYaml(const Scene& scene, const GraspFile& file, const std::vector<size_t>& chosen, double standoff,
+                              int* clear_approaches) {
   const KinematicModel& model = scene.hand->model();
   const Eigen::Isometry3d X_WF = scene.X_W_base.value_or(Eigen::Isometry3d::Identity());
   const Eigen::Isometry3d X_FW = X_WF.inverse();
@@ -493,6 +494,7 @@ std::string MotionPlannerYaml(const Scene& scene, const GraspFile& file, const s
   out << "urdf: " << file.urdf << "\n";
   out << "standoff: " << num(standoff) << "\n";
   out << "grasps:\n";
+  if (clear_approaches) *clear_approaches = 0;
   for (size_t k : chosen) {
     const GraspFileEntry& g = file.grasps[k];
     const Eigen::Isometry3d X_WR = g.X_WR.Isometry();
@@ -502,6 +504,7 @@ std::string MotionPlannerYaml(const Scene& scene, const GraspFile& file, const s
     const Eigen::VectorXd q_open = ConfigurationOf(model, g.joints, g.path.empty() ? nullptr : &g.path.front());
     const Eigen::VectorXd q_closed = ConfigurationOf(model, g.joints);
     const ApproachCheck check = CheckStraightApproach(*scene.hand, *world, X_pre, X_WR, q_open, 0.001, tolerance);
+    if (clear_approaches) *clear_approaches += check.clear;
     out << "  - rank: " << g.rank << "\n"
         << "    valid: " << (g.valid ? "true" : "false") << "\n"
         << "    reason: " << g.reason << "\n"

@@ -78,7 +78,8 @@ std::string ExportGlb(const Scene& scene, const GraspFile& file, const std::vect
 /// fingers close, a pre-grasp pose `standoff` metres back along the approach, the joints at both,
 /// and whether the straight approach from the pre-grasp pose with the open hand is clear of the
 /// clutter (CheckStraightApproach, every millimetre).
-std::string MotionPlannerYaml(const Scene& scene, const GraspFile& file, const std::vector<size_t>& chosen, double standoff);
+std::string MotionPlannerYaml(const Scene& scene, const GraspFile& file, const std::vector<size_t>& chosen, double standoff,
+                              int* clear_approaches = nullptr);
 
 /// The viewer page: `page_template` with its placeholders replaced: @TITLE@ by the title,
 /// @SCRIPTS@ by each script inlined in a <script> element, @MODEL@ by the .glb in base64, and

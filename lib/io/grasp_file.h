@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -112,7 +113,7 @@ struct GraspFile {
 /// Near-copies: a grasp whose URDF root is within 1 mm and 1° of an earlier grasp's and whose
 /// joints are within 1° of its joints.
 constexpr double kNearCopyDistance = 0.001;           // m
-constexpr double kNearCopyAngle = 3.14159265358979 / 180;  // rad
+constexpr double kNearCopyAngle = M_PI / 180;           // rad
 /// The rank of the first grasp before grasps[k] that grasps[k] nearly copies, 0 when none.
 int NearCopyOf(const std::vector<GraspFileEntry>& grasps, size_t k);
 

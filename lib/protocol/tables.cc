@@ -113,7 +113,6 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
   const int fig8_grasps = bench->protocol.fig8_grasps;
   // Each table's notes are written as '#' lines while it is made; at the end they move to tables.md
   // and the CSVs keep their header line and rows only (see the end of this function).
-  const std::string header;
 
   // Raw rows of complete jobs, each job once.
   std::vector<RawRow> rows;
@@ -137,7 +136,6 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
   // out (so they neither dilute a run-level mean nor count as a failed grasp) and say how many.
   int failed_jobs = 0;
   for (const RawRow& r : rows) failed_jobs += r.reason == "error";
-  const std::string failed_note = "# jobs that failed (reason error, left out): " + std::to_string(failed_jobs) + "\n";
   auto counted = [](const RawRow& r) { return r.reason != "error"; };
   std::vector<std::pair<std::string, std::string>> out;
   // Table I: the run is the unit (a GA run's 16 grasps succeed or fail together).
@@ -161,7 +159,7 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
       for (const auto& [run, n] : k.per_run) runs.push_back(n.Percent());
       estimates[key] = Estimated(runs, k.total.validated, k.total.valid);
     }
-    std::string t = header + failed_note +
+    std::string t =
                     "# percent: valid of validated; runs, se, ci95: the run is the unit (between-run SE; a single run's is"
                     " binomial over its grasps); z_vs_random: (percent - random's) / the SE of the difference\n";
     t += "hand,object,method,validated,valid,percent,runs,se,ci95,z_vs_random\n";
@@ -217,7 +215,7 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     return a.per_scene.empty() ? Z(a.estimate, b.estimate) : PairedZ(a.per_scene, b.per_scene);
   };
   {
-    std::string t = header + failed_note +
+    std::string t =
                     "# percent: mean over scenes of each scene's percent (4X), over runs (scenes 1-3); se and ci95 (Student t"
                     " half-width) over the same units; z_vs_table: GA minus the grasp tables, paired over scenes (4X)\n";
     t += "hand,scene,runs,validated,valid,percent,ci95,se,z_vs_table\n";
@@ -232,7 +230,7 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     out.emplace_back("table2_scenes.csv", t);
   }
   {
-    std::string t = header + failed_note +
+    std::string t =
                     "# percent: as in table2 (mean over scenes for 4X); se, ci95 over scenes (4X) or runs (a single run:"
                     " binomial over its grasps, none at 0 or 100 %); z_ga_lead: the GA's percent minus this method's in"
                     " SEs of the difference, paired over scenes (4X)\n";
@@ -263,7 +261,7 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
       t.validation += r.validation_s;
       ++t.grasps;
     }
-    std::string t = header + "# timing columns (seconds): means per scene (maps), per run (cost), per grasp (validation)\n";
+    std::string t = "# timing columns (seconds): means per scene (maps), per run (cost), per grasp (validation)\n";
     t += "hand,object,cylcm_s,concm_s,cost_s,total_s,validation_per_grasp_s\n";
     for (const auto& [key, v] : times) {
       double cyl = 0, con = 0, cost = 0;
@@ -280,7 +278,7 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     std::map<std::pair<std::string, std::string>, std::vector<std::pair<double, bool>>> seeds;
     for (const RawRow& r : rows)
       if (r.experiment == "fig9") seeds[{r.hand, r.object}].push_back({r.cost, r.valid});
-    std::string t = header + "# deciles of the finite costs (bins 1-10, cost_min..cost_max), then the infinite-cost bin\n";
+    std::string t = "# deciles of the finite costs (bins 1-10, cost_min..cost_max), then the infinite-cost bin\n";
     t += "hand,object,cost_bin,cost_min,cost_max,n,percent_valid\n";
     for (auto& [key, v] : seeds) {
       std::vector<std::pair<double, bool>> finite, infinite;
@@ -313,7 +311,7 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
       contacts += r.contacts;
       unsafe += r.contacts_unsafe;
     }
-    std::string t = header + "# contacts of valid random-sampling grasps (Table I scenes, random sampling's first run, best-ranked first, at most " + std::to_string(fig8_grasps) + ")\n";
+    std::string t = "# contacts of valid random-sampling grasps (Table I scenes, random sampling's first run, best-ranked first, at most " + std::to_string(fig8_grasps) + ")\n";
     t += "hand,object,grasps,contacts,contacts_safe,contacts_unsafe,fraction_unsafe\n";
     for (const auto& [key, v] : c) {
       const auto& [grasps, contacts, unsafe] = v;
@@ -333,7 +331,7 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     std::istringstream in(text);
     for (std::string line; std::getline(in, line);) {
       if (line.rfind("# ", 0) == 0) {
-        if (line.rfind("# jobs that failed", 0) != 0) said += line.substr(2) + "\n";
+        said += line.substr(2) + "\n";
       } else {
         csv += line + "\n";
       }

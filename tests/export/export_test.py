@@ -220,7 +220,7 @@ def main():
             check(math.dist(entry['approach_direction'], approach) < 1e-9, 'rank %d approach direction' % g['rank'])
             pre = [entry['grasp_pose']['position'][i] - float(standoff) * approach[i] for i in range(3)]
             check(math.dist(entry['pregrasp_pose']['position'], pre) < 1e-9, 'rank %d pregrasp position' % g['rank'])
-            check(entry['grasp_joints'] == dict(g['joints']) if isinstance(g['joints'], dict) else True, 'rank %d joints' % g['rank'])
+            check(isinstance(g['joints'], dict) and entry['grasp_joints'] == g['joints'], 'rank %d joints' % g['rank'])
             if standoff == '0':
                 check(entry['approach']['clear'] is True, 'rank %d: approach from the grasp itself blocked: %s' % (g['rank'], entry['approach']))
 
