@@ -210,6 +210,10 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
       }
       last_units = p.units_done;
     });
+  } catch (const WriteError& e) {
+    if (terminal) err << "\n";
+    err << "graspsynth bench: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     if (terminal) err << "\n";
     err << "graspsynth bench: " << e.what() << "\n";
@@ -263,12 +267,17 @@ int TablesCommand(const std::vector<std::string>& args, std::ostream& out, std::
   const std::filesystem::path to = options.Has("out") ? std::filesystem::path(options.values.at("out")) : dirs[0];
   try {
     const auto tables = MakeTables(dirs);
-    std::filesystem::create_directories(to);
+    if (std::error_code ec; !std::filesystem::create_directories(to, ec) && ec) {
+      throw WriteError("cannot make the folder '" + to.string() + "' (" + ec.message() + ")");
+    }
     for (const auto& [name, text] : tables) WriteFileAtomically(to / name, text);
     int csv = 0;
     for (const auto& entry : tables) csv += entry.first.size() > 4 && entry.first.substr(entry.first.size() - 4) == ".csv";
     out << "graspsynth tables: wrote " << csv << " tables (plain CSV), their notes (tables.md) and the bench's context (bench.yaml) in "
         << to.string() << "\n";
+  } catch (const WriteError& e) {
+    err << "graspsynth tables: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     err << "graspsynth tables: " << e.what() << "\n";
     return 2;

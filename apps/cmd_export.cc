@@ -110,6 +110,13 @@ int ExportCommand(const std::vector<std::string>& args, std::ostream& out, std::
   if (!glb_path.empty() && glb_path.extension() != ".glb") return usage_error("--out '" + glb_path.string() + "' must end in .glb");
   if (!html_path.empty() && html_path.extension() != ".html")
     return usage_error("--html '" + html_path.string() + "' must end in .html");
+  for (const auto& [option, path] : {std::pair<const char*, std::filesystem::path>{"--out", glb_path}, {"--html", html_path}}) {
+    if (path.empty()) continue;
+    if (const std::string problem = OutputFileProblem(path); !problem.empty()) {
+      err << "graspsynth export: cannot write " << option << " '" << path.string() << "': " << problem << "\n";
+      return 1;
+    }
+  }
 
   const std::filesystem::path scene_path = options.positional[0], grasps_path = options.positional[1];
   std::string glb, page, planner;

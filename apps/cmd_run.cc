@@ -96,6 +96,10 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
     if (out_path.extension() != ".json" && out_path.extension() != ".csv") {
       return usage_error("--out '" + out_path.string() + "' must end in .json or .csv");
     }
+    if (const std::string problem = OutputFileProblem(out_path); !problem.empty()) {
+      err << "graspsynth run: cannot write --out '" << out_path.string() << "': " << problem << "\n";
+      return 1;
+    }
   }
 
   // Inputs, strictly; nothing is written if any is bad.

@@ -86,7 +86,10 @@ int SceneCommand(const std::vector<std::string>& args, std::ostream& out, std::o
     if (out_path.empty()) {
       out << yaml;
     } else {
-      if (out_path.has_parent_path()) std::filesystem::create_directories(out_path.parent_path());
+      std::error_code ec;
+      if (out_path.has_parent_path() && !std::filesystem::create_directories(out_path.parent_path(), ec) && ec) {
+        throw WriteError("cannot make the folder '" + out_path.parent_path().string() + "' (" + ec.message() + ")");
+      }
       WriteFileAtomically(out_path, yaml);
       out << "graspsynth scene: wrote " << out_path.string() << " (run it with: graspsynth run " << out_path.string() << ")\n";
     }

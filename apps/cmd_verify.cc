@@ -155,6 +155,12 @@ int VerifyCommand(const std::vector<std::string>& args, std::ostream& out, std::
   const bool bench = options.Has("bench");
   if (bench ? !options.positional.empty() : options.positional.size() != 2)
     return usage_error(bench ? "--bench takes no SCENE or GRASPS arguments" : "expected SCENE.yaml and GRASPS.json");
+  if (options.Has("out")) {
+    if (const std::string problem = OutputFileProblem(options.values.at("out")); !problem.empty()) {
+      err << "graspsynth verify: cannot write --out '" << options.values.at("out") << "': " << problem << "\n";
+      return 1;
+    }
+  }
   const std::filesystem::path data = DataDir();
 
   std::vector<Item> items;

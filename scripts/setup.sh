@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages graspsynth needs, once. Idempotent: when every package is
 # already installed it does nothing and returns at once.
+# Usage: scripts/setup.sh [EXTRA PACKAGE...]   (scripts/fuzz.sh adds clang and its fuzzer runtime)
 set -euo pipefail
 
 packages=(
@@ -9,6 +10,7 @@ packages=(
   libyaml-cpp-dev libqhull-dev libnanoflann-dev libglpk-dev libgtest-dev libgmock-dev
   libbenchmark-dev nlohmann-json3-dev libfcl-dev python3 python3-yaml git
   libtinygltf-dev libjs-three chromium gnuplot-nox
+  "$@"
 )
 
 missing=()

@@ -83,6 +83,23 @@ add_test(NAME viewer_browser_test
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_work)
 set_tests_properties(viewer_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 COST 1000)
 
+# The bad-input corpus (tests/data/bad/*.case): each case's exit status, located message and that
+# nothing is half-written.
+add_test(NAME bad_input_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/apps/bad_input_test.py $<TARGET_FILE:graspsynth>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_input_work)
+set_tests_properties(bad_input_test PROPERTIES TIMEOUT 300 COST 500)
+
+# A small bench killed with SIGKILL at two random moments and resumed gives the rows and tables of
+# an uninterrupted run (the full ten trials: tests/protocol/kill_resume_test.py BIN DIR).
+add_test(NAME kill_resume_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/protocol/kill_resume_test.py $<TARGET_FILE:graspsynth>
+          ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_work --trials 2)
+set_tests_properties(kill_resume_test PROPERTIES TIMEOUT 600 COST 1500)
+
 # cmake --install into a temporary prefix: the installed binary finds its data there.
 add_test(NAME install_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/install_test.sh ${CMAKE_BINARY_DIR}
                                    ${CMAKE_CURRENT_BINARY_DIR}/install_work)
+
+# The fuzz targets' seed corpus and crash regressions, replayed (tests/fuzz/).
+add_subdirectory(fuzz)

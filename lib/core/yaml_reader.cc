@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -33,6 +35,17 @@ bool SpellsNonFinite(const YAML::Node& node) {
   if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.erase(0, 1);
   if (!s.empty() && s[0] == '.') s.erase(0, 1);
   return s == "nan" || s == "inf" || s == "infinity";
+}
+
+// Whether a scalar is a number too large in magnitude for a double (1e400), which the decoder
+// refuses like a word.
+bool OverflowsDouble(const YAML::Node& node) {
+  if (!node.IsScalar() || node.Scalar().empty()) return false;
+  const char* text = node.Scalar().c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(text, &end);
+  return *end == '\0' && errno == ERANGE && std::isinf(x);
 }
 
 // Edit distance with adjacent transpositions (optimal string alignment), for "did you mean".
@@ -100,6 +113,10 @@ bool YamlValue::As(double* out, const Range& range) const {
   double x = 0.0;
   if (SpellsNonFinite(node_)) {
     Error("expected a finite number, got " + Shown(node_));
+    return false;
+  }
+  if (OverflowsDouble(node_)) {
+    Error("expected a finite number, got " + Shown(node_) + " (beyond the range of a double)");
     return false;
   }
   if (!node_.IsScalar() || !YAML::convert<double>::decode(node_, x)) {
@@ -241,7 +258,16 @@ bool YamlValue::AsExistingPath(std::filesystem::path* out) const {
   if (p.is_relative()) p = context_->path.parent_path() / p;
   p = p.lexically_normal();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(p, ec)) {
+  const std::filesystem::file_status status = std::filesystem::status(p, ec);
+  if (std::filesystem::is_directory(status)) {
+    Error("'" + p.string() + "' is a folder (expected a file)");
+    return false;
+  }
+  if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory) {
+    Error("file '" + p.string() + "' cannot be reached (" + ec.message() + ")");
+    return false;
+  }
+  if (!std::filesystem::is_regular_file(status)) {
     if (std::filesystem::path(text).is_relative())
       Error("file '" + p.string() + "' does not exist (paths are relative to the folder of '" + context_->path.string() +
             "'; a scene from 'graspsynth scene' saved in another folder needs --out FILE or --relative-to DIR)");

@@ -24,11 +24,33 @@ std::optional<std::vector<Mesh>> LoadMeshParts(const std::filesystem::path& path
   // Points and lines end up in meshes of their own (SortByPType) whose faces are skipped below:
   // removing them in assimp would fail the whole import of a file that has no triangles.
   Assimp::Importer importer;
+  // ValidateDataStructure runs first: a file whose faces name vertices it lacks (a truncated binary
+  // PLY) is refused there instead of crashing the steps after it.
   const aiScene* scene =
-      importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr || scene->mRootNode == nullptr) {
+      importer.ReadFile(path.string(), aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType);
+  auto unreadable = [&] {
     error(std::string("cannot be read as a mesh (") + importer.GetErrorString() +
           "; expected a mesh file assimp reads: OBJ, STL, PLY, glTF/GLB, DAE, ...)");
+  };
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    unreadable();
+    return std::nullopt;
+  }
+  // Non-finite coordinates are looked for before vertices are joined: joining may fold a NaN
+  // vertex into another and leave only a degenerate triangle to show for it.
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* ai = scene->mMeshes[m];
+    for (unsigned v = 0; v < ai->mNumVertices; ++v) {
+      const aiVector3D& p = ai->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        error("has vertex coordinates that are NaN or infinite (expected finite numbers)");
+        return std::nullopt;
+      }
+    }
+  }
+  scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    unreadable();
     return std::nullopt;
   }
 

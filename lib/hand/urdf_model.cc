@@ -75,6 +75,35 @@ std::optional<KinematicModel> KinematicModel::Load(const std::filesystem::path& 
       if (!collision || !collision->geometry) continue;
       const Eigen::Isometry3d X_LG = ToIsometry(collision->origin);
       const urdf::Geometry& g = *collision->geometry;
+      auto positive = [&](double x) { return std::isfinite(x) && x > 0; };
+      auto bad_size = [&](const std::string& what) {
+        diagnostics.Error(file, "", "link '" + link->name + "' has a collision " + what +
+                                        " that is not a positive finite size (expected > 0 m)");
+        ok = false;
+      };
+      if (!ToIsometry(collision->origin).matrix().allFinite()) {
+        diagnostics.Error(file, "", "link '" + link->name + "' has a collision origin that is not finite");
+        ok = false;
+        continue;
+      }
+      if (g.type == urdf::Geometry::SPHERE && !positive(static_cast<const urdf::Sphere&>(g).radius)) {
+        bad_size("sphere radius");
+        continue;
+      }
+      if (g.type == urdf::Geometry::BOX) {
+        const urdf::Vector3& d = static_cast<const urdf::Box&>(g).dim;
+        if (!positive(d.x) || !positive(d.y) || !positive(d.z)) {
+          bad_size("box size");
+          continue;
+        }
+      }
+      if (g.type == urdf::Geometry::CYLINDER) {
+        const auto& c = static_cast<const urdf::Cylinder&>(g);
+        if (!positive(c.radius) || !positive(c.length)) {
+          bad_size("cylinder radius or length");
+          continue;
+        }
+      }
       switch (g.type) {
         case urdf::Geometry::SPHERE:
           info.collision.primitives.push_back({Primitive::Sphere(static_cast<const urdf::Sphere&>(g).radius), X_LG});
@@ -173,11 +202,28 @@ std::optional<KinematicModel> KinematicModel::Load(const std::filesystem::path& 
   model.root_ = 0;
   add_link(urdf->getRoot(), -1);
 
-  // Mimic leaders must exist.
+  // Mimic leaders must exist, and following mimics from any joint must end at one that mimics
+  // nothing (no joint mimics itself, through others or directly).
   for (const JointInfo& j : model.joints_) {
     if (j.mimic && model.JointIndex(j.mimic->leader) < 0) {
       diagnostics.Error(file, "", "joint '" + j.name + "' mimics '" + j.mimic->leader + "', which does not exist");
       ok = false;
+    }
+  }
+  for (const JointInfo& j : model.joints_) {
+    std::string chain = j.name;
+    const JointInfo* at = &j;
+    for (size_t steps = 0; at->mimic; ++steps) {
+      const int next = model.JointIndex(at->mimic->leader);
+      if (next < 0) break;
+      at = &model.joints_[next];
+      chain += " -> " + at->name;
+      if (at == &j || steps > model.joints_.size()) {
+        diagnostics.Error(file, "", "joints mimic each other in a loop (" + chain +
+                                        "; expected every mimic chain to end at a joint that mimics none)");
+        ok = false;
+        break;
+      }
     }
   }
   if (!ok) return std::nullopt;

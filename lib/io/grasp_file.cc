@@ -337,7 +337,7 @@ GraspFile ReadGraspJson(const std::string& text, const std::string& origin) {
   Json j;
   try {
     j = Json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // a parse error, or a number beyond a double (1e999)
     throw std::runtime_error(origin + ": not JSON (" + std::string(e.what()) + ")");
   }
   GraspFile f;

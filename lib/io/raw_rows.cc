@@ -62,6 +62,14 @@ std::vector<std::vector<double>> ParsePath(const std::string& field) {
   return path;
 }
 
+// The name of column k of the raw-row header (every version's columns are a prefix of it).
+std::string ColumnName(int k) {
+  std::stringstream header(RawHeader());
+  std::string name;
+  for (int i = 0; i <= k && std::getline(header, name, ',');) ++i;
+  return name;
+}
+
 // Error messages go in one CSV field: no commas, quotes or newlines.
 std::string Field(std::string s) {
   for (char& c : s)
@@ -90,7 +98,7 @@ std::string FormatRawRow(const RawRow& r) {
   return out.str();
 }
 
-std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version) {
+std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version, CutTail cut_tail) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read");
   std::vector<RawRow> rows;
@@ -108,7 +116,12 @@ std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version)
       if (version) *version = fields == kFieldsV3 ? 3 : fields == kFieldsV2 ? 2 : 1;
       continue;
     }
-    if (in.eof() && !line.empty()) break;  // a last line without its newline: cut off by a kill
+    if (in.eof() && !line.empty()) {  // a last line without its newline: cut off by a kill
+      if (cut_tail == CutTail::kDrop) break;
+      throw std::runtime_error(file.string() + ":" + std::to_string(number) +
+                               ": the last line is cut off (no newline at its end: the bench writing it was stopped); "
+                               "finish the bench with --resume first");
+    }
     std::vector<std::string> f;
     std::stringstream ss(line);
     std::string cell;
@@ -130,39 +143,77 @@ std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version)
                                "no_candidate, error");
     if ((f[10] == "1") != (f[11] == "ok"))
       throw std::runtime_error(where() + "valid " + f[10] + " with reason '" + f[11] + "': a row is valid exactly when its reason is ok");
+    // Each number is read whole (no trailing text) and named by its column when it is not one.
+    int column = 0;
+    const auto fail = [&](const std::string& what) {
+      return std::runtime_error(where() + ColumnName(column) + ": expected " + what + ", found '" + f[column] + "'");
+    };
+    const auto integer = [&](int k) {
+      column = k;
+      size_t used = 0;
+      int x = 0;
+      try {
+        x = std::stoi(f[k], &used);
+      } catch (const std::exception&) {
+        throw fail("an integer");
+      }
+      if (used != f[k].size()) throw fail("an integer");
+      return x;
+    };
+    const auto number = [&](int k) {
+      column = k;
+      try {
+        return ParseDouble(f[k]);
+      } catch (const std::exception&) {
+        throw fail("a number");
+      }
+    };
+    RawRow r;
+    r.hand = f[0], r.experiment = f[1], r.scene = f[2], r.object = f[3], r.method = f[4];
+    column = 5;
     try {
-      RawRow r;
-      r.hand = f[0], r.experiment = f[1], r.scene = f[2], r.object = f[3], r.method = f[4];
-      r.scene_seed = std::stoull(f[5]);
-      r.run = std::stoi(f[6]), r.rows_in_run = std::stoi(f[7]), r.rank = std::stoi(f[8]);
-      r.cost = ParseDouble(f[9]);
-      r.valid = f[10] == "1";
-      r.reason = f[11];
-      r.epsilon = ParseDouble(f[12]);
-      r.contacts = std::stoi(f[13]), r.contacts_unsafe = std::stoi(f[14]);
-      r.cylcm_s = ParseDouble(f[15]), r.concm_s = ParseDouble(f[16]), r.cost_s = ParseDouble(f[17]);
-      r.validation_s = ParseDouble(f[18]);
-      r.error = f[19];
-      if (fields >= kFieldsV2) {
-        r.split = f[20];
-        r.F = ParseDouble(f[21]), r.S = ParseDouble(f[22]), r.X = ParseDouble(f[23]);
-        r.fit_set = f[24];
-        r.hull_share = ParseDouble(f[25]), r.snap_mm = ParseDouble(f[26]), r.snap_deg = ParseDouble(f[27]);
-        r.backoff_mm = ParseDouble(f[28]);
-        r.reason_detail = f[29], r.touch_link = f[30], r.touch_body = f[31];
-        for (int k = 0; k < 7; ++k) r.pose[k] = ParseDouble(f[32 + k]);
+      size_t used = 0;
+      r.scene_seed = std::stoull(f[5], &used);
+      if (used != f[5].size() || f[5][0] == '-') throw std::invalid_argument("seed");
+    } catch (const std::exception&) {
+      throw fail("an unsigned integer");
+    }
+    r.run = integer(6), r.rows_in_run = integer(7), r.rank = integer(8);
+    r.cost = number(9);
+    r.valid = f[10] == "1";
+    r.reason = f[11];
+    r.epsilon = number(12);
+    r.contacts = integer(13), r.contacts_unsafe = integer(14);
+    r.cylcm_s = number(15), r.concm_s = number(16), r.cost_s = number(17);
+    r.validation_s = number(18);
+    r.error = f[19];
+    if (fields >= kFieldsV2) {
+      r.split = f[20];
+      r.F = number(21), r.S = number(22), r.X = number(23);
+      r.fit_set = f[24];
+      r.hull_share = number(25), r.snap_mm = number(26), r.snap_deg = number(27);
+      r.backoff_mm = number(28);
+      r.reason_detail = f[29], r.touch_link = f[30], r.touch_body = f[31];
+      for (int k = 0; k < 7; ++k) r.pose[k] = number(32 + k);
+      column = 39;
+      try {
         std::stringstream joints(f[39]);
         for (std::string value; std::getline(joints, value, ';');) r.joints.push_back(ParseDouble(value));
+      } catch (const std::exception&) {
+        throw fail("joint values separated by ';'");
       }
-      if (fields >= kFieldsV3) {
-        r.path = ParsePath(f[40]);
-        for (const std::vector<double>& q : r.path)
-          if (q.size() != r.joints.size()) throw std::invalid_argument("path: wrong number of joints");
-      }
-      rows.push_back(std::move(r));
-    } catch (const std::exception&) {
-      throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": a field is not a number where one is expected");
     }
+    if (fields >= kFieldsV3) {
+      column = 40;
+      try {
+        r.path = ParsePath(f[40]);
+      } catch (const std::exception&) {
+        throw fail("a controller path (configurations separated by '|')");
+      }
+      for (const std::vector<double>& q : r.path)
+        if (q.size() != r.joints.size()) throw fail("a path whose every configuration has one value per joint");
+    }
+    rows.push_back(std::move(r));
   }
   return rows;
 }

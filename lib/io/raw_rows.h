@@ -58,9 +58,15 @@ struct RawRow {
 std::string RawHeader();
 /// One row as a CSV line (without its newline); numbers in shortest round-trip form.
 std::string FormatRawRow(const RawRow& row);
-/// Every row of a raw-row file of any version. A last line without its newline (cut off by a
-/// kill) is dropped. Throws std::runtime_error with file:line on a wrong header, field count or number.
-std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version = nullptr);
+/// What to do with a last line that lacks its newline (a writer killed mid-row): drop it (a
+/// resumed bench redoes that job) or report it as an error (tables of a bench that is unfinished).
+enum class CutTail { kDrop, kReport };
+
+/// Every row of a raw-row file of any version. Throws std::runtime_error with file:line (and the
+/// column) on a wrong header, field count, number, valid flag or reason, and on a cut-off last
+/// line unless it is to be dropped.
+std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version = nullptr,
+                                CutTail cut_tail = CutTail::kDrop);
 
 /// The version FormatRawRow writes (ReadRawRows' *version says which a file is).
 constexpr int kRawRowsVersion = 3;

@@ -3,8 +3,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -277,7 +279,9 @@ void RunBench(const BenchOptions& o, const std::function<void(const BenchProgres
       throw std::runtime_error("unknown hand '" + hand + "' (no " + (o.data_dir / "hands" / hand / (hand + ".yaml")).string() + ")");
     }
   }
-  std::filesystem::create_directories(o.out);
+  if (std::error_code ec; !std::filesystem::create_directories(o.out, ec) && ec) {
+    throw WriteError("cannot make the bench folder '" + o.out.string() + "' (" + ec.message() + ")");
+  }
   const std::filesystem::path raw = o.out / ("raw-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards) + ".csv");
   const std::filesystem::path context = o.out / "bench.yaml";
   const std::string context_text = WriteBenchContext(ContextOf(o));
@@ -313,13 +317,28 @@ void RunBench(const BenchOptions& o, const std::function<void(const BenchProgres
   for (const Unit& u : mine) p.jobs_total += static_cast<int>(u.jobs.size());
 
   FILE* file = std::fopen(raw.c_str(), "ab");
-  if (!file) throw std::runtime_error(raw.string() + ": cannot be appended to");
+  if (!file) throw WriteError(raw.string() + ": cannot be appended to (" + std::strerror(errno) + ")");
+  // A job's rows are appended whole or not at all: a write that fails (a full disk) is cut back
+  // to the rows before it, so the file holds complete jobs only and --resume redoes the rest.
   auto append = [&](const std::vector<RawRow>& rows) {
     std::string text;
     for (const RawRow& r : rows) text += FormatRawRow(r) + "\n";
-    std::fwrite(text.data(), 1, text.size(), file);
-    std::fflush(file);
-    ::fsync(::fileno(file));
+    const off_t before = ::lseek(::fileno(file), 0, SEEK_END);
+    errno = 0;
+    const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size() && std::fflush(file) == 0 &&
+                         ::fsync(::fileno(file)) == 0;
+    if (!written) {
+      const int error = errno ? errno : EIO;
+      std::clearerr(file);
+      if (before >= 0 && ::ftruncate(::fileno(file), before) != 0) {
+        std::fclose(file);
+        throw WriteError("cannot append rows to " + raw.string() + " (" + std::strerror(error) +
+                         "), nor cut the partial rows back off: --resume will redo the job");
+      }
+      std::fclose(file);
+      throw WriteError("cannot append rows to " + raw.string() + " (" + std::strerror(error) +
+                       "); the rows before are kept, --resume continues from them");
+    }
   };
   for (const Unit& u : mine) {
     std::vector<const Job*> todo;
@@ -343,6 +362,8 @@ void RunBench(const BenchOptions& o, const std::function<void(const BenchProgres
         try {
           if (!unit_error.empty()) throw std::runtime_error(unit_error);
           rows = RunJob(o, u, *j, *scene, *models);
+        } catch (const WriteError&) {
+          throw;  // a full disk is no result of the job: the bench stops, --resume redoes the job
         } catch (const std::exception& e) {
           RawRow r;
           r.hand = u.hand, r.experiment = u.experiment, r.scene = u.scene, r.object = u.object, r.method = j->method;

@@ -122,8 +122,9 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     for (const auto& e : std::filesystem::directory_iterator(dir))
       if (e.path().filename().string().rfind("raw-", 0) == 0 && e.path().extension() == ".csv") files.push_back(e.path());
     std::sort(files.begin(), files.end());
+    if (files.empty()) throw std::runtime_error(dir.string() + ": no raw rows (expected files raw-K-of-N.csv beside bench.yaml)");
     for (const auto& file : files) {
-      for (RawRow& r : CompleteJobs(ReadRawRows(file), &seen_jobs)) rows.push_back(std::move(r));
+      for (RawRow& r : CompleteJobs(ReadRawRows(file, nullptr, CutTail::kReport), &seen_jobs)) rows.push_back(std::move(r));
     }
   }
   // A canonical order: the tables must not depend on sharding or on the order jobs finished.

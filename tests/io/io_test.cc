@@ -126,11 +126,13 @@ TEST(RawRows, TheFirstVersionStillReads) {
   EXPECT_EQ(read[2].error, "scene.yaml:3: bad   quoted  line");
 }
 
-TEST(RawRows, ACutOffLastLineIsDroppedAndBrokenFilesSayWhere) {
+TEST(RawRows, ACutOffLastLineIsDroppedOrReportedAndBrokenFilesSayWhere) {
   const auto dir = testing::FreshTempDir("raw_rows");
   const std::string good = testing::ReadText(Golden("raw-rows.csv"));
   const auto cut = testing::WriteText(dir / "cut.csv", good + "barrett,table2,4A-003,A,ga,1,3,16");  // no newline
   EXPECT_EQ(ReadRawRows(cut).size(), 3u);
+  EXPECT_THAT([&] { ReadRawRows(cut, nullptr, CutTail::kReport); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("cut.csv:5: the last line is cut off")));
   const auto header = testing::WriteText(dir / "header.csv", "hand,experiment\n");
   EXPECT_THAT([&] { ReadRawRows(header); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("header.csv:1: expected the raw-row header")));
   const auto fields = testing::WriteText(dir / "fields.csv", RawHeader() + "\nbarrett,table2\n");
@@ -138,7 +140,19 @@ TEST(RawRows, ACutOffLastLineIsDroppedAndBrokenFilesSayWhere) {
   std::string bad = FormatRawRow(SomeRows()[0]);
   bad.replace(bad.find("0.0123456789"), 12, "zero");
   const auto number = testing::WriteText(dir / "number.csv", RawHeader() + "\n" + bad + "\n");
-  EXPECT_THAT([&] { ReadRawRows(number); }, ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("number.csv:2: a field is not a number")));
+  EXPECT_THAT([&] { ReadRawRows(number); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("number.csv:2: cost: expected a number, found 'zero'")));
+  // An integer with text after it is no integer.
+  std::string trailing = FormatRawRow(SomeRows()[0]);
+  const size_t comma = [&] {
+    size_t at = 0;
+    for (int k = 0; k < 13; ++k) at = trailing.find(',', at) + 1;
+    return at;
+  }();  // the start of `contacts`, column 13
+  trailing.insert(trailing.find(',', comma), "x");
+  const auto integer = testing::WriteText(dir / "integer.csv", RawHeader() + "\n" + trailing + "\n");
+  EXPECT_THAT([&] { ReadRawRows(integer); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("integer.csv:2: contacts: expected an integer, found '")));
   // A reason no row can have, a valid flag that is neither 0 nor 1, and a valid row whose reason is
   // not ok: each reported with its line, not counted.
   const RawRow row = SomeRows()[0];
