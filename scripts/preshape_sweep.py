@@ -178,9 +178,10 @@ def read_csv(path):
              "percent": float(r["percent"]), "se": float(r["se"])} for r in raw_rows.read_rows(path)]
 
 
-def write_csv(path, table, comment):
+def write_csv(path, table, note):
+    """A plain CSV (no comment lines: pandas reads it as it is); what it holds goes to NAME.md."""
+    Path(path).with_suffix(".md").write_text("`%s`: %s\n" % (Path(path).name, note))
     with open(path, "w", newline="") as f:
-        f.write(comment)
         w = csv.DictWriter(f, fieldnames=["candidate", "object", "scenes", "percent", "se"])
         w.writeheader()
         for r in table:
@@ -210,7 +211,7 @@ def confirm(args, grid, table):
     for one, name in jobs:
         result.extend(summarise(one, [name]))
     write_csv(Path(args.out) / "confirm.csv", result,
-              "# the best three per object of sweep.csv, GA on dev scenes 10-19, 3 runs each (scene as unit)\n")
+              "the best three per object of sweep.csv, GA on dev scenes 10-19, 3 runs each (scene as unit)")
     for obj in args.objects.split(","):
         ranked = sorted((r for r in result if r["object"] == obj and r["scenes"]), key=lambda r: -r["percent"])
         if not ranked:
@@ -259,7 +260,7 @@ def main():
             print(name, status, flush=True)
     table = summarise(args, list(grid))
     write_csv(Path(args.out) / "sweep.csv", table,
-              "# GA on dev scenes %d-%d, %d runs each (scene as unit)\n" % (args.first_scene, args.first_scene + args.scenes - 1, args.runs))
+              "GA on dev scenes %d-%d, %d runs each (scene as unit)" % (args.first_scene, args.first_scene + args.scenes - 1, args.runs))
     for obj in dict.fromkeys(r["object"] for r in table):
         ranked = sorted((r for r in table if r["object"] == obj and r["scenes"]), key=lambda r: -r["percent"])
         print("object %s:" % obj, ", ".join("%s %.1f±%.1f" % (r["candidate"], r["percent"], r["se"]) for r in ranked[:6]))

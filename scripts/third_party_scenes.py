@@ -130,11 +130,13 @@ def report(out):
         else:
             verdict = "ahead" if z >= 2 else ("behind" if z <= -2 else "level")
         lines.append("%s,%d,%.1f,%.1f,%d,%.1f,%.1f,%.2f,%s" % (scene, ga_n, ga, ga_se, rnd_n, rnd, rnd_se, z, verdict))
-    text = ("# scripts/third_party_scenes.py: the GA against random sampling (percent valid, mean over runs, between-run\n"
-            "# SE; z of the GA's lead; ahead/behind at |z| >= 2, else level) in 4X-generator scenes around third-party\n"
-            "# meshes; nothing was chosen on these scenes\n" + "\n".join(lines) + "\n")
-    (out / "third_party.csv").write_text(text)
-    print(text, end="")
+    note = ("`third_party.csv` (scripts/third_party_scenes.py): the GA against random sampling (percent valid, mean\n"
+            "over runs, between-run SE; z of the GA's lead; ahead/behind at |z| >= 2, else level) in 4X-generator\n"
+            "scenes around third-party meshes; nothing was chosen on these scenes.\n")
+    text = "\n".join(lines) + "\n"
+    (out / "third_party.csv").write_text(text)  # plain CSV; what it holds is in third_party.md
+    (out / "third_party.md").write_text(note)
+    print(note + text, end="")
 
 
 def main():
