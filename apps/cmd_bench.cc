@@ -197,8 +197,9 @@ int BenchCommand(const std::vector<std::string>& args, std::ostream& out, std::o
     RunBench(b, [&](const BenchProgress& p) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       // The rate of the jobs run by this process: on --resume, those already in the rows took no time.
+      // The ETA is by work (the bench's estimate from the times of each kind of job), not by runs.
       const double rate = elapsed > 0 ? (p.jobs_done - p.jobs_resumed) / elapsed : 0;
-      const double eta = rate > 0 ? (p.jobs_total - p.jobs_done) / rate : 0;
+      const double eta = p.eta_s >= 0 ? p.eta_s : 0;
       if (terminal) {
         const int width = 30, filled = p.units_total ? width * p.units_done / p.units_total : width;
         err << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << p.units_done << "/" << p.units_total

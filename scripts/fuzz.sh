@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Fuzzes one of graspsynth's loaders with libFuzzer (clang, AddressSanitizer + UndefinedBehavior-
 # Sanitizer) for SECONDS seconds, starting from the committed seed corpus (tests/fuzz/corpus/TARGET)
-# and every input that once crashed it (tests/fuzz/regressions/TARGET). An input slower than 2 s
-# counts as a hang. What it finds goes to build-fuzz/artifacts/TARGET/ (crash-*, timeout-*, leak-*):
+# and every input that once crashed it (tests/fuzz/regressions/TARGET). The sanitizers slow every
+# input several times, so libFuzzer's hang limit is 10 s (FUZZ_TIMEOUT); after fuzzing, every input
+# of the grown corpus is replayed in the release build (build/, when it has the replay programs)
+# with the 2 s limit, so a hang there counts too.
+# What it finds goes to build-fuzz/artifacts/TARGET/ (crash-*, timeout-*, leak-*):
 # fix the bug, then commit the input to tests/fuzz/regressions/TARGET/, which the test suite replays.
 # Usage: scripts/fuzz.sh TARGET SECONDS [libFuzzer options...]
 #   TARGET: scene, hand (sidecar and URDF), config (params, preshapes, protocol), mesh (OBJ, STL, PLY,
@@ -10,7 +13,7 @@
 # Environment: FUZZ_BUILD (default build-fuzz), JOBS (build jobs, default nproc).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-[ $# -ge 2 ] || { sed -n 2,11p "$0" >&2; exit 2; }
+[ $# -ge 2 ] || { sed -n 2,14p "$0" >&2; exit 2; }
 target=$1 seconds=$2
 shift 2
 case "$target" in scene|hand|config|mesh|grasp_file|raw_rows) ;; *) echo "fuzz: unknown TARGET '$target'" >&2; exit 2 ;; esac
@@ -31,11 +34,17 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/sanitizers/lsan.sup
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:suppressions=$root/tests/sanitizers/ubsan.supp}
 export GRASPSYNTH_SOURCE_DIR="$root"
 status=0
-"$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=2 -rss_limit_mb=4096 -print_final_stats=1 \
-  -artifact_prefix="$artifacts/" "$@" "$corpus" "${seeds[@]}" 2>&1 | tee "$build/fuzz-$target.log" | grep -E "^#[0-9]+ +(INITED|DONE)|ERROR|SUMMARY|stat::|Test unit written" || true
+"$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=4096 -print_final_stats=1 \
+  -artifact_prefix="$artifacts/" "$@" "$corpus" "${seeds[@]}" 2>&1 | tee "$build/fuzz-$target.log" | grep -E "^#[0-9]+[[:space:]]+(INITED|DONE)|ERROR|SUMMARY|stat::|Test unit written" || true
+replay="$root/build/tests/fuzz/replay_$target"
+if [ -x "$replay" ]; then
+  "$replay" --max-seconds 2 "$corpus" "${seeds[@]}" 2>&1 | tail -n 5 || status=1
+else
+  echo "fuzz $target: no release replay program ($replay); the 2 s hang limit was not checked" >&2
+fi
 found=$(find "$artifacts" -type f | wc -l)
 echo "fuzz $target: $(grep -E '^stat::number_of_executed_units' "$build/fuzz-$target.log" | awk '{print $2}') executions in ${seconds} s," \
-     "$(grep -E '^#[0-9]+ +DONE' "$build/fuzz-$target.log" | sed -E 's/.*cov: ([0-9]+) ft: ([0-9]+).*/coverage \1 edges, \2 features/')," \
+     "$(grep -E '^#[0-9]+[[:space:]]+DONE' "$build/fuzz-$target.log" | sed -E 's/.*cov: ([0-9]+) ft: ([0-9]+).*/coverage \1 edges, \2 features/')," \
      "$found finding(s) in $artifacts"
 [ "$found" -eq 0 ] || status=1
 exit $status

@@ -33,13 +33,16 @@ esac
 "$root/scripts/setup.sh"
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRASPSYNTH_BUILD_TESTS=ON \
-    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" >/dev/null
+    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" -DGRASPSYNTH_REPLAY_MAX_SECONDS=10 >/dev/null
 fi
 selection=("$@")
 targets=()
 if [ ${#selection[@]} -eq 0 ]; then
   case "$mode" in
-    tsan) selection=(-R 'Thread|thread') ;;
+    tsan)
+      selection=(-R 'Thread|thread')
+      targets=(graspsynth world_test cli_test clearance_test protocol_bench_test)
+      ;;
     ci)
       # Every loader of outside input, through its unit tests, the command line, the bad-input
       # corpus and the fuzz replays; only the executables these need are built.

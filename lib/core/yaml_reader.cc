@@ -313,8 +313,11 @@ YamlMap::YamlMap(const YamlValue& value) : value_(value) {}
 bool YamlMap::Has(const std::string& key) const { return static_cast<bool>(value_.node()[key]); }
 
 std::vector<std::string> YamlMap::Keys() const {
+  // Only keys that are names: Get() finds each of them. A null, list or map key (`: 1`, `[a]: 1`)
+  // is reported by Finish().
   std::vector<std::string> keys;
-  for (const auto& item : value_.node()) keys.push_back(item.first.Scalar());
+  for (const auto& item : value_.node())
+    if (item.first.IsScalar()) keys.push_back(item.first.Scalar());
   return keys;
 }
 
@@ -345,6 +348,11 @@ void YamlMap::Finish() const {
   std::vector<std::string> allowed(used_.begin(), used_.end());
   std::set<std::string> seen;
   for (const auto& item : value_.node()) {
+    if (!item.first.IsScalar()) {
+      value_.Child(item.first, value_.key_path())
+          .Error("a key that is not a name: got " + Shown(item.first) + " (expected a word before the ':')");
+      continue;
+    }
     const std::string key = item.first.Scalar();
     const std::string path = value_.key_path().empty() ? key : value_.key_path() + "." + key;
     if (!seen.insert(key).second) {

@@ -37,7 +37,19 @@ int WrenchRank(const Eigen::MatrixXd& W, double relative_tolerance) {
   return rank;
 }
 
+namespace {
+
+// GLPK keeps one environment per thread and frees it only when asked: every worker thread that
+// solved an LP would leak it (5 kB a thread, LeakSanitizer; a long bench makes many threads).
+// Each thread that uses GLPK frees its environment when it ends.
+struct GlpkThreadEnvironment {
+  ~GlpkThreadEnvironment() { glp_free_env(); }
+};
+
+}  // namespace
+
 InteriorLp InteriorLpGlpk(const Eigen::MatrixXd& W) {
+  thread_local GlpkThreadEnvironment environment;
   const int m = static_cast<int>(W.cols());
   glp_prob* lp = glp_create_prob();
   glp_set_obj_dir(lp, GLP_MAX);

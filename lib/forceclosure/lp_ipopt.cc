@@ -116,9 +116,29 @@ class InteriorLpNlp : public Ipopt::TNLP {
   double t_{0};
 };
 
-// One application per thread, configured once (its set-up is a large part of a tiny LP's cost).
+// Debian's Ipopt (3.11) solves with sequential MUMPS, whose Fortran state is global: two solves
+// at once abort ("PB allocation in DMUMPS_LOAD_INIT", measured with `run --threads 2`), and two
+// threads that end at once free the same MUMPS buffer twice as their applications are destroyed
+// (AddressSanitizer, the verifier's bench test with two threads). Everything that touches MUMPS
+// (set-up, solve, tear-down) holds this lock; GLPK has no such limit.
+std::mutex& MumpsLock() {
+  static std::mutex lock;
+  return lock;
+}
+
+// One application per thread, configured once (its set-up is a large part of a tiny LP's cost),
+// destroyed under the MUMPS lock when its thread ends.
+struct ThreadApplication {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  ~ThreadApplication() {
+    const std::lock_guard<std::mutex> lock(MumpsLock());
+    app = nullptr;
+  }
+};
+
+// The calling thread's application; call with MumpsLock() held.
 Ipopt::IpoptApplication& Application() {
-  thread_local Ipopt::SmartPtr<Ipopt::IpoptApplication> app = [] {
+  thread_local ThreadApplication holder{[] {
     Ipopt::SmartPtr<Ipopt::IpoptApplication> a = IpoptApplicationFactory();
     a->Options()->SetIntegerValue("print_level", 0);
     a->Options()->SetStringValue("sb", "yes");
@@ -131,19 +151,15 @@ Ipopt::IpoptApplication& Application() {
     a->Options()->SetNumericValue("tol", 1e-8);
     a->Initialize();
     return a;
-  }();
-  return *app;
+  }()};
+  return *holder.app;
 }
 
 }  // namespace
 
 InteriorLp InteriorLpIpopt(const Eigen::MatrixXd& W) {
   Ipopt::SmartPtr<InteriorLpNlp> nlp = new InteriorLpNlp(W);
-  // Debian's Ipopt solves with sequential MUMPS, whose Fortran state is global: two solves at
-  // once abort ("PB allocation in DMUMPS_LOAD_INIT", measured with `run --threads 2`). One solve
-  // at a time, whatever the thread; GLPK has no such limit.
-  static std::mutex mumps;
-  const std::lock_guard<std::mutex> lock(mumps);
+  const std::lock_guard<std::mutex> lock(MumpsLock());  // one MUMPS user at a time
   const Ipopt::ApplicationReturnStatus code = Application().OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   InteriorLp result;
   if (code == Ipopt::Solve_Succeeded || code == Ipopt::Solved_To_Acceptable_Level) {

@@ -6,10 +6,29 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <functional>
 #include <sstream>
 
 namespace graspsynth {
+
+namespace {
+
+// For a file that starts like a PLY (its first line begins with "ply"), what is wrong with its header ("" if
+// nothing, or if it is no PLY): it must end with an end_header line within its first megabyte.
+std::string PlyHeaderProblem(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return "";  // assimp takes any "ply..." for a PLY
+  size_t read = line.size() + 1;
+  while (std::getline(in, line) && read < (1u << 20)) {
+    read += line.size() + 1;
+    if (line == "end_header" || line == "end_header\r") return "";
+  }
+  return "is a PLY file whose header has no end_header line (expected the header to end with one)";
+}
+
+}  // namespace
 
 std::optional<std::vector<Mesh>> LoadMeshParts(const std::filesystem::path& path, double scale,
                                                const MeshSource& source, Diagnostics& diagnostics) {
@@ -21,13 +40,20 @@ std::optional<std::vector<Mesh>> LoadMeshParts(const std::filesystem::path& path
     error("file does not exist");
     return std::nullopt;
   }
+  // assimp 5.2's PLY reader loops for ever on a header without its end_header line (found by
+  // fuzzing): such a header is refused before assimp sees it.
+  if (const std::string problem = PlyHeaderProblem(path); !problem.empty()) {
+    error(problem);
+    return std::nullopt;
+  }
   // Points and lines end up in meshes of their own (SortByPType) whose faces are skipped below:
   // removing them in assimp would fail the whole import of a file that has no triangles.
+  // The file is read and checked before any post-processing step, which assimp 5.2 runs on
+  // trust: ValidateDataStructure refuses faces that name vertices the file lacks (a truncated
+  // binary PLY crashed Triangulate), and the checks below what it lets through (found by
+  // fuzzing). Then triangulation, the split by primitive type and the joining of vertices.
   Assimp::Importer importer;
-  // ValidateDataStructure runs first: a file whose faces name vertices it lacks (a truncated binary
-  // PLY) is refused there instead of crashing the steps after it.
-  const aiScene* scene =
-      importer.ReadFile(path.string(), aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType);
+  const aiScene* scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
   auto unreadable = [&] {
     error(std::string("cannot be read as a mesh (") + importer.GetErrorString() +
           "; expected a mesh file assimp reads: OBJ, STL, PLY, glTF/GLB, DAE, ...)");
@@ -36,10 +62,10 @@ std::optional<std::vector<Mesh>> LoadMeshParts(const std::filesystem::path& path
     unreadable();
     return std::nullopt;
   }
-  // Non-finite coordinates are looked for before vertices are joined: joining may fold a NaN
-  // vertex into another and leave only a degenerate triangle to show for it.
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* ai = scene->mMeshes[m];
+    // Non-finite coordinates, before vertices are joined: joining may fold a NaN vertex into
+    // another and leave only a degenerate triangle to show for it.
     for (unsigned v = 0; v < ai->mNumVertices; ++v) {
       const aiVector3D& p = ai->mVertices[v];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
@@ -47,8 +73,26 @@ std::optional<std::vector<Mesh>> LoadMeshParts(const std::filesystem::path& path
         return std::nullopt;
       }
     }
+    // Every face has vertices, and the primitive types the mesh claims are those of its faces
+    // (Triangulate aborts on faces without vertices under a polygon flag, which a malformed PLY
+    // header gives).
+    unsigned types = 0;
+    for (unsigned f = 0; f < ai->mNumFaces; ++f) {
+      const unsigned n = ai->mFaces[f].mNumIndices;
+      if (n == 0) {
+        error("is malformed: it has a face without vertices (expected a well-formed file)");
+        return std::nullopt;
+      }
+      types |= n == 1 ? aiPrimitiveType_POINT : n == 2 ? aiPrimitiveType_LINE : n == 3 ? aiPrimitiveType_TRIANGLE : aiPrimitiveType_POLYGON;
+    }
+    const unsigned kinds = aiPrimitiveType_POINT | aiPrimitiveType_LINE | aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON;
+    if ((ai->mPrimitiveTypes & kinds) != types) {
+      error("is malformed: a mesh's faces are not of the kinds it declares (expected a well-formed file)");
+      return std::nullopt;
+    }
   }
-  scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType);
+  if (scene != nullptr) scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     unreadable();
     return std::nullopt;

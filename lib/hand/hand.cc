@@ -142,6 +142,7 @@ std::optional<Hand> Hand::Load(const std::filesystem::path& path, Diagnostics& d
       if (have_model) CheckDofJoint(m, joint, *v);
       sc.closing.emplace_back(joint, sign);
     }
+    closing->Finish();  // every name was read: this reports keys that are no names
   }
 
   if (auto couplings = root->GetSeq("couplings")) {
@@ -394,6 +395,7 @@ std::vector<Preshape> LoadPreshapes(const std::filesystem::path& path, const Han
         }
         preshape.values[joint] = value;
       }
+      entry->Finish();  // every name was read: this reports keys that are no names
       std::vector<std::string> missing;
       for (const std::string& a : actuated)
         if (!entry->Has(a)) missing.push_back(a);
@@ -417,6 +419,7 @@ std::vector<Preshape> LoadPreshapes(const std::filesystem::path& path, const Han
       }
       if (ok) preshapes.push_back(std::move(preshape));
     }
+    set->Finish();
   }
   root->Finish();
   return preshapes;

@@ -22,6 +22,7 @@ MethodRuns ReadMethodRuns(YamlMap map, const std::vector<std::string>& known) {
     int runs = 0;
     if (v->As(&runs, 0, 1000000)) out.emplace_back(name, runs);
   }
+  map.Finish();  // every name was read: this reports keys that are no names
   return out;
 }
 
@@ -86,6 +87,7 @@ std::optional<Protocol> ReadProtocol(const std::optional<YamlFile>& file, const 
       }
       p.splits.push_back(split);
     }
+    splits->Finish();
   }
   root->Optional("params", &p.params);
   if (std::optional<YamlMap> preshapes = root->GetMap("preshapes")) {
@@ -103,6 +105,7 @@ std::optional<Protocol> ReadProtocol(const std::optional<YamlFile>& file, const 
       }
       objects->Finish();
     }
+    preshapes->Finish();
   }
   root->Finish();
   if (diagnostics.error_count() > errors_before) return std::nullopt;

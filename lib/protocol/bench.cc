@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -272,6 +274,16 @@ Protocol ApplyOverrides(Protocol p, const ProtocolOverrides& v) {
 
 std::filesystem::path DefaultProtocolFile(const std::filesystem::path& data_dir) { return data_dir / "configs" / "protocol.yaml"; }
 
+double WorkLeftSeconds(const std::map<std::string, WorkKind>& kinds, int units_left, int units_prepared, double prepare_s) {
+  int timed = 0;
+  double seconds = 0;
+  for (const auto& [name, k] : kinds) timed += k.timed, seconds += k.seconds;
+  if (timed == 0) return -1;
+  double left = units_prepared > 0 ? units_left * prepare_s / units_prepared : 0;
+  for (const auto& [name, k] : kinds) left += k.left * (k.timed > 0 ? k.seconds / k.timed : seconds / timed);
+  return left;
+}
+
 void RunBench(const BenchOptions& o, const std::function<void(const BenchProgress&)>& progress) {
   if (o.shards < 1 || o.shard < 1 || o.shard > o.shards) throw std::runtime_error("--shard K/N needs 1 <= K <= N");
   for (const std::string& hand : o.protocol.hands) {
@@ -316,6 +328,22 @@ void RunBench(const BenchOptions& o, const std::function<void(const BenchProgres
   p.units_total = static_cast<int>(mine.size());
   for (const Unit& u : mine) p.jobs_total += static_cast<int>(u.jobs.size());
 
+  // The work left, by kind: a random-sampling run validates 1008 grasps, a GA run 16, so a count
+  // of runs says little about the time left; the times measured so far per kind do.
+  std::map<std::string, WorkKind> kinds;
+  int units_to_prepare = 0, units_prepared = 0;
+  double prepare_s = 0;
+  auto kind_of = [](const Unit& u, const Job& j) { return u.experiment + "/" + j.method; };
+  for (const Unit& u : mine) {
+    bool any = false;
+    for (const Job& j : u.jobs) {
+      if (done.count(JobKey(u.hand, u.experiment, u.scene, j.method, j.run))) continue;
+      ++kinds[kind_of(u, j)].left;
+      any = true;
+    }
+    units_to_prepare += any;
+  }
+
   FILE* file = std::fopen(raw.c_str(), "ab");
   if (!file) throw WriteError(raw.string() + ": cannot be appended to (" + std::strerror(errno) + ")");
   // A job's rows are appended whole or not at all: a write that fails (a full disk) is cut back
@@ -351,14 +379,18 @@ void RunBench(const BenchOptions& o, const std::function<void(const BenchProgres
       std::optional<Scene> scene;
       std::unique_ptr<SceneModels> models;
       std::string unit_error;
+      const auto prepare_start = std::chrono::steady_clock::now();
       try {
         scene = LoadUnitScene(o, u);
         models = std::make_unique<SceneModels>(PrepareScene(*scene, o.threads));
       } catch (const std::exception& e) {
         unit_error = e.what();
       }
+      prepare_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - prepare_start).count();
+      ++units_prepared;
       for (const Job* j : todo) {
         std::vector<RawRow> rows;
+        const auto job_start = std::chrono::steady_clock::now();
         try {
           if (!unit_error.empty()) throw std::runtime_error(unit_error);
           rows = RunJob(o, u, *j, *scene, *models);
@@ -376,8 +408,12 @@ void RunBench(const BenchOptions& o, const std::function<void(const BenchProgres
         }
         append(rows);
         ++p.jobs_done;
+        WorkKind& k = kinds[kind_of(u, *j)];
+        --k.left, ++k.timed;
+        k.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - job_start).count();
       }
     }
+    p.eta_s = WorkLeftSeconds(kinds, units_to_prepare - units_prepared, units_prepared, prepare_s);
     ++p.units_done;
     p.unit = u.Id();
     if (progress) progress(p);

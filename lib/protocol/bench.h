@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -67,7 +68,24 @@ struct BenchProgress {
   int jobs_done{0}, jobs_total{0};
   int jobs_resumed{0};  ///< of jobs_done, those found finished in the rows on --resume (not run now)
   std::string unit;     ///< the unit just finished
+  /// Seconds of work left, estimated by kind of work: the mean time of the jobs of each kind
+  /// (experiment and method) run so far times the jobs of that kind still to run, plus the mean
+  /// time to prepare a scene (maps) times the scenes still to prepare. A kind not yet seen counts
+  /// at the mean of all jobs so far. Negative until a job has run.
+  double eta_s{-1};
 };
+
+/// The jobs of one kind (experiment and method) in a bench: how many are left, how many have been
+/// timed and their total seconds.
+struct WorkKind {
+  int left{0}, timed{0};
+  double seconds{0};
+};
+
+/// Seconds of work left (BenchProgress::eta_s): per kind, the jobs left times the mean time of
+/// that kind's timed jobs (of all timed jobs for a kind not yet timed), plus the scenes left to
+/// prepare times the mean preparation time. Negative when no job has been timed.
+double WorkLeftSeconds(const std::map<std::string, WorkKind>& kinds, int units_left, int units_prepared, double prepare_s);
 
 /// Runs this shard of the bench; writes out/raw-K-of-N.csv and out/bench.yaml (the context).
 /// Throws std::runtime_error on bad input (unknown hand, existing rows without resume).

@@ -679,6 +679,12 @@ std::string EnclosedBody(const Model& m, const Link& link, const Eigen::Isometry
 
 // The twelve LPs: min Σλ s.t. W λ = ±e_k, λ >= 0. Returns q = min_k 1 / Σλ_k, 0 if any is infeasible.
 double TwelveLps(const Eigen::MatrixXd& W) {
+  // GLPK's per-thread environment is freed when the thread ends (else each verifier thread
+  // leaks it; the planner's LP does the same on its own).
+  struct GlpkThreadEnvironment {
+    ~GlpkThreadEnvironment() { glp_free_env(); }
+  };
+  thread_local GlpkThreadEnvironment environment;
   const int n = static_cast<int>(W.cols());
   if (n == 0) return 0;
   glp_prob* lp = glp_create_prob();

@@ -3,6 +3,9 @@
 #  - otherwise (the test suite, any compiler): replay_NAME, which runs a target once over its
 #    seed corpus (corpus/NAME) and every input that once crashed it (regressions/NAME).
 set(fuzz_targets scene hand config mesh grasp_file raw_rows)
+# An input slower than this is a hang (scripts/sanitize.sh raises it: the sanitizers slow every
+# input several times).
+set(GRASPSYNTH_REPLAY_MAX_SECONDS 2 CACHE STRING "seconds after which a replayed fuzz input counts as a hang")
 set(fuzz_deps_scene graspsynth::scene)
 set(fuzz_deps_hand graspsynth::hand)
 set(fuzz_deps_config graspsynth::hand graspsynth::io graspsynth::methods graspsynth::params)
@@ -22,7 +25,7 @@ foreach(target IN LISTS fuzz_targets)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
       list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
     endif()
-    add_test(NAME fuzz_replay_${target} COMMAND replay_${target} ${inputs})
+    add_test(NAME fuzz_replay_${target} COMMAND replay_${target} --max-seconds ${GRASPSYNTH_REPLAY_MAX_SECONDS} ${inputs})
   endif()
   target_link_libraries(${executable} PRIVATE ${fuzz_deps_${target}})
   target_include_directories(${executable} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

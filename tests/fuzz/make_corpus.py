@@ -14,6 +14,8 @@ import os
 import shutil
 import struct
 
+import yaml
+
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(os.path.dirname(here))
 corpus = os.path.join(here, 'corpus')
@@ -101,10 +103,17 @@ def dae():
 
 def main():
     shutil.rmtree(corpus, ignore_errors=True)
-    # scene: every bundled scene (read as if it sat in scenes/).
+    # scene: every bundled scene (read as if it sat in scenes/), the generated ones cut to their
+    # first two obstacles: a seed must load well within the 2 s hang limit under the sanitizers.
     for name in sorted(os.listdir(os.path.join(root, 'scenes'))):
-        if name.endswith('.yaml'):
-            seed('scene', name, read('scenes/' + name))
+        if not name.endswith('.yaml'):
+            continue
+        data = read('scenes/' + name)
+        if name.startswith('4'):
+            scene = yaml.safe_load(data)
+            scene['obstacles'] = scene['obstacles'][:2]
+            data = yaml.safe_dump(scene, sort_keys=False, default_flow_style=None).encode()
+        seed('scene', name, data)
     # hand: byte 0 (even) + a sidecar naming the bundled Barrett files; byte 1 (odd) + a URDF.
     sidecar = read('hands/barrett/barrett.yaml').replace(b'urdf: barrett.urdf', b'urdf: hands/barrett/barrett.urdf')
     sidecar = sidecar.replace(b'preshapes: preshapes.yaml', b'preshapes: hands/barrett/preshapes.yaml')

@@ -142,6 +142,18 @@ TEST_F(Bench, AnIndependentScriptRecomputesTheTablesFromTheRawRows) {
 // A protocol of one's own, run with --protocol: its counts are what runs, and the test split's
 // Table I scene is generated from the split's seed (not the dev split's committed file); the
 // context records the split and the protocol as run.
+TEST(Progress, TheWorkLeftIsCountedByKindOfJobNotByRuns) {
+  // Two random-sampling runs left at 100 s each weigh more than ten GA runs at 2 s; a kind not
+  // timed yet counts at the mean of all timed jobs ((100 + 2 + 2) / 3 s); preparing a scene took
+  // 3 s on average and 4 scenes are left.
+  std::map<std::string, WorkKind> kinds;
+  kinds["table1/random"] = {2, 1, 100.0};
+  kinds["table2/ga"] = {10, 2, 4.0};
+  kinds["fig9/seed"] = {5, 0, 0.0};
+  EXPECT_NEAR(WorkLeftSeconds(kinds, 4, 2, 6.0), 2 * 100.0 + 10 * 2.0 + 5 * (104.0 / 3) + 4 * 3.0, 1e-9);
+  EXPECT_LT(WorkLeftSeconds({{"table2/ga", {3, 0, 0.0}}}, 1, 0, 0.0), 0);  // nothing timed yet: unknown
+}
+
 TEST(Protocol, ACustomProtocolRunsWhatItSaysOnTheTestSplit) {
   const auto dir = testing::FreshTempDir("protocol");
   const auto params = testing::WriteText(dir / "glpk.yaml", "force_closure:\n  solver: glpk\n");
