@@ -86,36 +86,23 @@ std::optional<KinematicModel> KinematicModel::Load(const std::filesystem::path& 
         ok = false;
         continue;
       }
-      if (g.type == urdf::Geometry::SPHERE && !positive(static_cast<const urdf::Sphere&>(g).radius)) {
-        bad_size("sphere radius");
-        continue;
-      }
-      if (g.type == urdf::Geometry::BOX) {
-        const urdf::Vector3& d = static_cast<const urdf::Box&>(g).dim;
-        if (!positive(d.x) || !positive(d.y) || !positive(d.z)) {
-          bad_size("box size");
-          continue;
-        }
-      }
-      if (g.type == urdf::Geometry::CYLINDER) {
-        const auto& c = static_cast<const urdf::Cylinder&>(g);
-        if (!positive(c.radius) || !positive(c.length)) {
-          bad_size("cylinder radius or length");
-          continue;
-        }
-      }
       switch (g.type) {
-        case urdf::Geometry::SPHERE:
-          info.collision.primitives.push_back({Primitive::Sphere(static_cast<const urdf::Sphere&>(g).radius), X_LG});
+        case urdf::Geometry::SPHERE: {
+          const double r = static_cast<const urdf::Sphere&>(g).radius;
+          if (!positive(r)) bad_size("sphere radius");
+          else info.collision.primitives.push_back({Primitive::Sphere(r), X_LG});
           break;
+        }
         case urdf::Geometry::BOX: {
           const urdf::Vector3& d = static_cast<const urdf::Box&>(g).dim;
-          info.collision.primitives.push_back({Primitive::Box({d.x, d.y, d.z}), X_LG});
+          if (!positive(d.x) || !positive(d.y) || !positive(d.z)) bad_size("box size");
+          else info.collision.primitives.push_back({Primitive::Box({d.x, d.y, d.z}), X_LG});
           break;
         }
         case urdf::Geometry::CYLINDER: {
           const auto& c = static_cast<const urdf::Cylinder&>(g);
-          info.collision.primitives.push_back({Primitive::Cylinder(c.radius, c.length), X_LG});
+          if (!positive(c.radius) || !positive(c.length)) bad_size("cylinder radius or length");
+          else info.collision.primitives.push_back({Primitive::Cylinder(c.radius, c.length), X_LG});
           break;
         }
         case urdf::Geometry::MESH: {

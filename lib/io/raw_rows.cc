@@ -144,39 +144,35 @@ std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version,
     if ((f[10] == "1") != (f[11] == "ok"))
       throw std::runtime_error(where() + "valid " + f[10] + " with reason '" + f[11] + "': a row is valid exactly when its reason is ok");
     // Each number is read whole (no trailing text) and named by its column when it is not one.
-    int column = 0;
-    const auto fail = [&](const std::string& what) {
-      return std::runtime_error(where() + ColumnName(column) + ": expected " + what + ", found '" + f[column] + "'");
+    const auto fail = [&](int k, const std::string& what) {
+      return std::runtime_error(where() + ColumnName(k) + ": expected " + what + ", found '" + f[k] + "'");
     };
     const auto integer = [&](int k) {
-      column = k;
       size_t used = 0;
       int x = 0;
       try {
         x = std::stoi(f[k], &used);
       } catch (const std::exception&) {
-        throw fail("an integer");
+        throw fail(k, "an integer");
       }
-      if (used != f[k].size()) throw fail("an integer");
+      if (used != f[k].size()) throw fail(k, "an integer");
       return x;
     };
     const auto number = [&](int k) {
-      column = k;
       try {
         return ParseDouble(f[k]);
       } catch (const std::exception&) {
-        throw fail("a number");
+        throw fail(k, "a number");
       }
     };
     RawRow r;
     r.hand = f[0], r.experiment = f[1], r.scene = f[2], r.object = f[3], r.method = f[4];
-    column = 5;
     try {
       size_t used = 0;
       r.scene_seed = std::stoull(f[5], &used);
       if (used != f[5].size() || f[5][0] == '-') throw std::invalid_argument("seed");
     } catch (const std::exception&) {
-      throw fail("an unsigned integer");
+      throw fail(5, "an unsigned integer");
     }
     r.run = integer(6), r.rows_in_run = integer(7), r.rank = integer(8);
     r.cost = number(9);
@@ -195,23 +191,21 @@ std::vector<RawRow> ReadRawRows(const std::filesystem::path& file, int* version,
       r.backoff_mm = number(28);
       r.reason_detail = f[29], r.touch_link = f[30], r.touch_body = f[31];
       for (int k = 0; k < 7; ++k) r.pose[k] = number(32 + k);
-      column = 39;
       try {
         std::stringstream joints(f[39]);
         for (std::string value; std::getline(joints, value, ';');) r.joints.push_back(ParseDouble(value));
       } catch (const std::exception&) {
-        throw fail("joint values separated by ';'");
+        throw fail(39, "joint values separated by ';'");
       }
     }
     if (fields >= kFieldsV3) {
-      column = 40;
       try {
         r.path = ParsePath(f[40]);
       } catch (const std::exception&) {
-        throw fail("a controller path (configurations separated by '|')");
+        throw fail(40, "a controller path (configurations separated by '|')");
       }
       for (const std::vector<double>& q : r.path)
-        if (q.size() != r.joints.size()) throw fail("a path whose every configuration has one value per joint");
+        if (q.size() != r.joints.size()) throw fail(40, "a path whose every configuration has one value per joint");
     }
     rows.push_back(std::move(r));
   }

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <set>
 #include <stdexcept>
 
@@ -344,7 +345,8 @@ void RunBench(const BenchOptions& o, const std::function<void(const BenchProgres
     units_to_prepare += any;
   }
 
-  FILE* file = std::fopen(raw.c_str(), "ab");
+  const std::unique_ptr<FILE, int (*)(FILE*)> owned(std::fopen(raw.c_str(), "ab"), &std::fclose);
+  FILE* file = owned.get();
   if (!file) throw WriteError(raw.string() + ": cannot be appended to (" + std::strerror(errno) + ")");
   // A job's rows are appended whole or not at all: a write that fails (a full disk) is cut back
   // to the rows before it, so the file holds complete jobs only and --resume redoes the rest.
@@ -359,11 +361,9 @@ void RunBench(const BenchOptions& o, const std::function<void(const BenchProgres
       const int error = errno ? errno : EIO;
       std::clearerr(file);
       if (before >= 0 && ::ftruncate(::fileno(file), before) != 0) {
-        std::fclose(file);
         throw WriteError("cannot append rows to " + raw.string() + " (" + std::strerror(error) +
                          "), nor cut the partial rows back off: --resume will redo the job");
       }
-      std::fclose(file);
       throw WriteError("cannot append rows to " + raw.string() + " (" + std::strerror(error) +
                        "); the rows before are kept, --resume continues from them");
     }
@@ -418,7 +418,6 @@ void RunBench(const BenchOptions& o, const std::function<void(const BenchProgres
     p.unit = u.Id();
     if (progress) progress(p);
   }
-  std::fclose(file);
 }
 
 }  // namespace graspsynth
