@@ -46,7 +46,7 @@ const char kBenchHelp[] =
     "                    change single values of it\n"
     "  --split NAME      run the protocol's split NAME (dev, test): sets the bench seed\n"
     "  --scenes N        generated scenes per object (paper: 100)\n"
-    "  --runs N          GA runs per scene (paper: 30)\n"
+    "  --runs N          GA runs per scene, two-handed runs per two-handed scene (paper: 30)\n"
     "  --hands LIST      comma-separated hands/<name>/<name>.yaml (paper: barrett)\n"
     "  --objects LIST    comma-separated of A,B,C,D (paper: all)\n"
     "  --methods LIST    keep only these methods' runs (protocol: ga,random,table,table_own,primitives)\n"

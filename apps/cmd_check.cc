@@ -39,7 +39,7 @@ FileKind Classify(const std::filesystem::path& path, Diagnostics& diagnostics) {
     return FileKind::kUnknown;
   }
   if (root->Has("object")) return FileKind::kScene;
-  if (root->Has("urdf")) return FileKind::kSidecar;
+  if (root->Has("urdf") || root->Has("pair")) return FileKind::kSidecar;  // one hand, or a two-handed pair
   // A protocol may freeze preshapes too: its own keys decide first.
   if (root->Has("table1") || root->Has("splits")) return FileKind::kProtocol;
   if (root->Has("preshapes")) return FileKind::kPreshapes;

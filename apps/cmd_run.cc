@@ -32,7 +32,8 @@ const char kHelpHead[] =
     "\n"
     "  --hand FILE       a hand sidecar to use instead of the scene's\n"
     "  --preshape NAME   a preshape to use instead of the scene's\n"
-    "  --method NAME     how to propose grasps (default ga); the registered methods:\n";
+    "  --method NAME     how to propose grasps (default ga; two_handed for a pair of hands); the\n"
+    "                    registered methods:\n";
 
 const char kHelpTail[] =
     "                    (the baselines, table and primitives, use no snap and no refinement)\n"
@@ -121,6 +122,7 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
     }
   }
   if (scene && scene->hand) {
+    if (!options.Has("method")) run.method = DefaultMethod(*scene->hand);
     if (const std::string why = FindMethod(run.method)->Unsupported(*scene); !why.empty()) {
       diagnostics.Error({}, "", "method " + run.method + " cannot run on " + options.positional[0] + ": " + why);
     }

@@ -74,3 +74,6 @@ baselines:                          # SPEC section 5, the paper's Table III meth
   primitive_grasps: 300             # rule grasps per object (the paper's "roughly 300"): side angles, heights,
                                     # cap rolls and box-face grids from one target spacing, then a seeded
                                     # subsample of exactly this many; 0 uses the fixed counts above
+two_handed:                         # the two-handed extension, paper section VI (its numbers are not given there)
+  pair_normal_angle: 0.5235987756   # rad; a seed pair's normals oppose to within 30 degrees ("roughly opposing")
+  pair_width_tolerance: 0.10        # m; a seed pair's distance lies within 0.10 m below the preshape's width ("roughly")

@@ -33,6 +33,7 @@ graspsynth_test(forceclosure_force_closure_test SOURCES forceclosure/force_closu
 # Hands, world, objects, scenes, command line.
 graspsynth_test(hand_fk_test SOURCES hand/fk_test.cc DEPS graspsynth::hand)
 graspsynth_test(hand_sidecar_test SOURCES hand/sidecar_test.cc DEPS graspsynth::hand)
+graspsynth_test(hand_pair_test SOURCES hand/pair_test.cc DEPS graspsynth::validate)
 graspsynth_test(world_test SOURCES world/world_test.cc DEPS graspsynth::world)
 graspsynth_test(objects_test SOURCES objects/object_library_test.cc DEPS graspsynth::objects graspsynth::world)
 graspsynth_test(scene_test SOURCES scene/scene_test.cc scene/random_scene_test.cc scene/hand_in_world_test.cc DEPS graspsynth::scene)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 #include <sstream>
 
@@ -65,6 +66,8 @@ std::optional<Hand> Hand::Load(const std::filesystem::path& path, Diagnostics& d
   if (!file) return std::nullopt;
   auto root = file->Root();
   if (!root) return std::nullopt;
+
+  if (root->Has("pair")) return LoadPair(path, *root, diagnostics);
 
   Hand hand;
   hand.has_sidecar_ = true;
@@ -347,6 +350,21 @@ BoundingCylinder Hand::ComputeBoundingCylinder(const std::vector<std::string>& l
   return CylinderAbout(CollisionPoints(model_, links, q), ApproachFrame(q), protrusion);
 }
 
+std::vector<PlacedCylinder> Hand::WristCylinders(const Eigen::VectorXd& q) const {
+  if (parts_.empty()) return {PlacedCylinder{Eigen::Isometry3d::Identity(), sidecar_.cylinder}};
+  const std::vector<Eigen::Isometry3d> X_RL = model_.LinkPoses(q);
+  const Eigen::Isometry3d X_HR = ApproachFrame(q).inverse();
+  std::vector<PlacedCylinder> cylinders;
+  for (const PairPart& part : parts_) cylinders.push_back({X_HR * X_RL[part.approach_link] * part.X_LH, part.cylinder});
+  return cylinders;
+}
+
+double Hand::PairWidth(const Eigen::VectorXd& q) const {
+  if (parts_.size() != 2) return 0;
+  const std::vector<PlacedCylinder> c = WristCylinders(q);
+  return (c[0].X_HC.translation() - c[1].X_HC.translation()).norm();
+}
+
 std::vector<int> Hand::DistalLinks() const {
   std::vector<int> links;
   for (const FingerSpec& f : sidecar_.fingers)
@@ -354,7 +372,65 @@ std::vector<int> Hand::DistalLinks() const {
   return links;
 }
 
-std::vector<Preshape> LoadPreshapes(const std::filesystem::path& path, const Hand& hand, Diagnostics& diagnostics) {
+namespace {
+
+// One preshape's joint values (every actuated joint of `hand`, within limits, with the followers
+// they imply within theirs); problems are recorded at the entry's values. `label` names the
+// preshape in messages.
+bool ReadJointValues(YamlMap& entry, const Hand& hand, const std::string& label, std::map<std::string, double>* values) {
+  const KinematicModel& m = hand.model();
+  const std::vector<std::string> actuated = hand.ActuatedJoints();
+  bool ok = true;
+  for (const std::string& joint : entry.Keys()) {
+    auto v = entry.Get(joint);
+    const int j = m.JointIndex(joint);
+    if (j < 0 || m.joints()[j].dof < 0) {
+      v->Error(label + " sets joint '" + joint + "', which the URDF does not have (it has: " + JoinNames(actuated) + ")");
+      ok = false;
+      continue;
+    }
+    if (const Coupling* c = hand.CouplingOf(joint)) {
+      v->Error(label + " sets joint '" + joint + "', which follows '" + c->leader + "' through a coupling (set '" +
+               c->leader + "' instead)");
+      ok = false;
+      continue;
+    }
+    const JointInfo& info = m.joints()[j];
+    double value = 0;
+    if (!v->As(&value, Range::Closed(info.lower, info.upper))) {
+      ok = false;
+      continue;
+    }
+    (*values)[joint] = value;
+  }
+  entry.Finish();  // every name was read: this reports keys that are no names
+  std::vector<std::string> missing;
+  for (const std::string& a : actuated)
+    if (!entry.Has(a)) missing.push_back(a);
+  if (!missing.empty()) {
+    entry.value().Error(label + " does not set " + JoinNames(missing) + " (a preshape gives every actuated joint)");
+    ok = false;
+  }
+  if (ok) {
+    // The followers a preshape implies must be within their limits too.
+    const Eigen::VectorXd q = hand.Configuration(*values);
+    for (const Coupling& c : hand.couplings()) {
+      const JointInfo& info = m.joints()[m.JointIndex(c.joint)];
+      const double value = q[info.dof];
+      if (value < info.lower - 1e-9 || value > info.upper + 1e-9) {
+        entry.value().Error(label + " puts follower '" + c.joint + "' at " + Number(value) + ", outside its limits [" +
+                            Number(info.lower) + ", " + Number(info.upper) + "]");
+        ok = false;
+      }
+    }
+  }
+  return ok;
+}
+
+// A preshape set file ({hand: SIDECAR, preshapes: {NAME: {...}, ...}}): `read` reads one entry
+// (recording its problems) and says whether it is good; the good ones are returned in file order.
+std::vector<Preshape> ReadPreshapeSet(const std::filesystem::path& path, Diagnostics& diagnostics,
+                                      const std::function<bool(YamlMap& entry, Preshape* preshape)>& read) {
   std::vector<Preshape> preshapes;
   auto file = YamlFile::Load(path, diagnostics);
   if (!file) return preshapes;
@@ -362,8 +438,6 @@ std::vector<Preshape> LoadPreshapes(const std::filesystem::path& path, const Han
   if (!root) return preshapes;
   std::filesystem::path hand_path;
   if (auto v = root->Get("hand", true)) v->AsExistingPath(&hand_path);
-  const KinematicModel& m = hand.model();
-  const std::vector<std::string> actuated = hand.ActuatedJoints();
   if (auto set = root->GetMap("preshapes", true)) {
     for (const std::string& name : set->Keys()) {
       auto entry = set->GetMap(name);
@@ -371,58 +445,20 @@ std::vector<Preshape> LoadPreshapes(const std::filesystem::path& path, const Han
       Preshape preshape;
       preshape.name = name;
       preshape.where = entry->location();
-      bool ok = true;
-      for (const std::string& joint : entry->Keys()) {
-        auto v = entry->Get(joint);
-        const int j = m.JointIndex(joint);
-        if (j < 0 || m.joints()[j].dof < 0) {
-          v->Error("preshape '" + name + "' sets joint '" + joint + "', which the URDF does not have (it has: " +
-                   JoinNames(actuated) + ")");
-          ok = false;
-          continue;
-        }
-        if (const Coupling* c = hand.CouplingOf(joint)) {
-          v->Error("preshape '" + name + "' sets joint '" + joint + "', which follows '" + c->leader +
-                   "' through a coupling (set '" + c->leader + "' instead)");
-          ok = false;
-          continue;
-        }
-        const JointInfo& info = m.joints()[j];
-        double value = 0;
-        if (!v->As(&value, Range::Closed(info.lower, info.upper))) {
-          ok = false;
-          continue;
-        }
-        preshape.values[joint] = value;
-      }
-      entry->Finish();  // every name was read: this reports keys that are no names
-      std::vector<std::string> missing;
-      for (const std::string& a : actuated)
-        if (!entry->Has(a)) missing.push_back(a);
-      if (!missing.empty()) {
-        entry->value().Error("preshape '" + name + "' does not set " + JoinNames(missing) +
-                             " (a preshape gives every actuated joint)");
-        ok = false;
-      }
-      if (ok) {
-        // The followers a preshape implies must be within their limits too.
-        const Eigen::VectorXd q = hand.Configuration(preshape);
-        for (const Coupling& c : hand.couplings()) {
-          const JointInfo& info = m.joints()[m.JointIndex(c.joint)];
-          const double value = q[info.dof];
-          if (value < info.lower - 1e-9 || value > info.upper + 1e-9) {
-            entry->value().Error("preshape '" + name + "' puts follower '" + c.joint + "' at " + Number(value) +
-                                 ", outside its limits [" + Number(info.lower) + ", " + Number(info.upper) + "]");
-            ok = false;
-          }
-        }
-      }
-      if (ok) preshapes.push_back(std::move(preshape));
+      if (read(*entry, &preshape)) preshapes.push_back(std::move(preshape));
     }
     set->Finish();
   }
   root->Finish();
   return preshapes;
+}
+
+}  // namespace
+
+std::vector<Preshape> LoadPreshapes(const std::filesystem::path& path, const Hand& hand, Diagnostics& diagnostics) {
+  return ReadPreshapeSet(path, diagnostics, [&](YamlMap& entry, Preshape* p) {
+    return ReadJointValues(entry, hand, "preshape '" + p->name + "'", &p->values);
+  });
 }
 
 std::string SuggestSidecar(const Hand& hand) {
@@ -519,6 +555,165 @@ std::string SuggestSidecar(const Hand& hand) {
   out << "preshapes: preshapes.yaml   # a preshape set: every actuated joint per preshape\n";
   out << "# actuated joints: " << JoinNames(hand.ActuatedJoints()) << "\n";
   return out.str();
+}
+
+}  // namespace graspsynth
+
+namespace graspsynth {
+namespace {
+
+constexpr const char* kVirtualWrist = "virtual_wrist";
+
+// The rotation taking unit vectors a1 → b1 and a2 → b2 (a1 ⟂ a2, b1 ⟂ b2).
+Eigen::Matrix3d RotationTaking(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2, const Eigen::Vector3d& b1,
+                               const Eigen::Vector3d& b2) {
+  Eigen::Matrix3d A, B;
+  A << a1, a2, a1.cross(a2);
+  B << b1, b2, b1.cross(b2);
+  return B * A.transpose();
+}
+
+}  // namespace
+
+std::optional<Hand> Hand::LoadPair(const std::filesystem::path& path, YamlMap& root, Diagnostics& diagnostics) {
+  const int errors_before = diagnostics.error_count();
+  Hand pair;
+  pair.has_sidecar_ = true;
+  pair.sidecar_path_ = path;
+  HandSidecar& sc = pair.sidecar_;
+  root.Required("name", &sc.name);
+
+  std::optional<Hand> hands[2];
+  std::optional<YamlValue> where[2];
+  const char* sides[2] = {"left", "right"};
+  std::string forward = "y";
+  double max_separation = 0, min_separation = 0;
+  std::optional<YamlValue> forward_value, separation_value;
+  if (auto p = root.GetMap("pair", true)) {
+    for (int k = 0; k < 2; ++k) {
+      where[k] = p->Get(sides[k], true);
+      std::filesystem::path file;
+      if (!where[k] || !where[k]->AsExistingPath(&file)) continue;
+      hands[k] = Hand::Load(file, diagnostics);
+      if (!hands[k]) {
+        where[k]->Error("the " + std::string(sides[k]) + " hand '" + file.string() + "' could not be loaded (see above)");
+      } else if (hands[k]->is_pair()) {
+        where[k]->Error("'" + file.string() + "' is itself a pair (expected a one-hand sidecar)");
+        hands[k].reset();
+      }
+    }
+    forward_value = p->Get("forward", true);
+    if (forward_value) forward_value->AsEnum(&forward, {"x", "y", "-x", "-y"});
+    p->Required("max_separation", &max_separation, Range::Positive());
+    separation_value = p->Get("min_separation", true);
+    if (separation_value) separation_value->As(&min_separation, Range::NonNegative());
+    if (separation_value && max_separation > 0 && !(min_separation < max_separation)) {
+      separation_value->Error("min_separation " + Number(min_separation) + " is not below max_separation " +
+                              Number(max_separation));
+    }
+    p->Finish();
+  }
+  auto preshapes_value = root.Get("preshapes", true);
+  const bool have_preshapes_file = preshapes_value && preshapes_value->AsExistingPath(&sc.preshapes);
+  root.Finish();
+  if (!hands[0] || !hands[1] || diagnostics.error_count() != errors_before) return std::nullopt;
+
+  if (hands[0]->sidecar().fingers.size() != hands[1]->sidecar().fingers.size()) {
+    where[1]->Error("the right hand '" + hands[1]->name() + "' has " + std::to_string(hands[1]->sidecar().fingers.size()) +
+                    " fingers and the left hand '" + hands[0]->name() + "' " +
+                    std::to_string(hands[0]->sidecar().fingers.size()) +
+                    " (expected two hands that mirror each other, with as many fingers)");
+    return std::nullopt;
+  }
+
+  // Each hand's H in the virtual wrist's frame at slide value 0: its +z (out of its palm) along
+  // +x for the left hand and -x for the right, its `forward` axis along +z (the pair's approach),
+  // its origin at -+max_separation / 2 on x.
+  const double sign = forward[0] == '-' ? -1.0 : 1.0;
+  const Eigen::Vector3d f = sign * (forward.back() == 'x' ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY());
+  std::vector<KinematicModel::Attachment> attachments;
+  for (int k = 0; k < 2; ++k) {
+    const Hand& h = *hands[k];
+    const KinematicModel& m = h.model();
+    const int approach = m.LinkIndex(h.sidecar().approach_link);
+    // The approach link must be rigidly attached to the root, so the slide moves H exactly.
+    for (int link = approach; m.links()[link].parent_joint >= 0;) {
+      const JointInfo& j = m.joints()[m.links()[link].parent_joint];
+      if (j.dof >= 0) {
+        where[k]->Error("the " + std::string(sides[k]) + " hand's approach link '" + h.sidecar().approach_link +
+                        "' is moved by joint '" + j.name + "' (expected it fixed to the URDF's root link)");
+        return std::nullopt;
+      }
+      link = j.parent_link;
+    }
+    const Eigen::Isometry3d X_RH = m.LinkPoses(Eigen::VectorXd::Zero(m.num_dofs()))[approach] * h.sidecar().X_LH;
+    const double toward = k == 0 ? 1.0 : -1.0;  // the direction this hand closes along x
+    Eigen::Isometry3d X_WrH = Eigen::Isometry3d::Identity();
+    X_WrH.linear() = RotationTaking(Eigen::Vector3d::UnitZ(), f, toward * Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ());
+    X_WrH.translation() = Eigen::Vector3d(-toward * 0.5 * max_separation, 0, 0);
+    KinematicModel::Attachment a;
+    a.part = &m;
+    a.joint.name = std::string("virtual_") + sides[k] + "_slide";
+    a.joint.type = JointInfo::Type::kPrismatic;
+    a.joint.X_PJ = X_WrH * X_RH.inverse();
+    a.joint.axis = a.joint.X_PJ.linear().transpose() * (toward * Eigen::Vector3d::UnitX());
+    a.joint.lower = 0;
+    a.joint.upper = 0.5 * (max_separation - min_separation);
+    attachments.push_back(a);
+  }
+  try {
+    pair.model_ = KinematicModel::Join(sc.name, kVirtualWrist, attachments);
+  } catch (const std::invalid_argument& e) {
+    where[1]->Error(std::string(e.what()).substr(std::string("KinematicModel::Join: ").size()) +
+                    " in both hands (expected distinct link and joint names, e.g. l_ and r_ prefixes)");
+    return std::nullopt;
+  }
+  pair.max_separation_ = max_separation;
+
+  sc.approach_link = kVirtualWrist;
+  sc.X_LH = Eigen::Isometry3d::Identity();
+  sc.fingers.clear();
+  for (int k = 0; k < 2; ++k) {
+    const std::string slide = attachments[k].joint.name;
+    sc.fingers.push_back({std::string(sides[k]) + "_slide", {slide}, {}});
+    sc.closing.emplace_back(slide, 1);
+  }
+  for (int k = 0; k < 2; ++k) {
+    const Hand& h = *hands[k];
+    const HandSidecar& part = h.sidecar();
+    for (FingerSpec finger : part.fingers) {
+      finger.name = std::string(sides[k]) + "_" + finger.name;
+      sc.fingers.push_back(std::move(finger));
+    }
+    for (const auto& c : part.closing) sc.closing.push_back(c);
+    for (const Coupling& c : h.couplings()) pair.couplings_.push_back(c);
+    for (const std::string& l : part.fixed_links) sc.fixed_links.push_back(l);
+    sc.cylinder.radius = std::max(sc.cylinder.radius, part.cylinder.radius);
+    sc.cylinder.length = std::max(sc.cylinder.length, part.cylinder.length);
+    sc.l_max = std::max(sc.l_max, part.l_max);
+    pair.parts_.push_back({sides[k], h.sidecar_path(), pair.model_.LinkIndex(part.approach_link), part.X_LH, part.cylinder,
+                           attachments[k].joint.name});
+  }
+
+  // The pair's preshapes: a width (between the two H origins) and each hand's joint values.
+  if (have_preshapes_file) {
+    pair.preshapes_ = ReadPreshapeSet(sc.preshapes, diagnostics, [&](YamlMap& entry, Preshape* p) {
+      double width = 0;
+      bool ok = entry.Required("width", &width, Range::OpenClosed(min_separation, max_separation));
+      for (int k = 0; k < 2; ++k) {
+        auto values = entry.GetMap(sides[k], true);
+        ok = values && ReadJointValues(*values, *hands[k], "preshape '" + p->name + "' (" + sides[k] + " hand)", &p->values) &&
+             ok;
+      }
+      entry.Finish();
+      if (ok) {
+        for (int k = 0; k < 2; ++k) p->values[attachments[k].joint.name] = 0.5 * (max_separation - width);
+      }
+      return ok;
+    });
+  }
+  if (diagnostics.error_count() != errors_before) return std::nullopt;
+  return pair;
 }
 
 }  // namespace graspsynth

@@ -22,6 +22,8 @@
 
 namespace graspsynth {
 
+class YamlMap;
+
 /// follower = ratio · leader + offset. With `breakaway`, the follower keeps closing on its own
 /// once the leader's link is stopped by a contact (the Barrett's TorqueSwitch).
 struct Coupling {
@@ -43,6 +45,24 @@ struct FingerSpec {
 struct BoundingCylinder {
   double radius{0};
   double length{0};
+};
+
+/// A bounding cylinder placed in H: its frame C has the cylinder's axis along z, spanning
+/// z ∈ [−length, 0] (for one hand, C = H).
+struct PlacedCylinder {
+  Eigen::Isometry3d X_HC{Eigen::Isometry3d::Identity()};
+  BoundingCylinder cylinder;
+};
+
+/// One hand of a two-handed virtual gripper (paper §VI): where its approach frame and fixed-part
+/// cylinder are in the joined model, and the virtual prismatic joint that carries it.
+struct PairPart {
+  std::string side;            ///< "left" or "right"
+  std::filesystem::path sidecar;
+  int approach_link{-1};       ///< in the joined model
+  Eigen::Isometry3d X_LH{Eigen::Isometry3d::Identity()};
+  BoundingCylinder cylinder;
+  std::string slide;           ///< the virtual prismatic joint's name
 };
 
 /// The sidecar's contents.
@@ -72,6 +92,15 @@ class Hand {
   /// Loads a sidecar, its URDF and its preshapes, checking every reference (joints, links, limits,
   /// couplings, that the cylinder bounds the fixed part). Problems go to `diagnostics`.
   static std::optional<Hand> Load(const std::filesystem::path& sidecar, Diagnostics& diagnostics);
+  /// A two-handed sidecar (a `pair:` key naming two one-hand sidecars) is joined into one hand,
+  /// the virtual gripper of paper §VI: a root link `virtual_wrist` (= H: +x from the left hand
+  /// toward the right, +z the pair's approach), each hand on a virtual prismatic joint along x
+  /// (`virtual_left_slide`, `virtual_right_slide`; value 0 = the hands at the pair's maximum
+  /// separation, closing = toward each other), the hands' palms facing each other; fingers: the
+  /// two slides first, then each hand's fingers, so that the controller drives the hands together
+  /// until each touches and then curls the fingers. Its preshapes give a width and each hand's
+  /// joint values (docs/two-handed.md).
+  ///
   /// A URDF without a sidecar: kinematics and collision only; couplings from <mimic> tags.
   static std::optional<Hand> LoadUrdfOnly(const std::filesystem::path& urdf, Diagnostics& diagnostics);
 
@@ -114,13 +143,28 @@ class Hand {
   /// Indices of the fingertip links of every finger.
   std::vector<int> DistalLinks() const;
 
+  /// Whether this is a two-handed virtual gripper.
+  bool is_pair() const { return !parts_.empty(); }
+  /// The pair's hands (empty for one hand).
+  const std::vector<PairPart>& parts() const { return parts_; }
+  /// The cylinders of the cost's X term in H at configuration q: one hand's fixed-part cylinder
+  /// at H; a pair's two wrist cylinders at each hand's approach frame (spread apart as q's slides
+  /// place them).
+  std::vector<PlacedCylinder> WristCylinders(const Eigen::VectorXd& q) const;
+  /// The distance between the pair's two approach-frame origins at configuration q (0 for one hand).
+  double PairWidth(const Eigen::VectorXd& q) const;
+
  private:
+  static std::optional<Hand> LoadPair(const std::filesystem::path& path, YamlMap& root, Diagnostics& diagnostics);
+
   KinematicModel model_;
   bool has_sidecar_{false};
   HandSidecar sidecar_;
   std::filesystem::path sidecar_path_;
   std::vector<Coupling> couplings_;
   std::vector<Preshape> preshapes_;
+  std::vector<PairPart> parts_;
+  double max_separation_{0};  ///< a pair's H-origin distance at slide value 0
 };
 
 /// Loads a preshape set file against a hand: every joint named must exist and be actuated,

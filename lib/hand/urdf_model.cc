@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <stdexcept>
 
 #include "geometry/convex_hull.h"
 #include "geometry/mesh_io.h"
@@ -214,6 +215,48 @@ std::optional<KinematicModel> KinematicModel::Load(const std::filesystem::path& 
     }
   }
   if (!ok) return std::nullopt;
+  return model;
+}
+
+KinematicModel KinematicModel::Join(const std::string& robot_name, const std::string& root_link,
+                                    const std::vector<Attachment>& parts) {
+  KinematicModel model;
+  model.robot_name_ = robot_name;
+  model.root_ = 0;
+  model.links_.push_back(LinkInfo{root_link, -1, {}});
+  model.link_index_[root_link] = 0;
+  auto add_joint = [&](JointInfo j) {
+    if (!model.joint_index_.emplace(j.name, static_cast<int>(model.joints_.size())).second)
+      throw std::invalid_argument("KinematicModel::Join: two joints are named '" + j.name + "'");
+    if (j.type != JointInfo::Type::kFixed) {
+      j.dof = static_cast<int>(model.dof_joints_.size());
+      model.dof_joints_.push_back(static_cast<int>(model.joints_.size()));
+    } else {
+      j.dof = -1;
+    }
+    model.links_[j.child_link].parent_joint = static_cast<int>(model.joints_.size());
+    model.joints_.push_back(std::move(j));
+  };
+  for (const Attachment& a : parts) {
+    const KinematicModel& part = *a.part;
+    const int offset = static_cast<int>(model.links_.size());
+    for (const LinkInfo& l : part.links_) {
+      if (!model.link_index_.emplace(l.name, static_cast<int>(model.links_.size())).second)
+        throw std::invalid_argument("KinematicModel::Join: two links are named '" + l.name + "'");
+      model.links_.push_back(LinkInfo{l.name, -1, l.collision});
+    }
+    JointInfo attach = a.joint;
+    attach.parent_link = 0;
+    attach.child_link = offset + part.root_;
+    attach.mimic.reset();
+    add_joint(attach);
+    for (const JointInfo& j : part.joints_) {  // already in topological order
+      JointInfo copy = j;
+      copy.parent_link += offset;
+      copy.child_link += offset;
+      add_joint(copy);
+    }
+  }
   return model;
 }
 

@@ -49,6 +49,17 @@ class KinematicModel {
   /// paths) and used through their convex hulls. Problems go to `diagnostics`; nullopt on error.
   static std::optional<KinematicModel> Load(const std::filesystem::path& urdf, Diagnostics& diagnostics);
 
+  /// One model hung below a new root by a joint of its own (the virtual gripper of a hand pair):
+  /// `joint`'s parent is the new root; its child is the part's root link; its dof is assigned here.
+  struct Attachment {
+    const KinematicModel* part{nullptr};
+    JointInfo joint;
+  };
+  /// A tree whose root is a new link `root_link` (no geometry) with every part attached below it,
+  /// in order. Link and joint names must be unique across the parts (std::invalid_argument if not).
+  static KinematicModel Join(const std::string& robot_name, const std::string& root_link,
+                             const std::vector<Attachment>& parts);
+
   const std::filesystem::path& path() const { return path_; }
   const std::string& robot_name() const { return robot_name_; }
   const std::vector<LinkInfo>& links() const { return links_; }

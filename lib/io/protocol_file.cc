@@ -89,6 +89,25 @@ std::optional<Protocol> ReadProtocol(const std::optional<YamlFile>& file, const 
     }
     splits->Finish();
   }
+  if (std::optional<YamlMap> th = root->GetMap("two_handed")) {
+    TwoHandedExperiment e;
+    th->Required("hand", &e.hand);
+    if (std::optional<YamlMap> m = th->GetMap("methods", true)) e.methods = ReadMethodRuns(*m, known);
+    if (std::optional<YamlSeq> scenes = th->GetSeq("scenes", true)) {
+      for (size_t i = 0; i < scenes->size(); ++i) {
+        std::optional<YamlMap> s = (*scenes)[i].AsMap();
+        if (!s) continue;
+        ProtocolScene scene;
+        s->Required("id", &scene.id);
+        s->Required("file", &scene.file);
+        s->Finish();
+        scene.object = scene.id;
+        e.scenes.push_back(scene);
+      }
+    }
+    th->Finish();
+    p.two_handed = e;
+  }
   root->Optional("params", &p.params);
   if (std::optional<YamlMap> preshapes = root->GetMap("preshapes")) {
     for (const std::string& hand : preshapes->Keys()) {
@@ -171,6 +190,11 @@ std::string ProtocolYaml(const Protocol& p, int indent) {
   for (const ProtocolSplit& s : p.splits) {
     out << "  " << s.name << ": {seed: " << s.seed << ", tune_scenes: " << s.tune_scenes << ", table1_scene: "
         << Quoted(s.table1_scene) << "}\n";
+  }
+  if (p.two_handed) {
+    out << "two_handed:\n  hand: " << p.two_handed->hand << "\n  methods: " << Runs(p.two_handed->methods) << "\n  scenes:"
+        << (p.two_handed->scenes.empty() ? " []" : "") << "\n";
+    for (const ProtocolScene& s : p.two_handed->scenes) out << "    - {id: " << Quoted(s.id) << ", file: " << s.file << "}\n";
   }
   if (!p.params.empty()) out << "params: " << Quoted(p.params) << "\n";
   if (!p.preshapes.empty()) {

@@ -33,6 +33,13 @@ struct ProtocolSplit {
 /// A method and how many runs of it.
 using MethodRuns = std::vector<std::pair<std::string, int>>;
 
+/// The two-handed experiment (paper §VI-F): a pair sidecar's hand, its scenes and runs.
+struct TwoHandedExperiment {
+  std::string hand;                   ///< the pair's name, as its scenes' sidecar gives it
+  MethodRuns methods;                 ///< per scene
+  std::vector<ProtocolScene> scenes;  ///< id and file (object: the scene id)
+};
+
 /// A whole protocol.
 struct Protocol {
   std::vector<std::string> hands;
@@ -44,6 +51,8 @@ struct Protocol {
   int fig9_seeds{0};                     ///< per object, in Table I's scene (0: no Fig. 9)
   int fig8_grasps{0};                    ///< at most this many valid random-sampling grasps for Fig. 8
   std::vector<ProtocolSplit> splits;
+  /// The two-handed experiment, when the protocol has one (optional key `two_handed`).
+  std::optional<TwoHandedExperiment> two_handed;
   /// The frozen preshape of each hand and object (hand -> object letter -> preshape name), used
   /// in every scene of that object, the hand-made ones included; absent: each scene's own.
   std::map<std::string, std::map<std::string, std::string>> preshapes;

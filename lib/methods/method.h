@@ -6,11 +6,11 @@
 //
 // The methods: ga (the paper's planner, §IV), random (random sampling, §VII-B), table (grasp
 // tables, §VII-D), primitives (shape primitives, §VII-D) and seed (Fig. 9: seeds of Eq. 1 each
-// snapped and validated unranked). Adding one: a .cc in this folder with a class derived from
-// GraspMethod, listed in sources.cmake, and its line in registry.cc (docs/architecture.md). The
-// planned two-handed planner (not built yet) is meant to fit the same interface: its hand the
-// virtual gripper (both hands as fingers on virtual prismatic joints), its poses the virtual
-// wrist's, its q0 every joint of both hands.
+// snapped and validated unranked), and two_handed (§VI: the paper's planner for a pair of hands:
+// its hand is the virtual gripper, both hands as fingers on virtual prismatic joints; its poses
+// the virtual wrist's; its q0 every joint of both hands; seeds from pairs of CylCM points).
+// Adding one: a .cc in this folder with a class derived from GraspMethod, listed in
+// sources.cmake, and its line in registry.cc (docs/architecture.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -72,16 +72,25 @@ class GraspMethod {
   virtual std::string name() const = 0;
   /// One line for `run --help` (which lists every registered method).
   virtual std::string description() const = 0;
-  /// Why the method cannot run on this scene (e.g. no primitive decomposition); empty when it can.
-  virtual std::string Unsupported(const Scene& scene) const;
+  /// Whether the method plans for a two-handed pair (Hand::is_pair) rather than for one hand.
+  virtual bool two_handed() const { return false; }
+  /// Why the method cannot run on this scene (a hand of the other kind, or what UnsupportedScene
+  /// says, e.g. no primitive decomposition); empty when it can.
+  std::string Unsupported(const Scene& scene) const;
   /// The proposal for one run. `rng` is the run's generator, seeded from options.seed.
   virtual Proposal Propose(const Scene& scene, const SceneModels& models, const RunOptions& options, Rng& rng) const = 0;
+
+ protected:
+  /// What else keeps the method off a scene of the right hand kind; empty when nothing does.
+  virtual std::string UnsupportedScene(const Scene& scene) const;
 };
 
 /// The registered method of that name, or nullptr.
 const GraspMethod* FindMethod(const std::string& name);
 /// Every registered method's name, in registration order.
 std::vector<std::string> MethodNames();
+/// The method `run` uses when none is named: two_handed for a pair, else ga.
+std::string DefaultMethod(const Hand& hand);
 /// The names joined for messages: "ga, random, table, primitives, seed".
 std::string MethodList();
 /// Every method as "  name  description" lines, for --help.

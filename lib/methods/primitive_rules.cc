@@ -217,7 +217,7 @@ class PrimitivesMethod final : public GraspMethod {
   std::string description() const override {
     return "shape primitives: the object decomposition's rule grasps, all tested";
   }
-  std::string Unsupported(const Scene& scene) const override {
+  std::string UnsupportedScene(const Scene& scene) const override {
     return scene.object.decomposition.empty() ? "the object has no primitive decomposition (give 'decomposition:' in the scene)"
                                               : std::string();
   }

@@ -12,12 +12,14 @@ std::unique_ptr<GraspMethod> MakeGraspTableMethod();      // grasp_table.cc
 std::unique_ptr<GraspMethod> MakeOwnPreshapeTableMethod();  // grasp_table.cc
 std::unique_ptr<GraspMethod> MakePrimitivesMethod();      // primitive_rules.cc
 std::unique_ptr<GraspMethod> MakeSeedMethod();            // seeds.cc
+std::unique_ptr<GraspMethod> MakeTwoHandedMethod();       // two_handed.cc
 
 namespace {
 
 using Factory = std::unique_ptr<GraspMethod> (*)();
 constexpr Factory kFactories[] = {
     MakeGaMethod, MakeRandomSamplingMethod, MakeGraspTableMethod, MakeOwnPreshapeTableMethod, MakePrimitivesMethod, MakeSeedMethod,
+    MakeTwoHandedMethod,
 };
 
 const std::vector<std::unique_ptr<GraspMethod>>& Registry() {
@@ -31,7 +33,17 @@ const std::vector<std::unique_ptr<GraspMethod>>& Registry() {
 
 }  // namespace
 
-std::string GraspMethod::Unsupported(const Scene&) const { return {}; }
+std::string GraspMethod::UnsupportedScene(const Scene&) const { return {}; }
+
+std::string GraspMethod::Unsupported(const Scene& scene) const {
+  if (scene.hand && scene.hand->is_pair() != two_handed()) {
+    return scene.hand->is_pair() ? "its hand '" + scene.hand->name() + "' is a two-handed pair (use --method two_handed)"
+                                 : "its hand '" + scene.hand->name() + "' is one hand (two_handed needs a pair sidecar)";
+  }
+  return UnsupportedScene(scene);
+}
+
+std::string DefaultMethod(const Hand& hand) { return hand.is_pair() ? "two_handed" : "ga"; }
 
 const GraspMethod* FindMethod(const std::string& name) {
   for (const auto& m : Registry())

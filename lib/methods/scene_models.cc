@@ -24,8 +24,12 @@ SceneModels PrepareScene(const Scene& scene, int threads) {
   m.sampling_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   m.maps = ComputeClearanceMaps(*m.world, m.samples.combined, sc.cylinder.radius, sc.cylinder.length, sc.l_max,
                                 params.clearance, threads);
-  m.cost = std::make_unique<CostModel>(m.samples.combined, m.maps.unsafe, std::move(hand_samples), sc.cylinder, params.cost,
-                                       m.samples.surface.size());
+  // A pair's X tests both wrist cylinders, spread to the preshape's width, and its F has no
+  // fingertip-only fit (paper §VI): the hands' palms are what meets a large object.
+  CostParams cost = params.cost;
+  if (hand.is_pair()) cost.fit_set = "all";
+  m.cost = std::make_unique<CostModel>(m.samples.combined, m.maps.unsafe, std::move(hand_samples),
+                                       hand.WristCylinders(m.preshape_q), cost, m.samples.surface.size());
   for (const DirectedPoint& s : m.samples.surface) m.object_centroid += s.p;
   m.object_centroid /= static_cast<double>(std::max<size_t>(1, m.samples.surface.size()));
   for (const Eigen::Vector3d& v : scene.object.geometry->surface.vertices) {
@@ -38,6 +42,13 @@ SceneModels PrepareScene(const Scene& scene, int threads) {
 std::vector<Hpo> SceneSeeds(const Scene& scene, const SceneModels& models, int count, Rng& rng) {
   const HandSidecar& sc = scene.hand->sidecar();
   return DrawSeeds(models.samples.combined, models.maps.cylinder, sc.cylinder.length, sc.l_max, count, rng);
+}
+
+std::vector<Hpo> PairSeeds(const Scene& scene, const SceneModels& models, int count, Rng& rng, long long* pairs) {
+  const Hand& hand = *scene.hand;
+  const TwoHandedParams& p = scene.params.two_handed;
+  return DrawPairSeeds(models.samples.combined, models.maps.cylinder, hand.sidecar().cylinder.length,
+                       hand.PairWidth(models.preshape_q), p.pair_normal_angle, p.pair_width_tolerance, count, rng, pairs);
 }
 
 std::vector<Validation> ValidateAll(const SceneModels& models, const std::vector<Eigen::Isometry3d>& X_WH,

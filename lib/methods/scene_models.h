@@ -34,6 +34,10 @@ SceneModels PrepareScene(const Scene& scene, int threads);
 /// `count` seeds (paper Eq. 1) from the scene's samples and CylCM.
 std::vector<Hpo> SceneSeeds(const Scene& scene, const SceneModels& models, int count, Rng& rng);
 
+/// `count` seeds of a two-handed pair (paper §VI, DrawPairSeeds) at the preshape's width;
+/// `pairs` receives how many sample pairs were eligible.
+std::vector<Hpo> PairSeeds(const Scene& scene, const SceneModels& models, int count, Rng& rng, long long* pairs = nullptr);
+
 /// Validates grasps (refined or not) on `threads` threads, each with its own contact query; the
 /// results are in the order given and do not depend on the thread count. An empty `q0` closes
 /// every grasp from the scene's preshape.

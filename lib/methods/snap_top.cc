@@ -54,4 +54,21 @@ void SnapTop(const Scene& scene, const SceneModels& models, const std::vector<Ca
   p->stats.snap_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+Proposal GaProposal(const Scene& scene, const SceneModels& models, const RunOptions& options,
+                    const std::vector<Hpo>& seeds, Rng& search_rng, std::chrono::steady_clock::time_point start) {
+  const GaParams& ga = scene.params.ga;
+  Proposal p;
+  ContactQuery query(*models.world);
+  p.stats.seeds = static_cast<int>(seeds.size());
+  GaResult result = RunGa(*models.cost, seeds, ga, search_rng, query);
+  p.stats.generations = result.generations;
+  p.stats.hit_generation_cap = result.hit_cap;
+  p.stats.evaluations = result.evaluations;
+  p.to_validate = options.validate > 0 ? options.validate : static_cast<int>(std::round(ga.validate_fraction * ga.population));
+  p.refine = true;
+  p.stats.search_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  SnapTop(scene, models, result.population, ga.selection_separation, &p);
+  return p;
+}
+
 }  // namespace graspsynth::internal

@@ -6,4 +6,5 @@ set(GRASPSYNTH_METHODS_SOURCES
   methods/random_sampling.cc
   methods/seeds.cc
   methods/grasp_table.cc
-  methods/primitive_rules.cc)
+  methods/primitive_rules.cc
+  methods/two_handed.cc)

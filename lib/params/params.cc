@@ -93,6 +93,11 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
   visit({"baselines", "primitive_standoff_step", &p.baselines.primitive_standoff_step, nonneg, {}, "m; primitive-grasp standoff step"});
   visit({"baselines", "primitive_grasps", &p.baselines.primitive_grasps, Range{0, 1e6}, {},
          "rule grasps per object from one target spacing (0: the fixed counts)"});
+
+  visit({"two_handed", "pair_normal_angle", &p.two_handed.pair_normal_angle, Range::OpenClosed(0.0, M_PI / 2), {},
+         "rad; a seed pair's normals oppose to within this"});
+  visit({"two_handed", "pair_width_tolerance", &p.two_handed.pair_width_tolerance, nonneg, {},
+         "m; a seed pair's distance is within this below the preshape's width"});
 }
 
 void ReadParams(YamlMap& map, Params* params) {

@@ -129,6 +129,12 @@ struct BaselineParams {
                                      ///< from one target spacing and a seeded subsample; 0: the fixed counts above
 };
 
+/// The two-handed extension (paper §VI): which pairs of CylCM samples seed a hand pair.
+struct TwoHandedParams {
+  double pair_normal_angle{0.5235987756};  ///< rad; the two normals oppose to within this (30°)
+  double pair_width_tolerance{0.10};       ///< m; a pair's distance lies in [width − this, width] of the preshape
+};
+
 /// Everything in force for one run.
 struct Params {
   SamplingParams sampling;
@@ -139,6 +145,7 @@ struct Params {
   ForceClosureParams force_closure;
   ValidationParams validation;
   BaselineParams baselines;
+  TwoHandedParams two_handed;
 };
 
 /// One field of Params as the YAML reader and writer see it.

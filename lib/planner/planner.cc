@@ -79,11 +79,17 @@ struct CostModel::Index {
 
 CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, HandSamples hand_samples,
                      BoundingCylinder cylinder, const CostParams& params, size_t surface_count)
+    : CostModel(std::move(object_samples), std::move(unsafe), std::move(hand_samples),
+                std::vector<PlacedCylinder>{{Eigen::Isometry3d::Identity(), cylinder}}, params, surface_count) {}
+
+CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, HandSamples hand_samples,
+                     std::vector<PlacedCylinder> cylinders, const CostParams& params, size_t surface_count)
     : object_samples_(std::move(object_samples)),
       unsafe_(std::move(unsafe)),
       hand_samples_(std::move(hand_samples)),
-      cylinder_(cylinder),
+      cylinders_(std::move(cylinders)),
       params_(params) {
+  if (cylinders_.empty()) throw std::invalid_argument("CostModel: needs at least one cylinder");
   if (object_samples_.empty() || unsafe_.size() != object_samples_.size() ||
       hand_samples_.distal.size() != hand_samples_.points.size() ||
       (!hand_samples_.fixed.empty() && hand_samples_.fixed.size() != hand_samples_.points.size())) {
@@ -107,11 +113,15 @@ CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, Ha
     }
     unsafe_index_ = std::make_unique<Index>(object_samples_, std::move(chosen), a);
   }
-  // The fixed part's cylinder in H spans z in [-length, 0].
+  // Each cylinder spans z in [-length, 0] of its frame C, placed in H; one shape holds them all.
   CollisionGeometry g;
-  Eigen::Isometry3d X_HC = Eigen::Isometry3d::Identity();
-  X_HC.translation().z() = -0.5 * cylinder_.length;
-  g.primitives.push_back({Primitive::Cylinder(cylinder_.radius, cylinder_.length), X_HC});
+  step_ = std::numeric_limits<double>::infinity();
+  for (const PlacedCylinder& c : cylinders_) {
+    Eigen::Isometry3d X_CP = Eigen::Isometry3d::Identity();
+    X_CP.translation().z() = -0.5 * c.cylinder.length;
+    g.primitives.push_back({Primitive::Cylinder(c.cylinder.radius, c.cylinder.length), c.X_HC * X_CP});
+    step_ = std::min(step_, c.cylinder.length);
+  }
   cylinder_shape_ = std::make_unique<CollisionShape>(g);
 }
 
@@ -216,7 +226,7 @@ bool CostModel::PathClear(const Hpo& hpo, double distance, ContactQuery& query) 
   if (distance <= 0) return true;
   const Eigen::Isometry3d X_WH = hpo.Pose();
   const Eigen::Vector3d back = -X_WH.linear().col(2);
-  const double step = cylinder_.length;
+  const double step = step_;
   for (double offset = std::min(step, distance);; offset = std::min(offset + step, distance)) {
     Eigen::Isometry3d X = X_WH;
     X.translation() += offset * back;
@@ -294,6 +304,68 @@ std::vector<Hpo> DrawSeeds(const DirectedPoints& samples, const std::vector<doub
     X.translation() = s.p + h * l_max * s.n;
     seeds.push_back(Hpo::FromPose(X));
     if (chosen) chosen->push_back(eligible[j]);
+  }
+  return seeds;
+}
+
+std::vector<Hpo> DrawPairSeeds(const DirectedPoints& samples, const std::vector<double>& cylcm, double cylinder_length,
+                               double width, double normal_angle, double width_tolerance, int count, Rng& rng,
+                               long long* pairs) {
+  std::vector<int> eligible;
+  for (size_t i = 0; i < samples.size(); ++i)
+    if (cylcm[i] > cylinder_length) eligible.push_back(static_cast<int>(i));
+  const double opposing = -std::cos(normal_angle);
+  const double shortest = width - width_tolerance;
+  // Pairs are visited in one fixed order twice: once to total their weights, once to find the
+  // sorted draws, so that no list of (possibly millions of) pairs is kept.
+  auto for_each_pair = [&](const auto& visit) {
+    for (size_t a = 0; a < eligible.size(); ++a) {
+      const DirectedPoint& s = samples[eligible[a]];
+      for (size_t b = a + 1; b < eligible.size(); ++b) {
+        const DirectedPoint& t = samples[eligible[b]];
+        if (s.n.dot(t.n) > opposing) continue;
+        const double d = (s.p - t.p).norm();
+        if (d < shortest || d > width || d <= 0) continue;
+        if (!visit(eligible[a], eligible[b], std::min(cylcm[eligible[a]], cylcm[eligible[b]]))) return;
+      }
+    }
+  };
+  double total = 0;
+  long long n = 0;
+  for_each_pair([&](int, int, double w) {
+    total += w;
+    ++n;
+    return true;
+  });
+  if (pairs) *pairs = n;
+  std::vector<Hpo> seeds;
+  if (n == 0 || count <= 0) return seeds;
+  std::vector<std::pair<double, int>> draws;  // (u, draw index): sorted, then filled in pair order
+  for (int k = 0; k < count; ++k) draws.emplace_back(rng.Uniform() * total, k);
+  std::sort(draws.begin(), draws.end());
+  std::vector<std::pair<int, int>> chosen(count, {-1, -1});
+  size_t next = 0;
+  double cumulative = 0;
+  std::pair<int, int> last{-1, -1};
+  for_each_pair([&](int i, int j, double w) {
+    cumulative += w;
+    last = {i, j};
+    while (next < draws.size() && draws[next].first < cumulative) chosen[draws[next++].second] = {i, j};
+    return next < draws.size();
+  });
+  for (; next < draws.size(); ++next) chosen[draws[next].second] = last;  // rounding at the very end
+  // Then, in draw order, each pair's hands, orientation and sides.
+  for (int k = 0; k < count; ++k) {
+    auto [i, j] = chosen[k];
+    if (rng.Uniform() < 0.5) std::swap(i, j);  // i: the left hand's point, j: the right's
+    const Eigen::Vector3d x = (samples[j].p - samples[i].p).normalized();
+    const double roll = rng.Uniform(0, 2 * M_PI);
+    const Eigen::Vector3d u = x.unitOrthogonal(), v = x.cross(u);
+    const Eigen::Vector3d z = std::cos(roll) * u + std::sin(roll) * v;
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() << x, z.cross(x), z;
+    X.translation() = 0.5 * (samples[i].p + samples[j].p);
+    seeds.push_back(Hpo::FromPose(X));
   }
   return seeds;
 }

@@ -55,6 +55,10 @@ class CostModel {
   /// samples.
   CostModel(DirectedPoints object_samples, std::vector<char> unsafe, HandSamples hand_samples,
             BoundingCylinder cylinder, const CostParams& params, size_t surface_count = SIZE_MAX);
+  /// The same with the X term's cylinders placed in H (Hand::WristCylinders): a blocked approach
+  /// is any of them meeting an obstacle (a two-handed pair's two wrists, paper §VI).
+  CostModel(DirectedPoints object_samples, std::vector<char> unsafe, HandSamples hand_samples,
+            std::vector<PlacedCylinder> cylinders, const CostParams& params, size_t surface_count = SIZE_MAX);
   ~CostModel();
   CostModel(const CostModel&) = delete;
   CostModel& operator=(const CostModel&) = delete;
@@ -82,7 +86,7 @@ class CostModel {
 
   const DirectedPoints& object_samples() const { return object_samples_; }
   const HandSamples& hand_samples() const { return hand_samples_; }
-  const BoundingCylinder& cylinder() const { return cylinder_; }
+  const std::vector<PlacedCylinder>& cylinders() const { return cylinders_; }
   const CostParams& params() const { return params_; }
 
  private:
@@ -93,7 +97,8 @@ class CostModel {
   DirectedPoints object_samples_;
   std::vector<char> unsafe_;
   HandSamples hand_samples_;
-  BoundingCylinder cylinder_;
+  std::vector<PlacedCylinder> cylinders_;
+  double step_{0};  ///< the shortest cylinder's length: PathClear's step
   CostParams params_;
   std::unique_ptr<Index> index_;          ///< over every object sample
   std::unique_ptr<Index> surface_index_;  ///< over the surface samples, when hull matches are the fixed part's
@@ -111,6 +116,17 @@ class CostModel {
 /// H's +z along −n with a uniformly random roll. `chosen` receives the sample indices.
 std::vector<Hpo> DrawSeeds(const DirectedPoints& samples, const std::vector<double>& cylcm, double cylinder_length,
                            double l_max, int count, Rng& rng, std::vector<int>* chosen = nullptr);
+
+/// Seeds of a two-handed pair (paper §VI): every pair of samples whose CylCM both exceed
+/// `cylinder_length`, whose normals oppose to within `normal_angle` (n_i · n_j ≤ −cos) and whose
+/// distance d lies in [width − width_tolerance, width]; `count` pairs drawn (with replacement) in
+/// proportion to the smaller CylCM of the two. Each seed puts H (the virtual wrist) at the pair's
+/// midpoint with +x along the line toward the point given to the right hand (left and right
+/// assigned at random), a uniformly random rotation about that line, so that the hands, `width`
+/// apart, sit just off the two points. `pairs` receives how many pairs were eligible.
+std::vector<Hpo> DrawPairSeeds(const DirectedPoints& samples, const std::vector<double>& cylcm, double cylinder_length,
+                               double width, double normal_angle, double width_tolerance, int count, Rng& rng,
+                               long long* pairs = nullptr);
 
 /// Crossover (SPEC §3.5): child a takes a's orientation and b's position, child b the reverse.
 std::pair<Hpo, Hpo> Crossover(const Hpo& a, const Hpo& b);

@@ -113,6 +113,15 @@ std::vector<Unit> PlanUnits(const BenchOptions& o) {
       }
     }
   }
+  // The two-handed experiment: its scenes with their own (pair) hand, each scene its own object.
+  if (p.two_handed) {
+    for (const ProtocolScene& s : p.two_handed->scenes) {
+      Unit u{p.two_handed->hand, "two_handed", s.id, s.object, 0, o.data_dir / s.file, {}};
+      for (const auto& [method, runs] : p.two_handed->methods)
+        for (int r = 1; r <= runs; ++r) u.jobs.push_back({method, r});
+      if (!u.jobs.empty()) units.push_back(u);
+    }
+  }
   return units;
 }
 
@@ -162,6 +171,10 @@ Scene LoadUnitScene(const BenchOptions& o, const Unit& u) {
   }
   Diagnostics d;
   std::optional<Scene> scene = LoadScene(path, o.params, d);
+  if (scene && scene->hand && u.experiment == "two_handed" && u.hand != scene->hand->name()) {
+    throw std::runtime_error(path.string() + ": its hand is '" + scene->hand->name() + "', the protocol's two_handed.hand '" +
+                             u.hand + "'");
+  }
   if (scene && u.hand != scene->hand->name()) {
     scene->hand = Hand::Load(hand, d);
     if (scene->hand) scene->preshape = DefaultPreshapeFor(LibraryObjectName(u.object));
@@ -257,6 +270,7 @@ Protocol ApplyOverrides(Protocol p, const ProtocolOverrides& v) {
   };
   if (v.scenes) p.generated = *v.scenes;
   if (v.runs) set_runs(&p.table2_methods, "ga", *v.runs);
+  if (v.runs && p.two_handed) set_runs(&p.two_handed->methods, "two_handed", *v.runs);
   if (v.table1_runs) set_runs(&p.table1_methods, "ga", *v.table1_runs);
   if (v.random_runs) set_runs(&p.table1_methods, "random", *v.random_runs);
   if (v.fig9_seeds) p.fig9_seeds = *v.fig9_seeds;
@@ -268,6 +282,7 @@ Protocol ApplyOverrides(Protocol p, const ProtocolOverrides& v) {
     };
     keep(&p.table1_methods);
     keep(&p.table2_methods);
+    if (p.two_handed) keep(&p.two_handed->methods);
   }
   if (v.no_handmade) p.handmade.clear();
   return p;

@@ -40,7 +40,7 @@ struct BenchOptions {
 /// Single values a command line may change in a protocol (unset: the protocol's).
 struct ProtocolOverrides {
   std::optional<int> scenes;       ///< table2.generated
-  std::optional<int> runs;         ///< the GA's runs per scene of Tables II/III
+  std::optional<int> runs;         ///< the GA's runs per scene of Tables II/III (and two_handed's per two-handed scene)
   std::optional<int> table1_runs;  ///< the GA's runs in Table I's scenes
   std::optional<int> random_runs;  ///< random sampling's runs in Table I's scenes
   std::optional<int> fig9_seeds;

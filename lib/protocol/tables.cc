@@ -274,6 +274,36 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     }
     out.emplace_back("table4_runtimes.csv", t);
   }
+  // The two-handed experiment (paper §VI-F): per scene, the run is the unit; and the clearance
+  // maps' time (the paper's 22.5 s on these large objects).
+  {
+    std::map<std::pair<std::string, std::string>, SceneStats> scenes;  // (hand, scene)
+    std::map<std::pair<std::string, std::string>, std::pair<double, int>> maps;
+    for (const RawRow& r : rows) {
+      if (r.experiment != "two_handed" || !counted(r)) continue;
+      SceneStats& s = scenes[{r.hand, r.scene}];
+      ++s.total.validated;
+      s.total.valid += r.valid;
+      ++s.per_run[r.run].validated;
+      s.per_run[r.run].valid += r.valid;
+      if (r.rank == 1) maps[{r.hand, r.scene}].first += r.cylcm_s + r.concm_s, ++maps[{r.hand, r.scene}].second;
+    }
+    if (!scenes.empty()) {
+      std::string t = "# percent: mean over runs of each run's percent valid; se, ci95 (Student t half-width): the run is the"
+                      " unit; maps_s: the clearance maps' time (CylCM + ConCM) per run, mean\n";
+      t += "hand,scene,runs,validated,valid,percent,se,ci95,maps_s\n";
+      for (const auto& [key, s] : scenes) {
+        std::vector<double> runs;
+        for (const auto& [run, n] : s.per_run) runs.push_back(n.Percent());
+        const Estimate e = Estimated(runs, s.total.validated, s.total.valid);
+        const auto& [seconds, n] = maps[key];
+        t += key.first + "," + key.second + "," + std::to_string(e.units) + "," + std::to_string(s.total.validated) + "," +
+             std::to_string(s.total.valid) + "," + FormatFixed(e.percent, 2) + "," + Cell(e.se, 2) + "," + Cell(e.ci95, 2) + "," +
+             FormatFixed(n ? seconds / n : std::nan(""), 3) + "\n";
+      }
+      out.emplace_back("two_handed.csv", t);
+    }
+  }
   // Fig. 9: percent valid per decile of the finite costs, and the infinite-cost bin.
   {
     std::map<std::pair<std::string, std::string>, std::vector<std::pair<double, bool>>> seeds;

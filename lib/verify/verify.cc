@@ -368,6 +368,9 @@ namespace {
 
 void LoadHand(Model* m, const std::filesystem::path& sidecar) {
   const YAML::Node root = LoadYaml(sidecar);
+  if (root["pair"]) {
+    Fail(sidecar, root["pair"], "a two-handed pair: the verifier re-checks grasps of one hand only (docs/two-handed.md)");
+  }
   if (!root["urdf"]) Fail(sidecar, root, "missing key 'urdf'");
   const std::filesystem::path urdf_path = Relative(sidecar, root["urdf"], "urdf");
   const YAML::Node approach = root["approach_frame"];

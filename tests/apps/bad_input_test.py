@@ -27,7 +27,7 @@ A case file opens with `key: value` lines, then holds the input files it needs, 
   timeout: 60                        seconds before the case counts as a hang (default 30)
 
 Each case runs in a fresh folder laid out like the repository: `scenes/objects`, `hands/barrett`,
-`hands/shadow` and `configs` are links to the source tree's, so a case's scene under `scenes/`
+`hands/shadow`, `hands/hrp3` and `configs` are links to the source tree's, so a case's scene under `scenes/`
 resolves `objects/...` and `../hands/...` as a bundled scene does; a case's own files never go
 through those links. Every case must also: not crash (no signal, no sanitizer report), name where
 the problem is (the message fragments say how), and print the problem on stderr, not stdout.
@@ -39,7 +39,7 @@ import struct
 import subprocess
 import sys
 
-LINKED = ['scenes/objects', 'hands/barrett', 'hands/shadow', 'configs']
+LINKED = ['scenes/objects', 'hands/barrett', 'hands/shadow', 'hands/hrp3', 'configs']
 
 
 class Case:

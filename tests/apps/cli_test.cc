@@ -62,7 +62,7 @@ std::filesystem::path ScratchTree() {
   std::filesystem::create_directory_symlink(SourceDir() / "scenes/objects", root / "scenes/objects");
   std::filesystem::create_directories(root / "hands");
   std::filesystem::create_directories(root / "configs");
-  for (const char* hand : {"barrett", "shadow"}) {
+  for (const char* hand : {"barrett", "shadow", "hrp3"}) {
     std::filesystem::create_directories(root / "hands" / hand);
     for (const auto& entry : std::filesystem::directory_iterator(SourceDir() / "hands" / hand)) {
       std::filesystem::copy_file(entry.path(), root / "hands" / hand / entry.path().filename());

@@ -74,7 +74,7 @@ TEST(ParamsTest, UnknownSectionNamesTheSections) {
   ASSERT_EQ(diag.error_count(), 1) << diag.FormatAll();
   EXPECT_EQ(diag.items()[0].Format(),
             "p.yaml:1:1: error: at 'genetic': unknown key 'genetic' (expected one of: baselines, clearance, cost, "
-            "force_closure, ga, random, sampling, validation)");
+            "force_closure, ga, random, sampling, two_handed, validation)");
   EXPECT_EQ(p.ga.population, 160);
 }
 
@@ -201,6 +201,8 @@ Params Unusual() {
   p.baselines.primitive_standoffs = 4;
   p.baselines.primitive_standoff_step = 0.03125;
   p.baselines.primitive_grasps = 123;
+  p.two_handed.pair_normal_angle = 0.7853981633974483;
+  p.two_handed.pair_width_tolerance = 0.0625;
   return p;
 }
 

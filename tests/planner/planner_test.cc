@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "planner/planner.h"
 #include "util/test_util.h"
@@ -432,6 +433,129 @@ TEST(Seeds, EquationOneProportionalChoiceUniformHeightAndRoll) {
 TEST(Seeds, NoEligibleSampleNoSeed) {
   Rng rng(1);
   EXPECT_TRUE(DrawSeeds({Dp({0, 0, 0}, {0, 0, 1})}, {0.05}, 0.08, 0.12, 10, rng).empty());
+}
+
+// Two-handed seeds (paper §VI): only pairs with opposing normals, both CylCM above the cylinder's
+// length and a distance in [width - tolerance, width] are drawn, in proportion to the smaller
+// CylCM; H at the midpoint with +x along the line (sides at random), a uniform roll about it.
+TEST(Seeds, PairsOpposeFitTheWidthAndAreDrawnInProportionToTheSmallerCylcm) {
+  Rng rng(testing::TestSeed(9));
+  const double width = 0.32, tolerance = 0.10, angle = M_PI / 6, length = 0.03;
+  DirectedPoints samples;
+  std::vector<double> cylcm;
+  auto add = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& n, double c) {
+    samples.push_back(Dp(p, n));
+    cylcm.push_back(c);
+  };
+  // Left face x = -0.13 (normal -x) and right face x = +0.13 (normal +x): 0.26 apart, in range.
+  for (int i = 0; i < 4; ++i) add({-0.13, 0.03 * i, 0}, {-1, 0, 0}, 0.05 + 0.02 * i);
+  for (int i = 0; i < 3; ++i) add({0.13, 0.04 * i, 0.01}, {1, 0, 0}, 0.06 + 0.03 * i);
+  add({0.13, 0.2, 0}, {1, 0, 0}, 0.02);                                          // CylCM below the length
+  add({0.13, -0.05, 0}, Eigen::Vector3d(1, 1.2, 0).normalized(), 0.2);            // normal 50 deg off
+  add({0.30, 0, 0}, {1, 0, 0}, 0.2);                                             // too far (d >= 0.43)
+  add({-0.02, 0, 0.05}, {1, 0, 0}, 0.2);                                          // too close to the left face
+  // Brute force: the eligible pairs and their weights.
+  std::map<std::pair<int, int>, double> weight;
+  double total = 0;
+  for (size_t a = 0; a < samples.size(); ++a) {
+    for (size_t b = a + 1; b < samples.size(); ++b) {
+      const double d = (samples[a].p - samples[b].p).norm();
+      const bool ok = cylcm[a] > length && cylcm[b] > length && samples[a].n.dot(samples[b].n) <= -std::cos(angle) &&
+                      d >= width - tolerance && d <= width;
+      if (!ok) continue;
+      weight[{static_cast<int>(a), static_cast<int>(b)}] = std::min(cylcm[a], cylcm[b]);
+      total += std::min(cylcm[a], cylcm[b]);
+    }
+  }
+  ASSERT_EQ(weight.size(), 12u);  // the 4 x 3 face pairs, nothing else
+  const int n = 40000;
+  long long pairs = 0;
+  const std::vector<Hpo> seeds = DrawPairSeeds(samples, cylcm, length, width, angle, tolerance, n, rng, &pairs);
+  EXPECT_EQ(pairs, 12);
+  ASSERT_EQ(seeds.size(), static_cast<size_t>(n));
+  std::map<std::pair<int, int>, int> counts;
+  int left_on_the_left_face = 0;
+  std::vector<double> rolls;
+  for (const Hpo& seed : seeds) {
+    const Eigen::Isometry3d X = seed.Pose();
+    ASSERT_LT((X.linear().transpose() * X.linear() - Eigen::Matrix3d::Identity()).norm(), 1e-9);
+    ASSERT_NEAR(X.linear().determinant(), 1.0, 1e-9);
+    const Eigen::Vector3d x = X.linear().col(0), c = X.translation();
+    // Which pair: the two samples at the ends of the line through c along x.
+    int found_left = -1, found_right = -1;
+    for (size_t i = 0; i < samples.size(); ++i) {
+      const Eigen::Vector3d r = samples[i].p - c;
+      if ((r - r.dot(x) * x).norm() > 1e-9) continue;
+      (r.dot(x) < 0 ? found_left : found_right) = static_cast<int>(i);
+    }
+    ASSERT_GE(found_left, 0);
+    ASSERT_GE(found_right, 0);
+    const double d = (samples[found_left].p - samples[found_right].p).norm();
+    ASSERT_LT((c - 0.5 * (samples[found_left].p + samples[found_right].p)).norm(), 1e-12);
+    // The hands, width apart along x about c, sit (width - d) / 2 outside their points.
+    EXPECT_NEAR((c - 0.5 * width * x - samples[found_left].p).norm(), 0.5 * (width - d), 1e-12);
+    ++counts[{std::min(found_left, found_right), std::max(found_left, found_right)}];
+    left_on_the_left_face += samples[found_left].p.x() < 0;
+    const Eigen::Vector3d u = x.unitOrthogonal(), v = x.cross(u), z = X.linear().col(2);
+    rolls.push_back((std::atan2(z.dot(v), z.dot(u)) + M_PI) / (2 * M_PI));
+  }
+  double chi2 = 0;
+  for (const auto& [pair, w] : weight) {
+    const double expected = n * w / total;
+    chi2 += (counts[pair] - expected) * (counts[pair] - expected) / expected;
+  }
+  EXPECT_EQ(counts.size(), weight.size());  // no other pair was ever drawn
+  EXPECT_LT(chi2, 31.3);                    // 99.9 % quantile of chi-square, 11 degrees of freedom
+  // Left and right assigned at random: a binomial(n, 1/2), within 4 standard deviations.
+  EXPECT_NEAR(left_on_the_left_face, n / 2, 4 * std::sqrt(n / 4.0));
+  EXPECT_LT(KsUniform(rolls), 1.95 / std::sqrt(n));
+}
+
+TEST(Seeds, NoEligiblePairNoSeed) {
+  Rng rng(1);
+  long long pairs = -1;
+  // Opposing normals but 0.5 m apart, beyond a 0.32 m width.
+  EXPECT_TRUE(DrawPairSeeds({Dp({-0.25, 0, 0}, {-1, 0, 0}), Dp({0.25, 0, 0}, {1, 0, 0})}, {0.1, 0.1}, 0.03, 0.32, 0.5, 0.1,
+                            10, rng, &pairs)
+                  .empty());
+  EXPECT_EQ(pairs, 0);
+}
+
+// X with a pair's two wrist cylinders: blocked when either meets an obstacle, not by what lies
+// between the hands (where one hand's single cylinder at H would be).
+TEST(CostModel, ApproachWithTwoCylindersIsBlockedBehindEitherHandOnly) {
+  auto box = [](const Eigen::Vector3d& centre) {
+    auto g = std::make_shared<BodyGeometry>();
+    g->primitive = Primitive::Box({0.02, 0.02, 0.02});
+    g->surface = Tessellate(*g->primitive);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = centre;
+    return WorldBody{g, X, false};
+  };
+  // The hands 0.40 apart along H's x, each cylinder's +z facing the other hand.
+  const BoundingCylinder wrist{0.061, 0.030};
+  PlacedCylinder left{Eigen::Isometry3d::Identity(), wrist}, right{Eigen::Isometry3d::Identity(), wrist};
+  left.X_HC.linear() = RotationZTo(Eigen::Vector3d::UnitX());
+  left.X_HC.translation() = Eigen::Vector3d(-0.2, 0, 0);
+  right.X_HC.linear() = RotationZTo(-Eigen::Vector3d::UnitX());
+  right.X_HC.translation() = Eigen::Vector3d(0.2, 0, 0);
+  const DirectedPoints object{Dp({0, 0, 0}, {0, 0, 1})};
+  const HandSamples hand = MakeHand({Dp({0, 0, 0.01}, {0, 0, 1})}, {true});
+  const CostModel pair(object, {0}, hand, std::vector<PlacedCylinder>{left, right}, CostParams{});
+  const CostModel one(object, {0}, hand, wrist, CostParams{});
+  const Hpo at_origin;
+  auto approach = [&](const CostModel& model, const Eigen::Vector3d& obstacle) {
+    World world({box(obstacle)});
+    ContactQuery query(world);
+    return model.Evaluate(at_origin, query).approach;
+  };
+  EXPECT_EQ(approach(pair, {0.215, 0, 0}), 0.0);   // behind the right hand
+  EXPECT_EQ(approach(pair, {-0.215, 0, 0}), 0.0);  // behind the left hand
+  EXPECT_EQ(approach(pair, {0.27, 0, 0}), 1.0);    // beyond the right cylinder's far end (x 0.2 .. 0.23)
+  EXPECT_EQ(approach(pair, {0, 0, -0.02}), 1.0);   // between the hands: no cylinder there ...
+  EXPECT_EQ(approach(one, {0, 0, -0.02}), 0.0);    // ... where one hand's would be
+  EXPECT_EQ(approach(pair, {0.2, 0.05, 0}), 0.0);  // within the right cylinder's radius
+  EXPECT_EQ(approach(pair, {0.2, 0.08, 0}), 1.0);  // outside it (0.061 + 0.01)
 }
 
 TEST(Ga, CrossoverSwapsOrientationAndPosition) {

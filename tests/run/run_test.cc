@@ -133,3 +133,47 @@ TEST(Run, ProgressIsToldEveryValidationAndChangesNothing) {
 
 }  // namespace
 }  // namespace graspsynth
+
+namespace graspsynth {
+namespace {
+
+// A two-handed run (paper §VI) on scene 5: the default method of a pair is two_handed; its
+// every valid grasp has contacts of both hands; the one-hand methods refuse the pair, and two_handed one hand.
+TEST(Run, TwoHandedPlansWithBothHandsAndTheOneHandMethodsRefuseAPair) {
+  Params params;
+  params.force_closure.solver = "glpk";
+  Diagnostics d;
+  auto scene = LoadScene(testing::SourceDir() / "scenes/5-carton.yaml", params, d);
+  ASSERT_TRUE(scene.has_value()) << d.FormatAll();
+  ASSERT_TRUE(scene->hand->is_pair());
+  EXPECT_EQ(DefaultMethod(*scene->hand), "two_handed");
+  for (const char* one_hand : {"ga", "random", "table", "primitives", "seed"}) {
+    EXPECT_NE(FindMethod(one_hand)->Unsupported(*scene).find("two-handed pair"), std::string::npos) << one_hand;
+  }
+  RunOptions options;
+  options.method = "two_handed";
+  options.seed = 1;
+  const RunResult r = RunMethod(*scene, options);
+  ASSERT_EQ(r.proposal.to_validate, 16);
+  const KinematicModel& m = scene->hand->model();
+  int valid = 0;
+  for (const Validation& v : r.validations) {
+    if (!v.valid) continue;
+    ++valid;
+    bool left = false, right = false;
+    for (const GraspContact& c : v.contacts) {
+      const std::string& link = m.links()[c.link].name;
+      left |= link.rfind("l_", 0) == 0;
+      right |= link.rfind("r_", 0) == 0;
+    }
+    EXPECT_TRUE(left && right) << "a valid two-handed grasp touches the object with both hands";
+  }
+  EXPECT_GE(valid, 1);
+  Diagnostics d2;
+  auto one = LoadScene(testing::SourceDir() / "scenes/4A-seed7.yaml", params, d2);
+  ASSERT_TRUE(one.has_value());
+  EXPECT_NE(FindMethod("two_handed")->Unsupported(*one).find("is one hand"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace graspsynth

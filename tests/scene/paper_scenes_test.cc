@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -32,12 +33,9 @@ std::unique_ptr<CollisionShape> ShapeOf(const BodyGeometry& g) {
   return std::make_unique<CollisionShape>(c);
 }
 
-class PaperScene : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(PaperScene, LoadsWithNoTwoBodiesTouchingAndMeetsTheDifficultyCriterion) {
-  auto scene = Load(GetParam());
-  ASSERT_TRUE(scene.has_value());
-  const std::unique_ptr<World> world = MakeWorld(*scene);
+// Every pair of the scene's bodies (collision pieces, primitives) is apart.
+void ExpectNoTwoBodiesTouch(const Scene& scene) {
+  const std::unique_ptr<World> world = MakeWorld(scene);
   ContactQuery query(*world);
   std::vector<std::unique_ptr<CollisionShape>> shapes;
   for (int i = 0; i < world->num_bodies(); ++i) shapes.push_back(ShapeOf(*world->body(i).geometry));
@@ -48,6 +46,14 @@ TEST_P(PaperScene, LoadsWithNoTwoBodiesTouchingAndMeetsTheDifficultyCriterion) {
       }
     }
   }
+}
+
+class PaperScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PaperScene, LoadsWithNoTwoBodiesTouchingAndMeetsTheDifficultyCriterion) {
+  auto scene = Load(GetParam());
+  ASSERT_TRUE(scene.has_value());
+  ExpectNoTwoBodiesTouch(*scene);
   const SceneModels models = PrepareScene(*scene, 2);
   int clear = 0;
   for (double c : models.maps.cylinder) clear += c > scene->hand->sidecar().cylinder.length;
@@ -83,6 +89,58 @@ TEST(PaperScenes, TheDevScenesAreTheGeneratorsOutput) {
   for (const std::string& name : written) {
     EXPECT_EQ(testing::ReadText(dir / name), testing::ReadText(testing::SourceDir() / "scenes" / name)) << name;
   }
+  std::filesystem::remove_all(dir);
+}
+
+// The two-handed scenes 5 and 6 (paper Fig. 12) and their dev variants: each loads with the pair,
+// no two bodies touch, and the pair's seeds exist (sample pairs with opposing normals at the
+// preshape's width whose CylCM clear the wrists), as the scenes' written criteria require.
+class TwoHandedScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TwoHandedScene, LoadsWithThePairNoTwoBodiesTouchingAndPairSeedsToDraw) {
+  auto scene = Load(GetParam());
+  ASSERT_TRUE(scene.has_value());
+  ASSERT_TRUE(scene->hand->is_pair());
+  ExpectNoTwoBodiesTouch(*scene);
+  const SceneModels models = PrepareScene(*scene, 2);
+  Rng rng(1);
+  long long pairs = 0;
+  const std::vector<Hpo> seeds = PairSeeds(*scene, models, 10, rng, &pairs);
+  std::printf("%s: %lld sample pairs fit the preshape\n", GetParam().c_str(), pairs);
+  EXPECT_GT(pairs, 0);
+  EXPECT_EQ(seeds.size(), 10u);
+}
+
+std::vector<std::string> TwoHandedScenes() {
+  std::vector<std::string> names{"5-carton.yaml", "6-jug-at-wall.yaml"};
+  std::vector<std::string> dev;
+  for (const auto& entry : std::filesystem::directory_iterator(testing::SourceDir() / "scenes" / "dev-two-handed"))
+    if (entry.path().extension() == ".yaml") dev.push_back("dev-two-handed/" + entry.path().filename().string());
+  std::sort(dev.begin(), dev.end());
+  names.insert(names.end(), dev.begin(), dev.end());
+  return names;
+}
+INSTANTIATE_TEST_SUITE_P(Scenes, TwoHandedScene, ::testing::ValuesIn(TwoHandedScenes()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param.substr(0, info.param.size() - 5);
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
+
+TEST(PaperScenes, TheTwoHandedDevScenesAreTheGeneratorsOutput) {
+  const auto dir = testing::FreshTempDir("dev_two_handed");
+  const std::string command = "python3 " + (testing::SourceDir() / "scripts/dev_two_handed_scenes.py").string() +
+                              " --out " + (dir / "dev").string() + " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  size_t written = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "dev")) {
+    ++written;
+    EXPECT_EQ(testing::ReadText(entry.path()),
+              testing::ReadText(testing::SourceDir() / "scenes" / "dev-two-handed" / entry.path().filename()))
+        << entry.path().filename();
+  }
+  EXPECT_EQ(written, TwoHandedScenes().size() - 2);
   std::filesystem::remove_all(dir);
 }
 
