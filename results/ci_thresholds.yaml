@@ -12,48 +12,55 @@
 barrett:
   table1:
     A:
-      ga: {committed: 33.13, se: 5.40, floor: 22.3}    # 33.13 - 2 * 5.40
-      random: {committed: 15.48, se: 1.14, floor: 13.2}    # 15.48 - 2 * 1.14
-      ga_beats_random: true    # z = 3.20, the run as the unit
+      ga: {committed: 26.69, se: 5.32, floor: 16.0}    # 26.69 - 2 * 5.32
+      random: {committed: 29.49, se: 0.26, floor: 28.9}    # 29.49 - 2 * 0.26
+      ga_beats_random: false    # z = -0.53, the run as the unit
     B:
-      ga: {committed: 89.78, se: 3.73, floor: 82.3}    # 89.78 - 2 * 3.73
-      random: {committed: 54.96, se: 1.57, floor: 51.8}    # 54.96 - 2 * 1.57
-      ga_beats_random: true    # z = 8.61, the run as the unit
+      ga: {committed: 89.58, se: 3.57, floor: 82.4}    # 89.58 - 2 * 3.57
+      random: {committed: 53.91, se: 0.53, floor: 52.8}    # 53.91 - 2 * 0.53
+      ga_beats_random: true    # z = 9.88, the run as the unit
     C:
-      ga: {committed: 65.08, se: 5.54, floor: 54.0}    # 65.08 - 2 * 5.54
-      random: {committed: 55.36, se: 1.57, floor: 52.2}    # 55.36 - 2 * 1.57
-      ga_beats_random: false    # z = 1.69, the run as the unit
+      ga: {committed: 96.73, se: 2.23, floor: 92.2}    # 96.73 - 2 * 2.23
+      random: {committed: 63.85, se: 0.48, floor: 62.8}    # 63.85 - 2 * 0.48
+      ga_beats_random: true    # z = 14.43, the run as the unit
     D:
-      ga: {committed: 35.52, se: 5.64, floor: 24.2}    # 35.52 - 2 * 5.64
-      random: {committed: 29.27, se: 1.43, floor: 26.4}    # 29.27 - 2 * 1.43
-      ga_beats_random: false    # z = 1.07, the run as the unit
+      ga: {committed: 60.02, se: 5.37, floor: 49.2}    # 60.02 - 2 * 5.37
+      random: {committed: 60.05, se: 0.40, floor: 59.2}    # 60.05 - 2 * 0.40
+      ga_beats_random: false    # z = -0.01, the run as the unit
   table2:
-    "1": {committed: 40.21, se: 8.64, floor: 22.9}    # 40.21 - 2 * 8.64
-    "2": {committed: 32.08, se: 8.46, floor: 15.1}    # 32.08 - 2 * 8.46
-    "3": {committed: 26.46, se: 6.41, floor: 13.6}    # 26.46 - 2 * 6.41
-    "4A": {committed: 32.69, se: 1.30, floor: 30.0}    # 32.69 - 2 * 1.30
-    "4B": {committed: 51.37, se: 2.33, floor: 46.7}    # 51.37 - 2 * 2.33
-    "4C": {committed: 39.17, se: 2.03, floor: 35.1}    # 39.17 - 2 * 2.03
-    "4D": {committed: 23.31, se: 1.57, floor: 20.1}    # 23.31 - 2 * 1.57
+    "1": {committed: 33.54, se: 7.15, floor: 19.2}    # 33.54 - 2 * 7.15
+    "2": {committed: 0.21, se: 0.21, floor: 0.2}    # 0.21 - 2 * 0.21 < 0; at least 1 valid of 480
+    "3": {committed: 21.46, se: 6.64, floor: 8.1}    # 21.46 - 2 * 6.64
+    "4A": {committed: 30.33, se: 1.88, floor: 26.5}    # 30.33 - 2 * 1.88
+    "4B": {committed: 78.71, se: 2.66, floor: 73.3}    # 78.71 - 2 * 2.66
+    "4C": {committed: 71.66, se: 3.25, floor: 65.1}    # 71.66 - 2 * 3.25
+    "4D": {committed: 75.41, se: 1.21, floor: 72.9}    # 75.41 - 2 * 1.21
   table3:
     "1":
       primitives: {committed: 0.00, se: 0.00, floor: 0.0}    # 0.00 - 2 * 0.00; nothing valid committed
-      table: {committed: 25.00, se: 10.83, floor: 3.3}    # 25.00 - 2 * 10.83
+      table: {committed: 56.25, se: 12.40, floor: 31.4}    # 56.25 - 2 * 12.40
+      table_own: {committed: 0.00, se: 0.00, floor: 0.0}    # 0.00 - 2 * 0.00; nothing valid committed
     "2":
       primitives: {committed: 0.00, se: 0.00, floor: 0.0}    # 0.00 - 2 * 0.00; nothing valid committed
-      table: {committed: 18.75, se: 9.76, floor: 6.2}    # 18.75 - 2 * 9.76 < 0; at least 1 valid of 16
+      table: {committed: 31.25, se: 11.59, floor: 8.0}    # 31.25 - 2 * 11.59
+      table_own: {committed: 0.00, se: 0.00, floor: 0.0}    # 0.00 - 2 * 0.00; nothing valid committed
     "3":
       primitives: {committed: 0.00, se: 0.00, floor: 0.0}    # 0.00 - 2 * 0.00; nothing valid committed
-      table: {committed: 6.25, se: 6.05, floor: 6.2}    # 6.25 - 2 * 6.05 < 0; at least 1 valid of 16
+      table: {committed: 12.50, se: 8.27, floor: 6.2}    # 12.50 - 2 * 8.27 < 0; at least 1 valid of 16
+      table_own: {committed: 0.00, se: 0.00, floor: 0.0}    # 0.00 - 2 * 0.00; nothing valid committed
     "4A":
       primitives: {committed: 0.00, se: 0.00, floor: 0.0}    # 0.00 - 2 * 0.00; nothing valid committed
-      table: {committed: 65.69, se: 3.27, floor: 59.1}    # 65.69 - 2 * 3.27
+      table: {committed: 67.25, se: 2.57, floor: 62.1}    # 67.25 - 2 * 2.57
+      table_own: {committed: 0.00, se: 0.00, floor: 0.0}    # 0.00 - 2 * 0.00; nothing valid committed
     "4B":
-      primitives: {committed: 13.86, se: 0.73, floor: 12.4}    # 13.86 - 2 * 0.73
-      table: {committed: 65.69, se: 2.98, floor: 59.7}    # 65.69 - 2 * 2.98
+      primitives: {committed: 10.44, se: 0.53, floor: 9.3}    # 10.44 - 2 * 0.53
+      table: {committed: 66.50, se: 2.71, floor: 61.0}    # 66.50 - 2 * 2.71
+      table_own: {committed: 67.75, se: 2.40, floor: 62.9}    # 67.75 - 2 * 2.40
     "4C":
-      primitives: {committed: 14.27, se: 0.68, floor: 12.9}    # 14.27 - 2 * 0.68
-      table: {committed: 73.44, se: 2.76, floor: 67.9}    # 73.44 - 2 * 2.76
+      primitives: {committed: 9.31, se: 0.49, floor: 8.3}    # 9.31 - 2 * 0.49
+      table: {committed: 68.69, se: 2.53, floor: 63.6}    # 68.69 - 2 * 2.53
+      table_own: {committed: 59.88, se: 2.77, floor: 54.3}    # 59.88 - 2 * 2.77
     "4D":
-      primitives: {committed: 3.90, se: 0.19, floor: 3.5}    # 3.90 - 2 * 0.19
-      table: {committed: 71.88, se: 2.81, floor: 66.2}    # 71.88 - 2 * 2.81
+      primitives: {committed: 2.70, se: 0.13, floor: 2.4}    # 2.70 - 2 * 0.13
+      table: {committed: 67.62, se: 2.44, floor: 62.7}    # 67.62 - 2 * 2.44
+      table_own: {committed: 0.00, se: 0.00, floor: 0.0}    # 0.00 - 2 * 0.00; nothing valid committed

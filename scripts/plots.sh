@@ -21,6 +21,7 @@ if ! command -v gnuplot >/dev/null; then
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+out=$(cd "$dir" && pwd)  # before leaving the caller's folder: DIR may be relative
 cd "$dir"
 strip() { grep -v '^#' "$1" | tail -n +2; }
 strip table2_scenes.csv | awk -F, '{print $2, $6, $7}' > "$work/t2.dat"
@@ -28,7 +29,6 @@ strip table1_ga_vs_random.csv | awk -F, '{print $2"-"$3, $6}' > "$work/t1.dat"
 strip table3_baselines.csv | awk -F, '{print $2"-"$3, $6}' > "$work/t3.dat"
 strip fig9_cost_vs_success.csv | awk -F, '$3 != "inf" {print $2, $3, $7}' > "$work/f9.dat"
 cd "$work"
-out=$(cd "$dir" && pwd)
 gnuplot -e "out='$out'" - <<'GP'
 set terminal pngcairo size 900,500
 set datafile separator " "

@@ -8,8 +8,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "methods/method.h"
 #include "core/number.h"
+#include "methods/method.h"
 #include "methods/snap_top.h"
 
 namespace graspsynth {

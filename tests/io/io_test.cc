@@ -444,9 +444,16 @@ TEST(BenchContext, ReadsWhatItWritesAndTheFirstVersionAsThePapersProtocol) {
   const std::optional<BenchContext> read = ReadBenchContext(Golden("bench.yaml"), kMethods, d);
   ASSERT_TRUE(read) << d.FormatAll();
   EXPECT_EQ(WriteBenchContext(*read), text);
-  // The committed full run's context (the first version) is the paper's protocol.
-  const std::optional<BenchContext> legacy =
+  // The committed full run's context is the paper's protocol file as it stands, on the final split.
+  const std::optional<BenchContext> full =
       ReadBenchContext(testing::SourceDir() / "results/full/bench/1-of-2/bench.yaml", kMethods, d);
+  ASSERT_TRUE(full) << d.FormatAll();
+  EXPECT_EQ(full->seed, 3u);
+  EXPECT_EQ(full->split, "final");
+  EXPECT_EQ(ProtocolYaml(full->protocol), ProtocolYaml(*p));
+  // The first version of the context (an earlier full run's, kept as a golden file) reads as the
+  // paper's protocol of then.
+  const std::optional<BenchContext> legacy = ReadBenchContext(Golden("bench-v1.yaml"), kMethods, d);
   ASSERT_TRUE(legacy) << d.FormatAll();
   EXPECT_EQ(legacy->seed, 1u);
   EXPECT_EQ(ProtocolYaml(legacy->protocol), ProtocolYaml([&] {

@@ -281,7 +281,7 @@ TEST(CommittedResults, EveryTableCellIsAtOrAboveItsFloor) {
     check(floors[row.at("hand")]["table3"][row.at("scene")][row.at("method")], row,
           "Table III, scene " + row.at("scene") + ", " + row.at("method"));
   }
-  EXPECT_EQ(cells, 8 + 7 + 14);
+  EXPECT_EQ(cells, 8 + 7 + 21);  // Table I: 4 objects x 2 methods; II: 7 scenes; III: 7 x 3 baselines
 }
 
 // `graspsynth tables` on the committed raw rows of results/reduced writes the committed tables byte

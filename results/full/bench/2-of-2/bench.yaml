@@ -1,17 +1,35 @@
-# graspsynth bench context: what produced the raw rows beside it (STYLE.md item 13)
+# graspsynth bench context: what produced the raw rows beside it
+schema: graspsynth.bench/2
 tool: graspsynth 0.1.0
-git: 9163489ff674
+git: ade1ed9dc47b
 build_type: Release
-dependencies: Eigen 3.4.0, Bullet 3.24, Ipopt 3.11.9, assimp 5.2.4, yaml-cpp 0.7.0
-seed: 1
-scenes: 100
-runs: 30
-table1_runs: 63
-fig9_seeds: 20000
-hands: [barrett]
-objects: [A, B, C, D]
-methods: [ga, random, table, primitives]
-handmade_scenes: true
+dependencies: Eigen 3.4.0, Bullet 3.24, Ipopt 3.11.9, assimp 5.2.4, yaml-cpp 0.7.0, nlohmann-json 3.11.2
+seed: 3
+split: final
+protocol:
+  schema: graspsynth.protocol/1
+  hands: [barrett]
+  objects: [A, B, C, D]
+  table1:
+    methods: {ga: 63, random: 10}
+  table2:
+    handmade:
+      - {id: "1", file: scenes/1-dish-rack.yaml, object: A}
+      - {id: "2", file: scenes/2-table-of-mugs.yaml, object: A}
+      - {id: "3", file: scenes/3-shelf.yaml, object: A}
+    generated: 100
+    methods: {ga: 30, table: 1, table_own: 1, primitives: 1}
+  fig9:
+    seeds: 20000
+  fig8:
+    grasps: 1000
+  splits:
+    dev: {seed: 1, tune_scenes: 20, table1_scene: "scenes/4{object}-seed7.yaml"}
+    test: {seed: 2, tune_scenes: 0, table1_scene: "generated"}
+    final: {seed: 3, tune_scenes: 0, table1_scene: "generated"}
+  params: "configs/frozen.yaml"
+  preshapes:
+    barrett: {A: t_shape, B: dev_s90_p120, C: dev_s90_p080, D: statue}
 params:
   sampling.object_spacing: 0.005
   sampling.hand_spacing: 0.01
@@ -27,6 +45,11 @@ params:
   cost.match_radius: 0.02
   cost.safety_weight: 0.02
   cost.direction_weight: 0.01
+  cost.hull_matches: any
+  cost.approach_check: pose
+  cost.fit_at: pose
+  cost.safety_set: nearest
+  cost.fit_set: all
   ga.population: 160
   ga.parent_fraction: 0.5
   ga.mutation_probability: 0.25
@@ -37,8 +60,10 @@ params:
   ga.convergence_top: 16
   ga.max_generations: 200
   ga.validate_fraction: 0.1
+  ga.selection_separation: 0
   random.seed_multiplier: 63
   random.validate_fraction: 0.1
+  random.selection_separation: 0
   force_closure.friction: 0.75
   force_closure.pyramid_edges: 8
   force_closure.solver: glpk
@@ -53,8 +78,10 @@ params:
   baselines.table_standoffs: 2
   baselines.table_standoff_step: 0.025
   baselines.table_replay: 16
+  baselines.table_size: 600
   baselines.primitive_side_angles: 16
   baselines.primitive_heights: 5
   baselines.primitive_cap_rolls: 8
   baselines.primitive_standoffs: 2
   baselines.primitive_standoff_step: 0.025
+  baselines.primitive_grasps: 300

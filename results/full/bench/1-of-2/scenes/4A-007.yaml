@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 98234519
+# Made by: graspsynth scene --object A --seed 646913285
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.18113, 0.02598, -0.20358], orientation: [0.285933334, -0.816116821, -0.442452502, -0.23755262]}
+    pose: {position: [0.01988, 0.1759, 0.16296], orientation: [0.39647464, -0.342706231, 0.825779218, -0.208444194]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.12137, 0.10074, 0.2145], orientation: [0.212468731, 0.610305485, -0.009598992, 0.763080672]}
+    pose: {position: [0.10042, 0.19047, -0.17405], orientation: [0.442744602, 0.299939938, -0.472384655, -0.70061829]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.16168, -0.03287, -0.14408], orientation: [0.913590398, -0.302456326, 0.170309712, 0.211819163]}
+    pose: {position: [-0.08267, -0.21295, 0.19689], orientation: [0.099068221, 0.37771346, -0.335837924, -0.857164464]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.09989, -0.16476, -0.22454], orientation: [0.442205672, -0.134241515, 0.516776695, -0.720676909]}
+    pose: {position: [0.17259, -0.1971, 0.05304], orientation: [0.270068248, 0.526005452, -0.639291632, -0.491617347]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.00903, -0.16324, 0.20234], orientation: [0.780662347, 0.483789354, -0.044338786, -0.393126231]}
+    pose: {position: [0.1525, -0.23037, -0.24241], orientation: [0.306071022, -0.753262495, 0.325673432, 0.4825484]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.22329, -0.24194, 0.03356], orientation: [0.017604534, 0.502394918, 0.81441327, 0.289862816]}
+    pose: {position: [0.19204, 0.19988, -0.02237], orientation: [0.654905484, 0.648131331, 0.30066929, -0.246216497]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.13347, -0.10014, -0.15377], orientation: [0.823080198, -0.26658969, 0.041346505, -0.499759333]}
+    pose: {position: [0.11888, 0.00343, 0.017], orientation: [0.566898021, 0.537592939, -0.464511835, -0.416952301]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.06544, 0.12099, 0.17949], orientation: [0.227614565, 0.691325998, -0.513742906, 0.454233641]}
+    pose: {position: [-0.05245, 0.13991, -0.24097], orientation: [0.759470303, -0.199207976, 0.534421047, -0.312914021]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.21223, 0.16087, -0.01543], orientation: [0.186254746, 0.687188816, 0.111282544, 0.693323082]}
+    pose: {position: [-0.15074, 0.15904, -0.11775], orientation: [0.444080913, 0.365470186, -0.813471466, -0.086532427]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

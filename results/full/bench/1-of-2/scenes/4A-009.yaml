@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 724681468
+# Made by: graspsynth scene --object A --seed 669537084
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.08965, 0.16056, 0.12835], orientation: [0.303893998, -0.396337773, -0.861599566, -0.090614541]}
+    pose: {position: [-0.23656, 0.03205, -0.15123], orientation: [0.767004797, -0.197887906, -0.610363757, 0.000318919]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.16653, 0.0463, 0.04207], orientation: [0.449447127, -0.041254846, 0.876070804, -0.169691673]}
+    pose: {position: [-0.21219, -0.11522, -0.23123], orientation: [0.394993709, 0.129426498, 0.832482694, -0.366334977]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.19224, -0.23112, -0.16689], orientation: [0.119851692, -0.14095626, -0.007449809, -0.982706164]}
+    pose: {position: [0.13156, -0.02296, -0.15773], orientation: [0.253976129, -0.606263748, -0.288396881, -0.696252564]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.20792, 0.1542, -0.13051], orientation: [0.101933781, 0.09677688, -0.686157166, -0.713745111]}
+    pose: {position: [0.02967, 0.24089, 0.1407], orientation: [0.142430262, 0.909776953, 0.311306109, 0.234750981]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.22193, -0.12909, -0.06911], orientation: [0.34572595, -0.242133022, 0.002280845, 0.906553895]}
+    pose: {position: [0.17966, -0.22547, 0.04989], orientation: [0.454696331, -0.063054978, 0.696182726, -0.551910254]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.07528, 0.18166, -0.09749], orientation: [0.217419633, 0.761629425, -0.589086889, -0.160081099]}
+    pose: {position: [0.16094, -0.24717, 0.22917], orientation: [0.043484512, 0.271152336, -0.941309186, -0.196271555]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.04708, 0.10454, 0.23922], orientation: [0.668256271, -0.130207302, -0.646034313, 0.345136613]}
+    pose: {position: [-0.10417, -0.22142, 0.19881], orientation: [0.427004631, -0.278185028, -0.291330325, 0.809571972]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.03699, -0.17996, -0.0633], orientation: [0.236710069, -0.730494544, 0.255077051, -0.587606809]}
+    pose: {position: [-0.23144, -0.05417, 0.1122], orientation: [0.745347972, -0.589263755, -0.078911703, 0.301658035]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.11516, -0.17212, 0.20863], orientation: [0.303701691, -0.884839287, -0.314323982, -0.161323135]}
+    pose: {position: [0.24683, 0.14227, 0.14088], orientation: [0.327641793, 0.940153076, 0.052848806, -0.077266115]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 368935446
+# Made by: graspsynth scene --object A --seed 287741029
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.19095, 0.01316, -0.21397], orientation: [0.732810154, -0.443593803, 0.370690752, 0.358890209]}
+    pose: {position: [0.07905, -0.12029, -0.24613], orientation: [0.726165769, 0.055701382, -0.579242157, -0.366140896]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.14879, 0.10405, 0.03868], orientation: [0.053908846, -0.393775807, 0.56063098, 0.726448452]}
+    pose: {position: [0.06906, -0.16266, 0.0287], orientation: [0.364270418, -0.797238326, -0.391777959, -0.279692949]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.15653, 0.17491, 0.23481], orientation: [0.701456116, 0.158145669, -0.656308144, 0.228492635]}
+    pose: {position: [-0.17382, -0.09505, -0.21064], orientation: [0.124699686, 0.394863996, 0.901098629, -0.128661082]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.10827, -0.04391, -0.10686], orientation: [0.519431502, -0.649388329, -0.166252784, 0.529948795]}
+    pose: {position: [-0.09537, 0.21735, 0.22059], orientation: [0.731774511, 0.100149762, 0.384657787, 0.553637496]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.22992, -0.14303, 0.20832], orientation: [0.489576347, -0.584339708, -0.640353057, -0.093861964]}
+    pose: {position: [0.23978, -0.00198, -0.046], orientation: [0.865422074, 0.177939341, -0.458393249, 0.096217743]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.12529, 0.2497, -0.24755], orientation: [0.07930762, -0.813731097, -0.565433089, -0.108799936]}
+    pose: {position: [0.19762, 0.14597, -0.21377], orientation: [0.346403831, -0.460653855, -0.812711095, -0.085458108]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.17352, -0.10062, -0.18617], orientation: [0.865944133, 0.462184466, -0.189389612, -0.02564865]}
+    pose: {position: [0.21693, -0.1944, -0.17078], orientation: [0.037206403, 0.2288711, -0.385451509, -0.893118602]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.23478, 0.10364, -0.14538], orientation: [0.588741988, -0.506001438, 0.617043711, -0.128850596]}
+    pose: {position: [0.18764, 0.24439, 0.21267], orientation: [0.729916874, -0.100867594, 0.665128449, -0.121042276]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.15339, 0.2171, -0.1603], orientation: [0.039974573, -0.037743626, -0.859665602, 0.50789025]}
+    pose: {position: [-0.07222, 0.21791, 0.00166], orientation: [0.534049479, -0.015620676, -0.845092977, 0.019105172]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

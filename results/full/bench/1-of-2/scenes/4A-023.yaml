@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 491636079
+# Made by: graspsynth scene --object A --seed 215167825
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.04398, -0.14121, 0.24322], orientation: [0.03828513, 0.726695488, -0.20358745, -0.654980967]}
+    pose: {position: [-0.1096, 0.16008, 0.18228], orientation: [0.012959462, 0.231900028, 0.890819765, 0.390505539]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.21956, -0.02851, 0.15459], orientation: [0.261380143, 0.593222094, -0.513196292, -0.562492252]}
+    pose: {position: [0.12149, -0.09215, 0.03842], orientation: [0.309246504, 0.406111644, 0.261276309, -0.819252478]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.22244, -0.18066, -0.24032], orientation: [0.282359474, 0.369776027, 0.397457307, 0.790927624]}
+    pose: {position: [-0.21501, -0.095, -0.15681], orientation: [0.577246743, -0.605287014, -0.448399898, -0.315200507]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.08099, 0.10855, -0.11069], orientation: [0.043220191, 0.494691211, 0.843298721, 0.2055721]}
+    pose: {position: [0.02333, 0.06201, 0.23304], orientation: [0.690002537, 0.569729831, 0.177786926, -0.409507298]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.16225, -0.20659, -0.1298], orientation: [0.460423162, 0.069362104, 0.864631192, -0.188712246]}
+    pose: {position: [-0.23467, -0.24166, 0.1742], orientation: [0.156807525, 0.512971384, 0.740186627, 0.40545717]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.21607, -0.12834, -0.03105], orientation: [0.139515311, -0.287896169, 0.886456532, -0.334433985]}
+    pose: {position: [-0.04146, -0.2283, -0.1277], orientation: [0.024687629, 0.798627793, -0.593989817, 0.093596297]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.046, 0.1961, 0.23194], orientation: [0.198916161, -0.473025309, 0.365728955, 0.77648036]}
+    pose: {position: [-0.12084, 0.20321, -0.12854], orientation: [0.336564798, 0.818966548, -0.463998322, -0.026897718]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.24651, 0.04955, 0.17876], orientation: [0.226337782, -0.617350392, -0.747208995, 0.096583737]}
+    pose: {position: [-0.11273, 0.03468, -0.23515], orientation: [0.047511123, 0.963032269, -0.092437852, -0.248529244]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.24923, 0.20446, 0.21291], orientation: [0.412275527, 0.850722201, -0.193428174, -0.262461747]}
+    pose: {position: [0.13215, 0.21399, -0.18595], orientation: [0.019991587, -0.167606471, 0.887174153, 0.429453641]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

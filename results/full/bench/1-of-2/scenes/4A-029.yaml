@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 468756362
+# Made by: graspsynth scene --object A --seed 303625139
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.13873, -0.0755, -0.01797], orientation: [0.298670651, 0.519875081, 0.763668138, 0.239450866]}
+    pose: {position: [0.20939, -0.22834, 0.20498], orientation: [0.463333794, 0.123942751, -0.808030022, -0.342122016]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.10769, 0.17177, -0.00078], orientation: [0.544530233, -0.299357224, 0.150585292, -0.768892806]}
+    pose: {position: [0.16474, -0.07401, -0.13708], orientation: [0.286854219, 0.873616571, -0.328700945, -0.215556101]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.17069, 0.07429, 0.01568], orientation: [0.191479594, -0.586294458, 0.709001145, 0.341923602]}
+    pose: {position: [-0.00703, -0.16324, 0.12021], orientation: [0.256257645, 0.709090553, -0.603941413, 0.258413189]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.14427, -0.21405, 0.13865], orientation: [0.866668959, 0.313799776, -0.290569875, -0.256873051]}
+    pose: {position: [0.1579, 0.13908, -0.19994], orientation: [0.302036657, 0.611121419, -0.489333059, -0.543927961]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.18998, 0.03275, -0.19641], orientation: [0.425738629, -0.851762679, -0.118299478, 0.281517657]}
+    pose: {position: [-0.15515, -0.20605, 0.20765], orientation: [0.365411496, 0.062092953, -0.661641186, -0.651805066]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.23075, -0.18378, 0.13683], orientation: [0.988707998, -0.111751936, 0.05678979, 0.082115276]}
+    pose: {position: [0.21949, 0.09254, 0.09352], orientation: [0.226785901, 0.8272527, 0.169259252, -0.485358045]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.10555, 0.13279, -0.22164], orientation: [0.271731409, -0.649112958, -0.189815644, -0.684678341]}
+    pose: {position: [-0.02426, 0.19522, -0.0968], orientation: [0.682166914, -0.63974684, 0.255429755, -0.245209957]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.1625, 0.22116, -0.17793], orientation: [0.393218024, -0.112889718, -0.346468389, 0.844153512]}
+    pose: {position: [0.04169, -0.16593, -0.17631], orientation: [0.68583225, 0.210101298, 0.591722996, 0.36790687]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.14534, -0.23381, -0.16271], orientation: [0.853274119, -0.380212634, 0.350112983, 0.069155835]}
+    pose: {position: [-0.19476, -0.13727, -0.0514], orientation: [0.647977578, 0.564844657, -0.471717093, 0.196363328]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

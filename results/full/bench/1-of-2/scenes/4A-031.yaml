@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 207636754
+# Made by: graspsynth scene --object A --seed 380617552
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.04932, 0.19525, 0.10774], orientation: [0.619123268, 0.056131805, -0.767142542, 0.158202149]}
+    pose: {position: [-0.20932, -0.22348, -0.20167], orientation: [0.604695901, -0.777125668, -0.086702766, -0.151331404]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.03344, 0.21403, -0.01958], orientation: [0.162511281, -0.264330298, 0.829041205, -0.465199158]}
+    pose: {position: [0.22966, 0.0284, -0.04504], orientation: [0.751625662, -0.518809046, 0.014944245, 0.407029123]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.18173, -0.13969, -0.24042], orientation: [0.263386101, -0.591068077, 0.743614226, -0.168238443]}
+    pose: {position: [-0.18265, -0.20165, 0.03897], orientation: [0.475793301, -0.077649391, -0.190567032, 0.855146486]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.19584, -0.04472, -0.15891], orientation: [0.698404349, 0.515013165, -0.057798297, -0.493611347]}
+    pose: {position: [0.13748, 0.15637, 0.09745], orientation: [0.428439179, -0.081683394, -0.843682606, -0.31299737]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.15559, 0.18403, 0.20087], orientation: [0.401741021, -0.732542533, -0.548932742, -0.025659965]}
+    pose: {position: [0.0122, -0.18428, -0.10911], orientation: [0.320605181, -0.381392445, -0.50664017, 0.703610588]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.07111, -0.20618, -0.11435], orientation: [0.35391292, -0.591133707, -0.316085662, -0.652224225]}
+    pose: {position: [0.15099, 0.11011, -0.24914], orientation: [0.301813651, 0.798851267, -0.485062118, -0.188308032]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.21991, -0.24219, 0.10756], orientation: [0.599477673, -0.442637441, -0.065732879, -0.663609677]}
+    pose: {position: [-0.04287, 0.13536, -0.02698], orientation: [0.603811707, -0.691039302, -0.3652759, 0.156363749]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.21457, 0.10587, -0.16224], orientation: [0.43461766, -0.405558247, 0.591636005, -0.544607048]}
+    pose: {position: [0.22817, 0.08483, 0.14473], orientation: [0.03824086, 0.20286772, 0.87666078, -0.434566682]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.09692, 0.11158, -0.22917], orientation: [0.275982657, 0.826423219, -0.259348086, -0.416649502]}
+    pose: {position: [0.18852, -0.19035, -0.2213], orientation: [0.874072885, -0.253377061, 0.332446902, 0.247539319]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 836597820
+# Made by: graspsynth scene --object A --seed 640868421
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.08917, -0.04171, 0.24192], orientation: [0.018259411, 0.666425685, -0.605370332, -0.434821989]}
+    pose: {position: [-0.09106, 0.11641, 0.24855], orientation: [0.04299514, -0.368154321, -0.815375691, 0.444720471]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.01772, -0.0997, -0.22991], orientation: [0.617709535, 0.566566252, -0.062085629, 0.541832989]}
+    pose: {position: [-0.11087, 0.15012, -0.19526], orientation: [0.641045827, -0.091922037, -0.664492435, 0.37290802]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.05786, -0.18193, -0.12695], orientation: [0.886811599, 0.265727282, 0.250213964, -0.283455766]}
+    pose: {position: [0.01278, -0.15865, -0.19544], orientation: [0.152885236, 0.397172181, -0.423190335, -0.799868929]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.24599, 0.09486, 0.22588], orientation: [0.116222894, 0.61341993, 0.569209758, -0.53498456]}
+    pose: {position: [0.02292, 0.15067, -0.14297], orientation: [0.432282974, 0.425628376, 0.036777149, -0.794115456]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.18795, -0.05809, 0.03322], orientation: [0.148545424, -0.431696693, 0.593684215, -0.662654718]}
+    pose: {position: [0.24366, 0.15006, -0.23038], orientation: [0.08752711, 0.659175395, 0.694602292, 0.274507668]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.22058, -0.15737, 0.2491], orientation: [0.443619163, -0.241918177, -0.831040519, 0.232485029]}
+    pose: {position: [-0.07112, -0.20025, 0.01182], orientation: [0.895243429, 0.056219938, -0.429316876, -0.105192874]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.08423, 0.13198, -0.21122], orientation: [0.62782238, 0.114468187, -0.545391974, -0.543400118]}
+    pose: {position: [-0.17576, 0.09262, -0.04077], orientation: [0.328493789, -0.231759114, -0.072947654, -0.912720211]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.22764, 0.13448, 0.12426], orientation: [0.742137548, 0.170698835, -0.031336888, -0.647388421]}
+    pose: {position: [-0.22665, 0.00599, 0.13077], orientation: [0.486889882, -0.553421807, -0.455720719, -0.498980132]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.09636, 0.17641, -0.19275], orientation: [0.7697063, 0.313775011, 0.09603986, 0.547607341]}
+    pose: {position: [0.04642, 0.18793, 0.03039], orientation: [0.181752805, 0.864865832, -0.199756345, -0.423167121]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 736504902
+# Made by: graspsynth scene --object A --seed 21693181
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.04461, -0.1547, -0.22214], orientation: [0.759616085, 0.094983287, 0.321583186, 0.557266393]}
+    pose: {position: [0.18309, -0.13649, 0.1297], orientation: [0.477107692, 0.120567655, -0.82722277, 0.271171863]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.19205, 0.03266, 0.24375], orientation: [0.02335771, -0.272162862, -0.410395749, -0.870032828]}
+    pose: {position: [0.19038, -0.0042, -0.22264], orientation: [0.277579404, 0.661195493, -0.644626511, 0.265003502]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.05714, 0.22508, -0.17845], orientation: [0.735667266, -0.488766385, 0.315325493, 0.347089221]}
+    pose: {position: [0.11449, 0.24193, 0.09238], orientation: [0.272858544, -0.776073747, -0.156107872, -0.546706582]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.226, -0.06178, -0.15504], orientation: [0.545130743, 0.591199962, -0.419662872, -0.420949109]}
+    pose: {position: [0.2451, 0.02946, 0.17637], orientation: [0.061820252, 0.526204407, -0.605747611, -0.593596673]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.09528, 0.23807, 0.10288], orientation: [0.271324131, -0.522718483, -0.670665983, 0.450949822]}
+    pose: {position: [-0.13161, 0.1426, -0.21098], orientation: [0.54215063, 0.380450007, 0.395982696, 0.636025306]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.18729, 0.23912, -0.22753], orientation: [0.086698194, -0.038842618, -0.350511074, -0.931727783]}
+    pose: {position: [-0.21745, 0.05271, 0.1697], orientation: [0.032497637, -0.432504494, 0.886924798, -0.158896723]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.09052, 0.23121, 0.0728], orientation: [0.278421921, 0.661246327, 0.677938605, -0.160105519]}
+    pose: {position: [-0.12432, -0.14818, -0.18103], orientation: [0.243994238, 0.88904673, 0.361541327, -0.139106409]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.22101, -0.07287, 0.09472], orientation: [0.718205309, 0.174404463, -0.306519062, 0.599841881]}
+    pose: {position: [0.01894, -0.17456, -0.08005], orientation: [0.284615869, -0.737982248, -0.337678055, 0.510244589]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.16093, -0.06149, 0.24073], orientation: [0.81739493, -0.194427638, -0.513995311, 0.172835885]}
+    pose: {position: [0.08413, 0.16492, -0.04106], orientation: [0.808848056, -0.318042965, 0.228882709, -0.438436084]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 221493980
+# Made by: graspsynth scene --object A --seed 840022695
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.15034, -0.10426, -0.02352], orientation: [0.64623847, 0.175966388, 0.15393931, -0.726439508]}
+    pose: {position: [0.02041, 0.1308, 0.22188], orientation: [0.47282904, -0.578046969, -0.654368663, 0.118726803]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.19621, 0.12119, 0.13099], orientation: [0.07760065, -0.854382747, -0.38084234, -0.344916472]}
+    pose: {position: [-0.14304, 0.13153, -0.01745], orientation: [0.235396186, -0.797169836, 0.399608132, 0.386551717]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.14591, 0.16963, 0.17369], orientation: [0.505415608, -0.369071959, 0.775110017, 0.08686434]}
+    pose: {position: [-0.19588, -0.18859, -0.20717], orientation: [0.626982889, -0.007516943, -0.73690153, -0.252610545]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.19938, 0.12654, -0.24052], orientation: [0.476014062, -0.141628836, 0.042732241, -0.866905901]}
+    pose: {position: [0.09617, -0.08615, -0.11217], orientation: [0.615738012, -0.293721485, -0.587705007, -0.434968061]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.23314, -0.0734, -0.15826], orientation: [0.379978, 0.344589818, -0.078376692, -0.854828445]}
+    pose: {position: [0.05661, 0.18896, -0.0392], orientation: [0.32220707, 0.659921586, -0.494137001, 0.465311432]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.12608, -0.16358, 0.24441], orientation: [0.288026211, 0.936303374, -0.005565088, -0.200862947]}
+    pose: {position: [-0.11223, -0.17242, 0.01511], orientation: [0.373114279, -0.765909073, 0.11010362, 0.511904502]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.01843, -0.23389, 0.02658], orientation: [0.375865418, -0.522868469, 0.478208221, 0.597202351]}
+    pose: {position: [-0.14936, 0.21088, 0.16918], orientation: [0.207871676, -0.433770866, -0.339485926, -0.808320177]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.19882, 0.11674, -0.22539], orientation: [0.780117752, 0.356361964, 0.150840052, 0.491599149]}
+    pose: {position: [-0.13415, -0.0032, -0.06935], orientation: [0.736216348, 0.142331678, 0.288040001, -0.595617444]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.24221, -0.14524, -0.19367], orientation: [0.652123286, -0.393190845, -0.099180335, 0.640546205]}
+    pose: {position: [0.10175, -0.07893, 0.20389], orientation: [0.652893948, 0.265966932, 0.698023619, 0.125515382]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 905688053
+# Made by: graspsynth scene --object A --seed 411313731
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.11805, 0.11828, -0.16986], orientation: [0.87320905, -0.016851885, 0.388226353, 0.294112679]}
+    pose: {position: [-0.14423, -0.23634, 0.16128], orientation: [0.138602875, -0.161159826, -0.680309231, 0.701424339]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.20288, -0.07846, 0.16748], orientation: [0.513950765, -0.481462955, -0.703277289, 0.097206422]}
+    pose: {position: [0.12654, 0.21569, -0.11302], orientation: [0.341760858, 0.078403031, -0.934026644, -0.068166772]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.06725, -0.05265, -0.19487], orientation: [0.243890571, -0.054389294, 0.778073736, -0.576333632]}
+    pose: {position: [0.06566, 0.12128, 0.10514], orientation: [0.108589356, -0.235404707, 0.405300729, -0.876655174]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.14739, -0.10464, -0.01023], orientation: [0.217419461, -0.156630554, 0.668698978, -0.693568543]}
+    pose: {position: [-0.20505, -0.07036, 0.23371], orientation: [0.877389634, -0.435208952, -0.119744741, -0.162609333]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.19358, -0.23254, -0.21883], orientation: [0.551048846, -0.164890559, 0.428650631, -0.696717238]}
+    pose: {position: [-0.17959, 0.1164, -0.2001], orientation: [0.308516146, 0.399096054, 0.563849018, 0.65392233]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.1838, 0.04873, -0.14923], orientation: [0.714488182, -0.237903253, 0.63525081, 0.171362449]}
+    pose: {position: [0.1406, -0.10157, 0.19907], orientation: [0.408298076, -0.669142243, -0.617337914, -0.066597593]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.09243, -0.23197, 0.18731], orientation: [0.627306264, 0.561793848, -0.323950597, -0.43119663]}
+    pose: {position: [0.20535, 0.13734, 0.14424], orientation: [0.379822301, 0.829885836, 0.394328641, 0.107375241]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.0068, 0.10946, 0.04472], orientation: [0.510956572, 0.736984069, 0.159365151, 0.412771865]}
+    pose: {position: [0.0182, -0.09231, -0.05532], orientation: [0.704057727, 0.234779881, 0.655219712, 0.140954796]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.06069, 0.20916, 0.20686], orientation: [0.663573977, 0.694094664, 0.236054681, 0.148930727]}
+    pose: {position: [0.01177, -0.21568, -0.16406], orientation: [0.052203059, -0.094268601, 0.21473071, 0.970710561]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 201216777
+# Made by: graspsynth scene --object A --seed 443439762
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.21901, -0.1159, -0.10181], orientation: [0.242302192, -0.362271046, 0.811617504, -0.389006895]}
+    pose: {position: [-0.06451, -0.17787, -0.24955], orientation: [0.807292901, 0.234825313, 0.36648152, 0.398530476]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.06293, 0.14242, -0.12384], orientation: [0.533409391, 0.519278058, 0.608358811, 0.275180445]}
+    pose: {position: [0.17512, -0.23887, 0.2379], orientation: [0.875546049, -0.115355042, -0.438273297, 0.167418184]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.06677, -0.20348, -0.03791], orientation: [0.285681942, -0.689273686, 0.468820447, -0.47275258]}
+    pose: {position: [-0.15708, 0.20235, -0.06355], orientation: [0.370987828, 0.451715631, 0.202684714, 0.785646184]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.09531, -0.07084, -0.19382], orientation: [0.659806787, -0.636812083, 0.065567395, -0.393479723]}
+    pose: {position: [0.05792, 0.08376, 0.14266], orientation: [0.03054539, -0.966321363, -0.118718443, -0.226265185]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.15806, 0.20229, 0.03466], orientation: [0.68834023, -0.590234827, -0.208594096, 0.366468388]}
+    pose: {position: [0.09175, -0.16395, 0.01649], orientation: [0.284688233, -0.892596372, -0.012822183, -0.349370745]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.20352, 0.17314, -0.22558], orientation: [0.601111717, -0.652348297, 0.441876069, -0.13361116]}
+    pose: {position: [0.22627, 0.17133, -0.21358], orientation: [0.603551113, 0.114224825, -0.140505827, 0.776490087]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.09347, 0.2475, -0.24934], orientation: [0.864647256, 0.267542078, 0.369201631, 0.210941971]}
+    pose: {position: [0.19182, 0.2317, 0.1725], orientation: [0.020627026, 0.926071943, -0.319348212, -0.199955]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.1014, 0.1872, -0.12368], orientation: [0.401222277, 0.685754828, -0.345340408, -0.499500754]}
+    pose: {position: [-0.17126, -0.12657, -0.20852], orientation: [0.00425278, 0.374296654, 0.801464311, -0.466410641]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.11768, -0.2135, 0.19473], orientation: [0.884804019, 0.048206644, 0.305964076, 0.348114855]}
+    pose: {position: [-0.19986, -0.2215, 0.13364], orientation: [0.368318449, -0.155885143, 0.911606896, 0.094943186]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 509751426
+# Made by: graspsynth scene --object A --seed 439699543
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.16098, 0.1317, 0.223], orientation: [0.181299962, 0.779486369, 0.569684702, -0.187057919]}
+    pose: {position: [-0.20368, 0.15012, 0.01531], orientation: [0.905682008, -0.092199466, -0.390878298, 0.135843712]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.2232, 0.22827, -0.00103], orientation: [0.539867144, 0.758785604, 0.355577835, -0.07970118]}
+    pose: {position: [0.24974, 0.06637, 0.08548], orientation: [0.220077006, -0.843799613, -0.482965893, -0.079449807]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.10825, 0.017, -0.00475], orientation: [0.16117108, 0.634759048, 0.678585647, -0.332605402]}
+    pose: {position: [-0.21301, -0.0465, 0.18399], orientation: [0.147376252, 0.071151739, 0.514080645, 0.841985012]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.21238, 0.13899, 0.07539], orientation: [0.234793395, -0.16628389, 0.446869958, -0.847070817]}
+    pose: {position: [0.1416, -0.21043, 0.02648], orientation: [0.000651611, -0.628400655, 0.742883034, 0.230731422]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.0404, -0.15664, -0.17332], orientation: [0.268263523, -0.183182784, -0.404562465, -0.854873068]}
+    pose: {position: [0.00168, 0.21068, -0.13707], orientation: [0.100248857, -0.221096392, -0.428972891, -0.870085519]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.04819, -0.09258, 0.24331], orientation: [0.741126048, -0.116878063, 0.57835922, -0.320269124]}
+    pose: {position: [-0.22633, 0.05139, -0.24237], orientation: [0.541341089, 0.6803508, 0.48302276, -0.103738264]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.22416, -0.12915, -0.11608], orientation: [0.912261373, -0.10432565, -0.130558678, 0.373964941]}
+    pose: {position: [0.22947, -0.22533, -0.15473], orientation: [0.119696575, 0.736233724, -0.301149953, 0.594088663]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.17462, -0.21909, -0.04738], orientation: [0.057291022, 0.723182053, 0.507924073, -0.464476688]}
+    pose: {position: [0.10827, 0.08514, 0.16665], orientation: [0.775701217, 0.328808235, 0.160799522, 0.51411699]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.06318, 0.21445, 0.23668], orientation: [0.76312981, -0.019142855, 0.644979054, 0.035615504]}
+    pose: {position: [0.05545, 0.22605, 0.21847], orientation: [0.601947602, 0.471571401, 0.031809384, -0.643636281]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 339950116
+# Made by: graspsynth scene --object A --seed 426726925
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.05419, 0.07796, -0.18646], orientation: [0.483947979, -0.79186966, -0.325173403, -0.181656414]}
+    pose: {position: [0.08211, 0.1934, 0.23932], orientation: [0.679413505, 0.364377291, -0.33658182, -0.540683972]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.19038, -0.08994, -0.00437], orientation: [0.2748427, 0.873367999, 0.343607009, -0.208863716]}
+    pose: {position: [0.0697, -0.23411, 0.18458], orientation: [0.446000506, 0.004346839, 0.894868268, -0.01659628]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.225, -0.04946, 0.23178], orientation: [0.551130151, -0.154186424, -0.813374374, 0.104423324]}
+    pose: {position: [0.13016, 0.21932, 0.09994], orientation: [0.552739459, 0.143727998, 0.594439853, -0.566094174]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.02587, -0.21724, 0.05029], orientation: [0.23226867, 0.236479856, 0.113576136, 0.936605042]}
+    pose: {position: [0.21945, -0.12151, 0.04607], orientation: [0.277900159, -0.922701834, 0.263914709, -0.041735517]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.07257, 0.14941, 0.00952], orientation: [0.33630712, -0.410576053, 0.118356075, 0.839235763]}
+    pose: {position: [0.12628, -0.18376, -0.17992], orientation: [0.910646432, -0.047218629, -0.393044255, -0.118362537]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.01107, -0.04723, -0.23881], orientation: [0.197789303, 0.451684766, 0.821971503, -0.284996687]}
+    pose: {position: [-0.12928, 0.12196, -0.09281], orientation: [0.072147195, 0.495335441, 0.344254337, 0.79430884]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.04706, 0.1102, 0.24129], orientation: [0.26659551, 0.185103662, 0.728085883, -0.603783417]}
+    pose: {position: [-0.13695, -0.11049, 0.01317], orientation: [0.454139383, 0.64435391, -0.531708836, 0.309598407]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.10263, -0.13098, 0.0416], orientation: [0.628789005, -0.330180297, -0.305537708, -0.634233449]}
+    pose: {position: [0.10252, 0.17504, -0.24976], orientation: [0.50600413, 0.243119421, 0.804352269, 0.19460266]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.20018, 0.14471, -0.05934], orientation: [0.793310444, 0.26613244, -0.205731379, 0.507451144]}
+    pose: {position: [-0.22854, -0.08576, -0.23514], orientation: [0.658117902, 0.468732138, 0.304963374, 0.504151119]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 109750865
+# Made by: graspsynth scene --object A --seed 635680893
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.23558, 0.10718, -0.02424], orientation: [0.481383596, -0.479596556, -0.121458532, -0.723536317]}
+    pose: {position: [0.06409, -0.20321, 0.18593], orientation: [0.801092765, -0.12251263, -0.398047396, -0.429882899]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.16601, 0.12351, 0.17153], orientation: [0.646210424, -0.195584047, -0.724986801, -0.136209792]}
+    pose: {position: [-0.09636, 0.15869, -0.16258], orientation: [0.498905127, 0.43556978, 0.702111314, 0.261557535]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.2486, -0.02437, 0.23808], orientation: [0.557110081, 0.606545148, 0.092508889, -0.559619019]}
+    pose: {position: [0.02347, -0.22461, 0.02945], orientation: [0.241121501, 0.206799991, -0.495112688, -0.808676457]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.04784, -0.1314, -0.15687], orientation: [0.546577888, 0.783146225, 0.27965727, 0.09862258]}
+    pose: {position: [-0.10979, 0.21557, 0.16407], orientation: [0.793969578, -0.394930322, -0.073289709, 0.456367143]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.0862, -0.23982, 0.17245], orientation: [0.302947473, 0.275516939, -0.911480397, 0.038945229]}
+    pose: {position: [0.18616, 0.20632, 0.06685], orientation: [0.174544641, -0.226639018, 0.858422003, 0.425770582]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.17339, 0.16978, 0.07979], orientation: [0.349230844, 0.572491863, 0.625204314, -0.399262383]}
+    pose: {position: [-0.19869, -0.24882, 0.17815], orientation: [0.39213419, -0.900281649, -0.188179355, -0.017670885]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.00437, 0.09249, -0.16791], orientation: [0.759126039, -0.210891182, -0.611305818, 0.074550408]}
+    pose: {position: [0.08873, -0.10943, -0.03991], orientation: [0.260668018, 0.90825863, -0.323849529, -0.047327878]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.16177, -0.12769, -0.18229], orientation: [0.28265564, 0.456724803, 0.639783946, -0.549713331]}
+    pose: {position: [-0.19998, -0.05524, -0.10133], orientation: [0.894108906, -0.109126395, 0.352795712, 0.253369058]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.2495, -0.05277, -0.03034], orientation: [0.160601222, -0.049066058, 0.975947961, -0.139015633]}
+    pose: {position: [-0.00115, -0.0758, -0.20914], orientation: [0.696172225, -0.624782505, 0.318656209, -0.153131564]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

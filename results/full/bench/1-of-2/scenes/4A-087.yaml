@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 644249058
+# Made by: graspsynth scene --object A --seed 859577563
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.10602, -0.05404, -0.01343], orientation: [0.4292096, 0.4153292, 0.800979235, 0.041388886]}
+    pose: {position: [0.15561, -0.1426, -0.04004], orientation: [0.308124302, -0.482264909, 0.196765789, -0.796092454]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.05974, -0.13589, 0.23151], orientation: [0.515516442, 0.075286277, -0.689201337, 0.503563593]}
+    pose: {position: [-0.17743, 0.1607, 0.04825], orientation: [0.548736743, -0.634915539, -0.046304684, 0.541872791]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.02011, -0.17572, -0.22476], orientation: [0.510509808, 0.629929834, -0.569793049, 0.13380591]}
+    pose: {position: [0.15228, -0.21245, 0.21748], orientation: [0.660419161, -0.018727112, -0.594977081, 0.457709625]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.23321, -0.19543, 0.06523], orientation: [0.420579765, 0.329789031, 0.063295817, -0.842819966]}
+    pose: {position: [0.21006, 0.13467, -0.04978], orientation: [0.076014268, -0.503586532, -0.060662833, -0.858453526]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.20312, -0.21349, 0.20487], orientation: [0.137997183, -0.391347251, 0.069678314, 0.907165387]}
+    pose: {position: [-0.03568, -0.18863, 0.04615], orientation: [0.904629298, -0.071554557, -0.283945378, 0.309678545]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.1271, 0.15343, 0.21171], orientation: [0.544828354, -0.199338626, -0.750485565, -0.316540036]}
+    pose: {position: [-0.11128, -0.06033, -0.24315], orientation: [0.302142835, -0.330865499, -0.879265392, 0.161648072]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.00045, 0.24142, 0.09496], orientation: [0.564652225, 0.089774074, 0.101775343, -0.814094748]}
+    pose: {position: [-0.2246, -0.21718, -0.06518], orientation: [0.630789836, -0.435474261, 0.456393347, -0.451853365]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.22403, -0.05759, -0.23533], orientation: [0.064631006, -0.416165398, 0.833827663, 0.356876202]}
+    pose: {position: [0.23578, 0.2479, -0.09324], orientation: [0.722273645, -0.448657545, -0.222401905, 0.477037297]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.20569, -0.04849, 0.17191], orientation: [0.219817966, -0.47880794, 0.671365759, -0.521239903]}
+    pose: {position: [0.19934, 0.02199, -0.24438], orientation: [0.835523365, -0.08183288, 0.110943579, -0.531879318]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

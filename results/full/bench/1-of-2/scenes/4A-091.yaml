@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 581508615
+# Made by: graspsynth scene --object A --seed 636473662
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.13361, -0.09172, 0.0694], orientation: [0.214408966, -0.918534838, 0.037315058, 0.330045653]}
+    pose: {position: [-0.16417, -0.10231, 0.23698], orientation: [0.145142374, -0.268652205, 0.394848188, 0.866518663]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.21622, -0.05528, -0.21136], orientation: [0.361821288, 0.705831877, -0.485972206, 0.367039141]}
+    pose: {position: [-0.12136, -0.20741, 0.18089], orientation: [0.79629279, 0.04669443, 0.552739401, 0.241281116]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.24812, 0.22009, 0.15246], orientation: [0.385345981, -0.357072871, 0.290290048, 0.799836938]}
+    pose: {position: [0.17678, -0.24186, 0.05874], orientation: [0.786961973, -0.394408458, -0.451937335, 0.144518045]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.10402, 0.13644, -0.01471], orientation: [0.248934235, -0.857754319, -0.369620188, -0.256261961]}
+    pose: {position: [-0.05661, -0.13606, -0.0222], orientation: [0.275125082, -0.612040398, 0.080738319, 0.737017004]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.01165, 0.20044, -0.16844], orientation: [0.859882168, 0.399517023, -0.279966204, -0.150358669]}
+    pose: {position: [-0.0019, 0.22419, 0.1994], orientation: [0.663270713, -0.078378995, 0.238415781, 0.705043694]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.02564, 0.23919, 0.21008], orientation: [0.09379241, 0.00266137, -0.98390962, 0.152045257]}
+    pose: {position: [0.20285, -0.09162, -0.18057], orientation: [0.356893541, 0.85343303, 0.379646222, 0.012157696]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.02582, -0.24048, 0.0927], orientation: [0.270378094, -0.729295669, -0.074324972, -0.6240988]}
+    pose: {position: [-0.21756, 0.15995, 0.0853], orientation: [0.171908183, 0.228666979, 0.371724563, -0.883164672]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.17571, -0.21875, 0.11786], orientation: [0.53542758, 0.616863441, 0.57296322, 0.067156161]}
+    pose: {position: [0.08117, -0.13016, 0.24531], orientation: [0.058278364, -0.164988597, -0.674588281, 0.717156222]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.02569, -0.16874, -0.17441], orientation: [0.88136887, 0.319946431, -0.081310288, 0.337952413]}
+    pose: {position: [0.16083, 0.22377, -0.00702], orientation: [0.318795697, -0.091476961, 0.199991741, 0.921956926]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 497106797
+# Made by: graspsynth scene --object B --seed 331386545
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.10774, -0.091, 0.2331], orientation: [0.116503025, -0.70167465, -0.503954682, -0.490009602]}
+    pose: {position: [-0.1637, -0.06372, 0.21577], orientation: [0.785938556, -0.137261927, 0.190827037, -0.571878301]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.21754, 0.01667, 0.1539], orientation: [0.400175626, 0.825723215, 0.39179415, 0.06736457]}
+    pose: {position: [-0.22962, -0.07309, -0.17189], orientation: [0.23727952, -0.080651865, 0.837350911, 0.485836554]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.02619, -0.16354, -0.07431], orientation: [0.370893953, 0.610681392, -0.524273312, -0.463296242]}
+    pose: {position: [-0.03838, 0.17352, -0.08844], orientation: [0.105796968, 0.029917903, -0.542351252, -0.832926792]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.24281, 0.2442, 0.21015], orientation: [0.119514838, -0.027693718, 0.656787404, -0.744029278]}
+    pose: {position: [0.01864, 0.21782, 0.22498], orientation: [0.046516002, 0.271786926, 0.509169982, -0.81529998]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.21221, -0.16405, 0.09461], orientation: [0.574700633, -0.301453723, 0.730765564, -0.211722755]}
+    pose: {position: [0.0504, -0.14919, 0.17681], orientation: [0.40636468, 0.053470369, 0.904921974, -0.114563897]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.21842, 0.13033, -0.23834], orientation: [0.306904499, -0.811412702, 0.480096882, 0.130100112]}
+    pose: {position: [-0.13877, 0.07444, 0.17774], orientation: [0.033191187, 0.139036897, -0.526949823, 0.837789335]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.03629, 0.07306, -0.15818], orientation: [0.028313712, 0.58839131, 0.799199697, 0.119473198]}
+    pose: {position: [-0.02413, -0.23321, -0.24795], orientation: [0.073497737, -0.850010598, 0.205384728, 0.479475943]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.04928, -0.11526, 0.13623], orientation: [0.331705812, -0.002457806, 0.747901685, 0.574985463]}
+    pose: {position: [-0.20486, 0.11178, -0.20664], orientation: [0.021720786, 0.887498489, -0.441381672, -0.130601912]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.08859, -0.07478, -0.1733], orientation: [0.375082248, 0.495983542, -0.389886859, -0.679192072]}
+    pose: {position: [0.24358, -0.22137, -0.04998], orientation: [0.121837009, -0.831398012, -0.541001706, 0.035358777]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

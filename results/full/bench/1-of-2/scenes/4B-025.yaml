@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 407460751
+# Made by: graspsynth scene --object B --seed 320645509
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.0381, 0.11086, 0.24501], orientation: [0.184816364, -0.505460051, 0.83981803, -0.071124711]}
+    pose: {position: [-0.16286, -0.17501, -0.1666], orientation: [0.203143908, -0.184439029, 0.731119647, -0.624642985]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.22688, 0.19731, 0.15038], orientation: [0.918764672, 0.02160269, 0.075922311, -0.386834079]}
+    pose: {position: [0.15557, 0.04916, -0.12009], orientation: [0.355366348, -0.873724085, 0.053798212, 0.327760178]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.24743, -0.18946, 0.17191], orientation: [0.424791789, -0.36166805, -0.614653631, -0.557628077]}
+    pose: {position: [-0.07958, 0.19658, 0.21168], orientation: [0.28604905, 0.818353215, 0.048019833, 0.496153255]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.03267, -0.12492, 0.12235], orientation: [0.628775363, 0.395326011, -0.645745556, 0.1771202]}
+    pose: {position: [-0.22498, 0.10726, 0.21393], orientation: [0.526755982, 0.650218938, 0.494491183, 0.234993484]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.22813, -0.01143, -0.08722], orientation: [0.192089311, -0.641558665, -0.170367555, -0.722827138]}
+    pose: {position: [-0.24626, 0.06185, -0.07065], orientation: [0.594228579, -0.497137743, 0.028064774, 0.631631878]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.21096, -0.04199, -0.03378], orientation: [0.399203455, -0.721439254, -0.411810516, -0.388038792]}
+    pose: {position: [0.0328, -0.17177, 0.09161], orientation: [0.343302122, 0.117852488, -0.592080964, 0.719509956]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.04473, 0.06439, 0.11612], orientation: [0.468012118, 0.107049376, -0.723972676, -0.495347003]}
+    pose: {position: [0.15132, -0.04786, 0.19612], orientation: [0.377907994, -0.604586604, 0.632484081, 0.302695349]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.13527, -0.2352, 0.22444], orientation: [0.282044135, 0.821275712, 0.459660806, -0.186196818]}
+    pose: {position: [-0.23127, -0.07674, 0.06743], orientation: [0.147245957, -0.942976957, 0.289419889, -0.073138322]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.0921, 0.2075, -0.10516], orientation: [0.043909556, -0.265829032, 0.144750157, 0.952078919]}
+    pose: {position: [0.10888, 0.24597, -0.10327], orientation: [0.712864402, -0.647573681, 0.251900355, -0.094967795]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 28130545
+# Made by: graspsynth scene --object B --seed 73381081
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.14543, 0.12227, -0.16398], orientation: [0.060493853, 0.323029916, -0.506072841, -0.797422377]}
+    pose: {position: [-0.21214, -0.12968, 0.00549], orientation: [0.433882454, 0.686098618, -0.41114702, 0.41469607]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.00787, -0.12553, 0.22383], orientation: [0.807721884, 0.520825155, -0.237501156, -0.141137229]}
+    pose: {position: [0.12483, 0.03114, -0.22605], orientation: [0.236476864, -0.849245182, -0.226931076, -0.413960869]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.21016, 0.14633, 0.21776], orientation: [0.843491164, -0.498648802, 0.191976767, 0.054926762]}
+    pose: {position: [-0.1621, 0.10489, -0.01137], orientation: [0.325553809, -0.423149945, -0.772405448, -0.344018409]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.08755, -0.11112, -0.19985], orientation: [0.854437289, 0.472142051, -0.174439079, 0.128801439]}
+    pose: {position: [-0.00542, 0.01667, 0.16179], orientation: [0.237241113, 0.432092145, -0.858978293, -0.138453332]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.23432, -0.09984, 0.05195], orientation: [0.879389791, -0.134901831, 0.442537202, 0.11240959]}
+    pose: {position: [0.147, -0.17206, -0.14068], orientation: [0.157404715, -0.921386075, 0.22106396, 0.278212476]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.14507, 0.1187, -0.06913], orientation: [0.5405366, 0.187397051, 0.71536023, 0.401201035]}
+    pose: {position: [0.17021, -0.0855, 0.21195], orientation: [0.944003716, 0.129899337, -0.002865484, 0.303273699]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.1546, 0.17324, 0.01343], orientation: [0.011750542, -0.481699092, 0.245510736, 0.841161333]}
+    pose: {position: [0.04677, 0.17862, 0.08888], orientation: [0.058926481, -0.24404107, -0.469567217, -0.846450385]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.05416, -0.21179, -0.10303], orientation: [0.076789395, 0.580820529, 0.571881973, 0.574196752]}
+    pose: {position: [-0.00018, 0.08575, -0.08295], orientation: [0.32611768, 0.031377257, 0.008996422, 0.944765469]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.10513, -0.24159, 0.17222], orientation: [0.22948552, -0.969294467, -0.080787096, 0.035750204]}
+    pose: {position: [0.17716, 0.16767, 0.17539], orientation: [0.571383337, -0.759926258, -0.302558951, -0.067016757]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 271076844
+# Made by: graspsynth scene --object B --seed 932702363
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.13368, -0.18299, 0.10874], orientation: [0.305481416, -0.141086813, -0.861591132, -0.380047809]}
+    pose: {position: [0.17361, -0.14137, 0.15113], orientation: [0.049367281, -0.937859481, -0.266193131, 0.217079898]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.24287, -0.09622, -0.03203], orientation: [0.709762672, 0.466619268, -0.079730145, 0.521676636]}
+    pose: {position: [-0.0687, 0.10533, -0.16689], orientation: [0.399670089, 0.356150603, 0.838555324, -0.101220239]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.11578, 0.0772, -0.15787], orientation: [0.033780572, -0.784491142, -0.577465714, 0.22353047]}
+    pose: {position: [0.23073, 0.17988, -0.19064], orientation: [0.883120272, 0.168014556, 0.343386504, 0.271947427]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.15781, 0.15909, 0.17823], orientation: [0.586049643, 0.390145039, 0.342692778, -0.622008299]}
+    pose: {position: [-0.01603, 0.24902, -0.04259], orientation: [0.226877517, 0.948830114, 0.184769437, -0.118778207]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.07083, 0.18883, -0.1493], orientation: [0.528902958, 0.718534053, 0.20795789, 0.400903968]}
+    pose: {position: [-0.17136, -0.07366, 0.12485], orientation: [0.47783327, 0.838452609, 0.244149745, -0.095202361]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.10364, -0.12307, -0.1157], orientation: [0.871948946, -0.257498439, 0.209835729, -0.359678406]}
+    pose: {position: [-0.21173, 0.19448, 0.07772], orientation: [0.030702472, 0.762736371, 0.596480474, -0.247995222]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.2325, 0.1664, -0.01574], orientation: [0.415228015, 0.893024275, 0.038233443, 0.169208581]}
+    pose: {position: [0.18691, -0.10628, -0.16371], orientation: [0.555397471, 0.722165124, -0.411928703, -0.018053424]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.1306, 0.10037, 0.22682], orientation: [0.117423485, 0.548429414, 0.657229907, -0.503473687]}
+    pose: {position: [0.03984, -0.22645, -0.11945], orientation: [0.548368795, -0.672338777, -0.336651706, -0.365947896]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.15727, -0.08804, 0.17645], orientation: [0.474233884, 0.104593525, -0.024078888, 0.873832149]}
+    pose: {position: [0.12348, 0.24004, 0.11149], orientation: [0.374050492, 0.253809313, -0.704828443, -0.546702778]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

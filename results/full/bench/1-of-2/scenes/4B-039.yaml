@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 581568613
+# Made by: graspsynth scene --object B --seed 542416185
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.15537, -0.07362, -0.06271], orientation: [0.17109991, -0.323570183, 0.427242501, -0.826735147]}
+    pose: {position: [-0.22242, 0.05581, -0.11251], orientation: [0.287179674, -0.333259368, 0.159920104, 0.883680706]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.08073, -0.12972, 0.14675], orientation: [0.435662857, 0.854174874, 0.122196143, -0.256225023]}
+    pose: {position: [0.17605, -0.09764, -0.1417], orientation: [0.428946273, -0.387345754, 0.785186128, -0.222376046]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.12783, -0.21908, -0.15376], orientation: [0.536089525, -0.452628373, 0.225992682, -0.675768366]}
+    pose: {position: [-0.04511, -0.15215, -0.04631], orientation: [0.55113401, 0.571442261, 0.532677538, -0.293188822]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.09798, -0.10289, -0.23656], orientation: [0.085488294, -0.041309887, 0.90729641, 0.409632114]}
+    pose: {position: [-0.21542, 0.17834, -0.23991], orientation: [0.121588003, 0.980654906, -0.028394325, 0.1507517]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.15266, 0.2207, 0.22073], orientation: [0.173634479, 0.880286779, 0.252975452, -0.361869694]}
+    pose: {position: [-0.20289, -0.04232, 0.05708], orientation: [0.887257861, -0.096833701, 0.015257368, 0.450737102]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.21234, -0.16543, 0.1466], orientation: [0.526694938, 0.192778581, 0.606793872, -0.563231798]}
+    pose: {position: [0.01536, -0.03089, -0.19385], orientation: [0.187968261, 0.07657484, -0.752707928, 0.626286677]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.09615, 0.19113, -0.00996], orientation: [0.569469455, 0.439627045, 0.102124007, 0.687024955]}
+    pose: {position: [0.06742, 0.24285, -0.17991], orientation: [0.401875149, 0.374931449, 0.385097996, 0.741365164]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.17004, 0.16932, 0.0978], orientation: [0.523413467, 0.611291356, -0.356534974, 0.474598812]}
+    pose: {position: [0.08864, -0.24614, 0.03274], orientation: [0.625182884, 0.193838486, 0.205006616, -0.727698626]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.00721, 0.0373, 0.15875], orientation: [0.648632278, -0.311747712, -0.683909734, 0.119820732]}
+    pose: {position: [0.24133, -0.09271, 0.04556], orientation: [0.720638853, -0.624934671, -0.259588712, -0.150831032]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 560364282
+# Made by: graspsynth scene --object B --seed 860352108
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.22767, 0.14777, -0.01445], orientation: [0.443601209, 0.534285697, 0.719552353, 0.001083159]}
+    pose: {position: [0.06544, -0.09448, 0.23068], orientation: [0.236653278, 0.243223982, -0.549067801, 0.763781298]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.24154, 0.14028, 0.21583], orientation: [0.426749973, -0.334491735, 0.731762377, -0.41294499]}
+    pose: {position: [0.03774, 0.16301, 0.11434], orientation: [0.301656809, -0.532710595, -0.381679882, 0.692490476]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.15652, 0.24671, 0.12182], orientation: [0.778085775, 0.231867707, -0.536691788, 0.229742938]}
+    pose: {position: [-0.15142, 0.18954, 0.03436], orientation: [0.566700886, -0.252156525, -0.577023567, 0.531329461]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.00158, -0.1345, -0.10969], orientation: [0.396109, 0.108730497, -0.492362892, -0.767368309]}
+    pose: {position: [-0.21316, -0.10283, -0.15719], orientation: [0.608225374, -0.491282389, 0.398566051, 0.479425293]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.2332, -0.07509, -0.0796], orientation: [0.255472906, -0.078773685, 0.602056486, -0.752367123]}
+    pose: {position: [0.19993, -0.12692, 0.01396], orientation: [0.145007958, 0.287529988, 0.058430293, 0.944925975]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.06134, 0.23755, -0.12662], orientation: [0.458914285, -0.400321134, -0.491699022, 0.622392755]}
+    pose: {position: [-0.07212, 0.24949, -0.18729], orientation: [0.217269157, -0.51137717, 0.337078931, 0.760042958]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.00657, -0.15524, 0.16429], orientation: [0.670936213, -0.369446247, 0.548109988, -0.336049863]}
+    pose: {position: [0.0557, -0.09709, -0.21093], orientation: [0.455287369, -0.461013828, 0.162996736, -0.744050889]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.24683, 0.15916, -0.14602], orientation: [0.330018992, -0.694679815, -0.079004983, 0.634244143]}
+    pose: {position: [-0.04135, 0.21604, 0.23862], orientation: [0.840083826, -0.368670435, -0.331965752, 0.21940833]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.12043, 0.07256, 0.1085], orientation: [0.919257686, -0.0842772, -0.382074285, 0.043380877]}
+    pose: {position: [0.1883, -0.19617, -0.24939], orientation: [0.057845035, 0.246420914, -0.309838769, -0.916477289]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 365599590
+# Made by: graspsynth scene --object B --seed 205055316
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.03001, -0.13707, -0.18483], orientation: [0.916405627, 0.032498404, 0.344529674, 0.201106646]}
+    pose: {position: [0.14378, 0.07915, 0.13648], orientation: [0.757810649, -0.226327233, 0.569535969, -0.223892348]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.119, -0.07773, 0.22174], orientation: [0.062042033, -0.38193046, -0.122268819, 0.913964029]}
+    pose: {position: [0.13733, 0.08754, -0.20144], orientation: [0.708357957, -0.549480397, 0.37538377, 0.235345116]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.24778, 0.1022, -0.02539], orientation: [0.785083527, -0.087674888, -0.351937463, -0.502092612]}
+    pose: {position: [-0.172, 0.22716, 0.24289], orientation: [0.503418972, -0.407405387, -0.529509149, 0.547914456]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.04467, -0.07107, 0.10681], orientation: [0.536393528, 0.429493046, -0.605973808, 0.400766079]}
+    pose: {position: [-0.00232, -0.1415, -0.10859], orientation: [0.619637417, 0.1813947, -0.717700915, -0.260865541]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.05643, 0.18084, 0.1581], orientation: [0.850465746, 0.205991579, -0.326762678, -0.357073713]}
+    pose: {position: [0.02655, 0.2317, 0.18271], orientation: [0.969382309, 0.102785833, 0.021260692, 0.22199323]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.08419, 0.11185, -0.23875], orientation: [0.608697953, 0.472062779, 0.442197153, 0.459461873]}
+    pose: {position: [-0.24504, -0.13745, 0.07533], orientation: [0.225201294, 0.855397783, 0.464351157, 0.044238133]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.22528, 0.18785, 0.15013], orientation: [0.279739412, -0.318049303, -0.563121416, -0.709566609]}
+    pose: {position: [-0.24352, 0.20534, -0.14534], orientation: [0.058322106, -0.877505167, 0.412567794, -0.237425841]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.13146, 0.14017, -0.23003], orientation: [0.106497278, -0.282204678, 0.847673478, -0.436426998]}
+    pose: {position: [0.04184, -0.24243, -0.02775], orientation: [0.688415643, -0.134691975, 0.243460309, 0.669827629]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.09518, 0.11758, -0.02846], orientation: [0.143264271, 0.863354207, 0.041174035, 0.482078377]}
+    pose: {position: [0.21709, -0.14139, 0.16254], orientation: [0.162027502, -0.21765151, -0.729216736, -0.628186167]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 83680369
+# Made by: graspsynth scene --object B --seed 310649698
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.22538, -0.13481, -0.23607], orientation: [0.803532505, -0.245619044, 0.439782044, 0.317172749]}
+    pose: {position: [-0.22939, 0.06919, 0.24558], orientation: [0.270448882, 0.612101102, -0.111274312, -0.734716047]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.14122, 0.16042, 0.03709], orientation: [0.336826171, -0.257938593, 0.403469198, -0.810696256]}
+    pose: {position: [0.22191, -0.05146, -0.06889], orientation: [0.028849163, 0.752563096, 0.116502647, -0.647490266]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.20544, 0.15282, 0.16365], orientation: [0.920338124, 0.066642178, 0.355588952, 0.148637323]}
+    pose: {position: [-0.02103, -0.24892, 0.09166], orientation: [0.693718701, -0.589888338, 0.01811041, -0.412865749]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.20702, -0.10889, 0.05672], orientation: [0.861081415, 0.174031587, -0.476462216, 0.035150531]}
+    pose: {position: [0.19333, 0.1729, -0.00809], orientation: [0.889550159, -0.187640486, -0.299523006, 0.289443486]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.21992, -0.18105, 0.24401], orientation: [0.852621235, -0.28962057, -0.254561172, 0.352640845]}
+    pose: {position: [-0.12824, 0.19398, 0.08466], orientation: [0.823993814, 0.191359107, -0.412863861, 0.337578613]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.16061, -0.18378, -0.04174], orientation: [0.76514615, 0.24736193, 0.108447797, -0.584467724]}
+    pose: {position: [0.08949, -0.19169, -0.10465], orientation: [0.48795378, 0.521939517, -0.256213571, 0.651026002]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.0952, -0.08754, -0.22473], orientation: [0.160946375, 0.794627164, 0.399566356, -0.427797455]}
+    pose: {position: [-0.2017, -0.19009, -0.22731], orientation: [0.488175006, -0.077536468, -0.867032356, 0.062674985]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.22374, 0.17447, -0.02918], orientation: [0.069994056, -0.42542741, 0.720031981, 0.543752055]}
+    pose: {position: [-0.06213, -0.18425, 0.03944], orientation: [0.471877259, 0.677354774, -0.531584422, 0.189579445]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.22389, 0.2042, 0.15567], orientation: [0.309935002, -0.776327015, 0.381175276, 0.394920333]}
+    pose: {position: [-0.22757, -0.20271, 0.01235], orientation: [0.124520672, -0.245841898, 0.53663627, -0.797544906]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 284564020
+# Made by: graspsynth scene --object B --seed 785771365
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.22752, 0.08098, -0.20663], orientation: [0.357491747, -0.298338949, -0.877021924, 0.118431698]}
+    pose: {position: [-0.12319, 0.00763, 0.19279], orientation: [0.422514951, 0.002318966, 0.656898153, -0.624468218]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.17851, 0.04817, -0.11291], orientation: [0.358914302, -0.879571657, -0.299308053, -0.089156683]}
+    pose: {position: [-0.17915, 0.23536, 0.17721], orientation: [0.368884694, 0.553798253, -0.612170128, -0.427175972]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.08357, 0.12655, -0.18018], orientation: [0.276744581, -0.936290483, -0.215589929, -0.017133356]}
+    pose: {position: [-0.02154, 0.2037, 0.21266], orientation: [0.174811389, 0.720108236, -0.63554436, -0.216722112]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.16602, -0.24955, -0.18979], orientation: [0.599413896, 0.29237086, -0.58789058, 0.457828492]}
+    pose: {position: [0.10661, -0.09473, -0.20987], orientation: [0.682844398, -0.659133177, 0.31239868, 0.040915145]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.01799, 0.24203, 0.18753], orientation: [0.133442514, -0.337926532, 0.721557398, -0.589367183]}
+    pose: {position: [0.02197, 0.09111, -0.14399], orientation: [0.161993662, 0.862052414, -0.291064113, -0.381975615]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.13123, -0.23915, -0.07505], orientation: [0.568485049, -0.445275661, 0.114923687, -0.682163383]}
+    pose: {position: [-0.2019, -0.04324, -0.03509], orientation: [0.026391972, -0.284190737, -0.882936345, -0.372776741]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.09177, -0.07371, 0.06456], orientation: [0.810767851, -0.107873666, 0.058544841, -0.57235589]}
+    pose: {position: [0.22081, 0.22511, 0.19971], orientation: [0.27186317, -0.787748462, 0.552756116, 0.001858435]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.10564, 0.18352, -0.02198], orientation: [0.395756068, -0.629390867, 0.237291949, -0.625249392]}
+    pose: {position: [-0.21359, -0.02698, -0.14971], orientation: [0.62754213, 0.659131732, -0.399659367, -0.109583874]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.0948, -0.08782, 0.12447], orientation: [0.467869163, 0.02725095, 0.273837712, 0.839862334]}
+    pose: {position: [-0.12755, 0.19588, 0.00746], orientation: [0.063612916, -0.942819274, 0.142294691, 0.294614042]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

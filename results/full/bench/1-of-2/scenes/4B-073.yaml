@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 659989206
+# Made by: graspsynth scene --object B --seed 466228381
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.24561, 0.07106, -0.11436], orientation: [0.468594551, 0.005923145, -0.365996949, -0.804008891]}
+    pose: {position: [0.19854, 0.15047, -0.02606], orientation: [0.520532396, -0.851159216, 0.015171569, 0.06590779]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.02846, 0.11243, -0.18943], orientation: [0.864859653, -0.069447055, -0.160972986, -0.470406829]}
+    pose: {position: [-0.05305, -0.11262, 0.1383], orientation: [0.451639878, -0.43605519, 0.773324403, 0.088581367]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.12958, 0.20884, 0.1551], orientation: [0.005350922, 0.038576723, 0.79618536, 0.603798044]}
+    pose: {position: [-0.23356, 0.04271, -0.07414], orientation: [0.085968913, 0.349706887, -0.26220425, 0.895300715]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.19599, -0.22187, 0.12741], orientation: [0.939454973, 0.252632304, 0.169042147, -0.158196158]}
+    pose: {position: [-0.21105, 0.21498, -0.17864], orientation: [0.769034639, -0.293023925, -0.564262575, 0.065806154]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.19641, -0.05283, 0.06872], orientation: [0.517015862, -0.019018498, -0.445411506, 0.730712998]}
+    pose: {position: [-0.10752, 0.10283, 0.19333], orientation: [0.70646972, 0.013977199, -0.017458878, 0.707389822]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.2299, 0.15858, 0.11599], orientation: [0.677190957, 0.092421597, 0.677290604, -0.272301476]}
+    pose: {position: [-0.10839, -0.19444, -0.06768], orientation: [0.604753952, 0.029480508, -0.700738707, -0.377317931]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.24974, 0.22204, -0.1495], orientation: [0.004644163, -0.883481762, -0.406601512, -0.232623339]}
+    pose: {position: [0.10561, 0.14765, 0.18866], orientation: [0.529988897, -0.361785924, -0.097489993, 0.760735444]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.08241, 0.01477, -0.22057], orientation: [0.350652242, 0.230621821, -0.352365444, 0.836477839]}
+    pose: {position: [-0.14561, -0.08152, -0.132], orientation: [0.420307721, 0.017556629, -0.037923869, 0.906418758]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.01672, -0.17647, -0.0749], orientation: [0.372870456, 0.457698368, 0.281449605, 0.756482615]}
+    pose: {position: [0.1214, -0.13079, -0.06119], orientation: [0.7686636, 0.322336287, 0.396769853, 0.384485723]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

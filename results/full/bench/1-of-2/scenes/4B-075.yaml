@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 61088707
+# Made by: graspsynth scene --object B --seed 582340400
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.24227, -0.21159, -0.22264], orientation: [0.050422769, 0.288022384, 0.452844196, 0.84227833]}
+    pose: {position: [-0.12549, 0.13541, -0.03533], orientation: [0.576173914, -0.045658599, 0.789356454, 0.20701522]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.12158, 0.1643, 0.03236], orientation: [0.384065911, -0.343212448, 0.336407195, 0.788370973]}
+    pose: {position: [0.1632, 0.19409, 0.08749], orientation: [0.179235321, -0.822357151, -0.475792744, -0.255391232]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.11097, -0.05205, 0.08802], orientation: [0.912632669, -0.080926578, 0.266167202, -0.29951214]}
+    pose: {position: [-0.23788, -0.08544, 0.23191], orientation: [0.130198465, 0.648636062, 0.436879567, 0.60947179]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.04833, -0.17624, 0.22966], orientation: [0.101912979, -0.164810259, 0.480375662, -0.85538912]}
+    pose: {position: [0.157, 0.09343, -0.15317], orientation: [0.84383073, -0.383109212, -0.360533157, 0.105796381]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.2032, 0.23181, -0.06266], orientation: [0.340320003, 0.735381378, -0.518081839, 0.273838879]}
+    pose: {position: [-0.20295, 0.24181, 0.24093], orientation: [0.962402532, 0.164891354, 0.111919996, -0.1845701]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.18399, -0.13075, 0.10688], orientation: [0.14999294, -0.612791758, -0.669617036, 0.391920151]}
+    pose: {position: [0.11535, -0.15161, -0.13349], orientation: [0.614089066, 0.765241179, -0.081927715, 0.174895416]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.11895, -0.18462, -0.06018], orientation: [0.867232505, -0.314852456, 0.381256878, -0.058471415]}
+    pose: {position: [0.08227, -0.20327, 0.10523], orientation: [0.560441163, -0.675276083, -0.474318563, -0.070212637]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.16349, 0.14962, 0.24034], orientation: [0.71449996, -0.630983693, 0.257734816, -0.157867514]}
+    pose: {position: [-0.02092, -0.06246, -0.10697], orientation: [0.280491457, -0.958884208, 0.028291386, -0.032637641]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.19209, 0.0676, -0.24524], orientation: [0.253450311, -0.526543033, 0.71497543, -0.383830052]}
+    pose: {position: [0.13083, -0.04217, 0.15318], orientation: [0.345351235, 0.136755305, 0.72886443, -0.575140985]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

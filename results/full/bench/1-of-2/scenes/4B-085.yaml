@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 861916838
+# Made by: graspsynth scene --object B --seed 253024642
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.03334, -0.1515, -0.10445], orientation: [0.458462119, 0.638843461, -0.102508925, 0.609248256]}
+    pose: {position: [-0.15299, -0.14429, 0.17659], orientation: [0.173862291, -0.330457365, -0.137003757, 0.917496487]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.05451, -0.15608, -0.22427], orientation: [0.930324514, -0.188859327, -0.262931798, 0.172323309]}
+    pose: {position: [0.12182, -0.09873, -0.208], orientation: [0.009135608, -0.744701846, -0.666709937, -0.028871447]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.23752, -0.16788, -0.07501], orientation: [0.897804906, -0.019260627, -0.286595923, -0.333823541]}
+    pose: {position: [0.18123, -0.2142, 0.05919], orientation: [0.167793758, 0.342052294, -0.906355373, -0.182662041]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.20296, -0.06481, 0.21267], orientation: [0.521071078, 0.371349468, -0.369235123, 0.673980659]}
+    pose: {position: [0.14361, 0.19565, 0.12518], orientation: [0.8202575, 0.552223827, 0.084927969, 0.122530479]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.2124, 0.17493, -0.24268], orientation: [0.283119691, 0.068521411, -0.932399116, -0.213962485]}
+    pose: {position: [-0.05765, 0.17624, 0.0018], orientation: [0.141821133, -0.152880371, -0.936104423, -0.283236416]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.01672, -0.24602, 0.08678], orientation: [0.346806644, 0.879363922, 0.049683507, 0.322452776]}
+    pose: {position: [-0.18682, -0.18045, -0.15936], orientation: [0.353540694, -0.384818065, 0.769199653, 0.367771571]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.24018, -0.07845, 0.18725], orientation: [0.544957817, 0.785421437, 0.279360411, 0.089955016]}
+    pose: {position: [-0.06034, 0.0254, 0.20649], orientation: [0.356835982, -0.408801971, 0.502784805, 0.672871808]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.04469, -0.04986, 0.16442], orientation: [0.413508327, 0.375889982, 0.801444346, -0.213083425]}
+    pose: {position: [-0.06914, -0.09737, -0.21057], orientation: [0.005904166, 0.295583178, -0.525338369, -0.797881773]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.12881, 0.14402, 0.02116], orientation: [0.474666304, -0.756199501, -0.280816233, 0.352131309]}
+    pose: {position: [-0.13087, 0.13872, -0.20993], orientation: [0.839799362, -0.400001239, -0.282068217, 0.234890531]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 991590414
+# Made by: graspsynth scene --object B --seed 423014115
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.04822, 0.14891, -0.05478], orientation: [0.564809777, -0.322128811, -0.534902475, 0.539538958]}
+    pose: {position: [-0.12076, 0.23641, -0.15891], orientation: [0.55897603, 0.020253108, -0.211767343, 0.801430098]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.15156, -0.12899, 0.14712], orientation: [0.131156028, -0.765583185, 0.490941888, 0.394533328]}
+    pose: {position: [0.05039, -0.10098, 0.21781], orientation: [0.754500747, -0.191159342, -0.145540172, 0.610741178]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.06952, -0.23396, -0.24685], orientation: [0.146728075, 0.257139413, 0.955116222, -0.010158586]}
+    pose: {position: [0.23098, 0.22088, 0.11325], orientation: [0.128450668, -0.621836502, -0.217325367, 0.741343021]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.11975, 0.07885, -0.24183], orientation: [0.393404107, 0.330928999, 0.853591084, -0.084270207]}
+    pose: {position: [0.04675, 0.24754, 0.0451], orientation: [0.006940783, 0.513697281, -0.630734075, 0.581585295]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.0199, -0.08261, -0.17597], orientation: [0.808942197, 0.018530789, -0.545557305, -0.218257554]}
+    pose: {position: [-0.19291, -0.07553, -0.23229], orientation: [0.93248125, 0.099489682, 0.108569102, 0.329838251]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.00139, 0.24961, 0.20495], orientation: [0.826579695, 0.305850099, 0.462839643, -0.094874594]}
+    pose: {position: [-0.21198, 0.23728, -0.00866], orientation: [0.157102721, 0.251242147, 0.947629705, 0.119138829]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.08517, 0.07737, 0.23066], orientation: [0.652850551, -0.14249196, 0.132674272, 0.732038071]}
+    pose: {position: [-0.12078, -0.23886, -0.0109], orientation: [0.30391448, 0.314397531, 0.857265347, -0.271820358]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.19292, 0.12639, 0.00106], orientation: [0.650280121, 0.01944072, -0.159203571, 0.74257124]}
+    pose: {position: [-0.14645, 0.00042, 0.18185], orientation: [0.020603647, -0.301759164, -0.712483676, -0.633153937]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.01836, -0.16808, 0.11877], orientation: [0.384595189, 0.763096502, 0.331444953, 0.399893127]}
+    pose: {position: [0.18561, -0.04432, -0.05214], orientation: [0.011161839, 0.568005805, 0.465483795, 0.678652824]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 842479377
+# Made by: graspsynth scene --object B --seed 451934525
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.1524, -0.05968, 0.03842], orientation: [0.819490523, -0.283186857, 0.338173345, 0.365895169]}
+    pose: {position: [0.12193, 0.06815, -0.09704], orientation: [0.448532278, -0.076659358, -0.350799739, -0.818462999]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.14241, -0.00315, -0.18341], orientation: [0.784840388, -0.140994948, 0.445718251, 0.406793842]}
+    pose: {position: [0.20717, 0.10008, -0.23112], orientation: [0.619154121, -0.416031078, -0.104136661, 0.657815987]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.17518, 0.20359, 0.04454], orientation: [0.263914166, 0.778397107, -0.151210721, -0.549165344]}
+    pose: {position: [-0.1425, 0.07424, -0.19415], orientation: [0.564090943, 0.29040428, -0.771376442, 0.049448422]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.24648, 0.19473, -0.15676], orientation: [0.24584734, -0.250702059, -0.931096739, 0.098825225]}
+    pose: {position: [0.0673, -0.20899, -0.08096], orientation: [0.476197661, -0.620415033, 0.183708461, -0.595459635]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.00559, -0.17663, -0.19005], orientation: [0.360108887, 0.419859302, -0.457972375, -0.695917423]}
+    pose: {position: [0.23214, 0.11879, 0.15463], orientation: [0.125843228, 0.125219792, -0.34501714, 0.921654305]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.21539, -0.15513, 0.20528], orientation: [0.125693962, -0.160977376, -0.110797277, 0.97263111]}
+    pose: {position: [0.19196, -0.08734, 0.09008], orientation: [0.550138318, 0.350694944, 0.755416631, 0.060881858]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.20078, -0.17074, -0.14452], orientation: [0.065058998, 0.953835723, -0.257939783, 0.139398021]}
+    pose: {position: [-0.23873, -0.12568, 0.0884], orientation: [0.324315338, 0.577081004, 0.389467742, -0.64039984]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.14178, -0.19338, -0.01311], orientation: [0.420213618, 0.32415796, -0.277879355, 0.800702939]}
+    pose: {position: [0.03847, 0.14066, 0.23895], orientation: [0.94974472, 0.020111347, -0.310495396, -0.034250685]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.18606, 0.0716, 4e-04], orientation: [0.047400176, -0.195257276, -0.704280513, -0.680894102]}
+    pose: {position: [-0.17753, 0.01021, 0.23924], orientation: [0.60810663, 0.072070457, -0.73131046, -0.300328464]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 332456700
+# Made by: graspsynth scene --object C --seed 463115639
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.20438, -0.07706, 0.08], orientation: [0.528390389, -0.585279068, -0.420201396, -0.449091078]}
+    pose: {position: [0.23339, 0.07352, 0.15872], orientation: [0.810011717, -0.058536557, 0.536744814, 0.228821972]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.1145, -0.13136, 0.20395], orientation: [0.646822946, -0.24517155, -0.139069173, -0.708640073]}
+    pose: {position: [-0.10667, 0.11343, -0.00266], orientation: [0.508373754, 0.818733276, -0.096933285, 0.248668225]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.17647, -0.08826, -0.09967], orientation: [0.220264917, 0.113321532, 0.846274103, -0.471658499]}
+    pose: {position: [0.23719, 0.02705, -0.03372], orientation: [0.608412232, 0.404626443, -0.635482748, 0.249546941]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.20095, 0.13252, -0.13227], orientation: [0.144728049, -0.709515536, 0.68703347, 0.060220485]}
+    pose: {position: [-0.20677, -0.09691, 0.04452], orientation: [0.063088944, -0.825384122, 0.545911734, 0.129387846]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.055, 0.06467, -0.22443], orientation: [0.083482357, 0.848169297, 0.346097273, 0.392245098]}
+    pose: {position: [0.20569, -0.20857, 0.2316], orientation: [0.175985147, 0.869412203, 0.415781963, -0.200691327]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.20911, -0.20218, -0.15114], orientation: [0.811788296, 0.028722863, 0.487883323, 0.319600723]}
+    pose: {position: [0.01484, 0.06998, -0.22137], orientation: [0.289202169, 0.689255508, 0.314378651, 0.585196561]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.08344, 0.2451, -0.05116], orientation: [0.342194293, 0.041512536, -0.878834442, 0.329893617]}
+    pose: {position: [0.23962, -0.2467, -0.16654], orientation: [0.934297722, -0.073505536, 0.22575521, 0.265930982]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.16904, 0.24455, -0.13485], orientation: [0.175483315, -0.683297376, -0.684572773, -0.183495017]}
+    pose: {position: [-0.00939, 0.2106, 0.21873], orientation: [0.51104493, -0.755364979, -0.309412708, 0.269296497]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.00622, 0.17089, 0.1816], orientation: [0.061196375, 0.584849402, -0.392747884, -0.707075158]}
+    pose: {position: [-0.17815, 0.23447, -0.20867], orientation: [0.043522255, 0.323657274, -0.121569909, -0.937322004]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 683214225
+# Made by: graspsynth scene --object C --seed 822986663
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.10578, -0.19763, 0.03398], orientation: [0.377470972, -0.469041534, 0.751134786, 0.270762327]}
+    pose: {position: [0.07798, -0.18877, 0.19737], orientation: [0.046182554, -0.171843217, -0.481153544, 0.858387062]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.16374, -0.08453, 0.15085], orientation: [0.049802214, -0.571329053, 0.058828482, 0.817093668]}
+    pose: {position: [-0.22173, 0.02391, 0.10412], orientation: [0.601892724, 0.78794713, -0.009699677, -0.129500519]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.08039, -0.20846, -0.07083], orientation: [0.464795657, -0.708650193, 0.326658752, -0.418418404]}
+    pose: {position: [-0.10566, 0.1377, 0.24213], orientation: [0.36878167, -0.772988665, -0.220598948, 0.466716945]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.11945, -0.00701, -0.23453], orientation: [0.475538248, -0.383714395, 0.358472249, -0.705779204]}
+    pose: {position: [-0.08887, -0.12382, 0.10886], orientation: [0.784874949, -0.027390647, -0.614987243, 0.070793765]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.17232, 0.20796, -0.13275], orientation: [0.366014175, -0.503041942, 0.715992866, -0.316759598]}
+    pose: {position: [0.23867, 0.13084, 0.10934], orientation: [0.149197581, 0.673665355, 0.502685812, 0.520789829]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.0047, -0.06124, 0.2116], orientation: [0.267957117, -0.423103716, -0.308383364, 0.808753318]}
+    pose: {position: [0.07297, 0.06852, 0.15163], orientation: [0.844294474, -0.36993516, -0.168652445, -0.349100517]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.03443, 0.16984, 0.23084], orientation: [0.412554713, 0.878072249, -0.091884377, -0.224376907]}
+    pose: {position: [-0.23818, 0.20624, 0.05874], orientation: [0.836188565, 0.022699735, -0.542387277, -0.078034915]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.19078, -0.08432, -0.04748], orientation: [0.592484823, -0.502942874, 0.567059261, -0.272862591]}
+    pose: {position: [0.16797, 0.104, -0.17041], orientation: [0.214441653, -0.323612371, -0.718867704, 0.576644635]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.16879, 0.20416, 0.17585], orientation: [0.170844501, -0.838375197, 0.181356682, 0.484818461]}
+    pose: {position: [-0.21225, 0.12922, -0.21728], orientation: [0.475178248, -0.242064792, 0.591405615, -0.60485508]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

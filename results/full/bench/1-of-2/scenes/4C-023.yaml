@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 762346949
+# Made by: graspsynth scene --object C --seed 459598383
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.06936, -0.24982, 0.08641], orientation: [0.163944019, 0.947795014, -0.273456215, -0.005354222]}
+    pose: {position: [0.2243, -0.12708, 0.10334], orientation: [0.109111623, -0.989761608, 0.085389598, -0.034281628]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.05671, -0.21906, -0.21703], orientation: [0.220854283, 0.296241809, -0.869566427, -0.32759488]}
+    pose: {position: [0.11504, 0.14863, -0.02172], orientation: [0.32359515, 0.492142487, -0.21709868, 0.778427976]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.24703, -0.22413, 0.22581], orientation: [0.936951489, 0.157014744, 0.222008424, 0.219500653]}
+    pose: {position: [0.06344, -0.00142, -0.20097], orientation: [0.427911189, 0.103211517, -0.817521787, 0.37134556]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.14675, 0.17226, -0.18612], orientation: [0.668281534, -0.080421373, 0.453525952, -0.584162995]}
+    pose: {position: [-0.09973, 0.06422, -0.04215], orientation: [0.846382616, 0.254127082, -0.45898947, 0.091567241]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.09998, -0.06862, 0.12554], orientation: [0.098811145, -0.4325692, -0.592460743, -0.672391637]}
+    pose: {position: [0.00539, -0.01878, 0.23455], orientation: [0.534807838, -0.215629222, 0.262645537, -0.77362907]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.246, 0.22266, 0.08225], orientation: [0.016934683, 0.913516031, -0.216287614, -0.344124028]}
+    pose: {position: [-0.24164, 0.07447, 0.15067], orientation: [0.214160545, -0.442429445, -0.318316222, 0.810596219]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.19316, 0.16049, 0.2017], orientation: [0.436424915, 0.329004994, -0.021970216, -0.837141755]}
+    pose: {position: [-0.24683, -0.06718, 0.01595], orientation: [0.238606535, 0.109128956, -0.959331178, -0.104122444]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.19793, 0.16287, -0.224], orientation: [0.51901735, 0.056119038, -0.359245034, -0.773572653]}
+    pose: {position: [-0.05421, -0.21001, 0.10087], orientation: [0.159428891, -0.498388739, -0.517912464, -0.676725774]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.13111, 0.22503, -0.01375], orientation: [0.279642377, -0.703907468, 0.32138339, -0.568354761]}
+    pose: {position: [-0.11006, -0.1898, -0.13604], orientation: [0.8977463, 0.136393669, 0.388437814, 0.156730383]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

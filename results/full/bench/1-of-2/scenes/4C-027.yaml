@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 337530049
+# Made by: graspsynth scene --object C --seed 974309317
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.09951, -0.15178, -0.21267], orientation: [0.00193306, 0.659771998, -0.345684797, 0.667232489]}
+    pose: {position: [0.23295, -0.21985, 0.05975], orientation: [0.152006159, 0.127141998, 0.976384477, -0.086037159]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.17774, -0.22158, 0.03422], orientation: [0.133685727, -0.672013878, -0.456151789, 0.567847709]}
+    pose: {position: [0.00194, -0.01505, 0.13491], orientation: [0.429720142, 0.248446168, -0.729515573, -0.470555129]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.07829, -0.23661, 0.11567], orientation: [0.013509887, 0.160227587, 0.870800903, 0.464597019]}
+    pose: {position: [0.15394, 0.09542, 0.24623], orientation: [0.33159437, -0.730715628, -0.47596844, 0.359935951]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.11022, 0.18452, 0.17513], orientation: [0.734426867, 0.006000197, -0.636431996, -0.235659688]}
+    pose: {position: [0.1839, -0.15086, 0.2318], orientation: [0.788882214, -0.312562263, -0.386530915, 0.361335766]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.11312, -0.22061, -0.20254], orientation: [0.697085125, -0.108900807, -0.60711007, 0.365554792]}
+    pose: {position: [-0.20986, 0.11697, 0.03038], orientation: [0.563756086, 0.502830798, 0.276678706, -0.593960569]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.17763, -0.18916, 0.22949], orientation: [0.034249485, 0.330455125, -0.283023284, 0.89973563]}
+    pose: {position: [-0.12722, -0.21894, 0.05566], orientation: [0.014738494, -0.473072732, -0.783944264, 0.401766547]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.10714, 0.12135, 0.16385], orientation: [0.827056827, 0.506236841, -0.174826345, 0.170695678]}
+    pose: {position: [0.13344, 0.14398, 0.08811], orientation: [0.637157181, -0.472114038, -0.60285042, -0.087809068]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.13745, 0.03805, -0.20372], orientation: [0.244477727, 0.326691064, 0.523358458, 0.748063843]}
+    pose: {position: [0.18999, 0.13145, -0.2485], orientation: [0.316809953, -0.686696504, -0.255589905, -0.602289935]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.20455, 0.1691, -0.20799], orientation: [0.540698355, -0.647176292, -0.107483525, -0.526550499]}
+    pose: {position: [-0.08536, 0.23637, -0.0928], orientation: [0.494756028, 0.804449398, 0.03311362, 0.327079695]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

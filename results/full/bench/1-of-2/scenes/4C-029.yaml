@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 841187162
+# Made by: graspsynth scene --object C --seed 754297025
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.11608, -0.18943, 0.13865], orientation: [0.553494694, 0.042115166, 0.003026515, 0.831781688]}
+    pose: {position: [-0.1223, -0.21576, -0.24612], orientation: [0.283350724, 0.477223696, 0.401064229, -0.728778015]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.01838, -0.2473, 0.00875], orientation: [0.326646907, -0.755698829, 0.500291244, 0.26819722]}
+    pose: {position: [-0.13215, 0.09301, -0.01755], orientation: [0.651201373, -0.321220284, -0.011729395, 0.687471252]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.2343, -0.09174, -0.03263], orientation: [0.267364089, 0.344152805, 0.894170399, -0.10263814]}
+    pose: {position: [-0.20641, 0.21625, 0.22446], orientation: [0.419177529, 0.367010335, 0.812318372, 0.172431073]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.16349, 0.19298, -0.03896], orientation: [0.128763922, 0.713191955, 0.53050771, 0.43970292]}
+    pose: {position: [0.19416, -0.24363, -0.20026], orientation: [0.335224181, 0.659519393, -0.184502798, -0.647006674]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.22066, 0.04277, -0.12638], orientation: [0.778845281, -0.409740406, 0.442887359, -0.17135815]}
+    pose: {position: [0.07222, -0.00547, 0.20238], orientation: [0.29943997, 0.711600995, 0.582295857, 0.254737635]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.22291, 0.17006, -0.23057], orientation: [0.765413618, 0.004286572, 0.218559022, 0.605273139]}
+    pose: {position: [0.14398, 0.00269, -0.24465], orientation: [0.21371432, 0.357455796, -0.889193788, 0.189435874]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.02824, 0.19332, 0.21865], orientation: [0.714894049, 0.21102899, 0.217460711, -0.630161966]}
+    pose: {position: [0.10154, 0.14174, -0.03225], orientation: [0.70205521, -0.691526766, -0.120841477, 0.119609997]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.24351, 0.24296, 0.09585], orientation: [0.270024922, 0.935501372, 0.214631636, 0.076530941]}
+    pose: {position: [-0.14823, -0.00032, 0.21804], orientation: [0.000721972, 0.931935468, 0.357300411, 0.061904597]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.10827, -0.09211, 0.1591], orientation: [0.837257249, -0.481426428, -0.117141741, 0.231315165]}
+    pose: {position: [0.03831, -0.18533, -0.02935], orientation: [0.782704049, -0.434910395, -0.329812313, -0.299083864]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 906406030
+# Made by: graspsynth scene --object C --seed 597352557
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.23958, 0.09038, 0.04525], orientation: [0.259221529, -0.855597635, -0.177310073, 0.411482713]}
+    pose: {position: [-0.05204, -0.24791, 0.14583], orientation: [0.286273958, -0.609604837, -0.38779577, -0.629319954]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.1701, -0.15085, -0.05846], orientation: [0.611694953, -0.402957166, -0.654142261, -0.188554262]}
+    pose: {position: [0.04548, 0.13531, 0.00901], orientation: [0.404574956, 0.760898063, 0.441942116, -0.24907912]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.02641, -0.22451, 0.2004], orientation: [0.673774141, 0.087158677, 0.556936986, 0.477758271]}
+    pose: {position: [-0.14068, -0.20456, -0.18763], orientation: [0.155739417, 0.467654766, 0.115690578, 0.862357202]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.16273, 0.17503, -0.15779], orientation: [0.208414813, 0.823896765, 0.203807926, -0.486024399]}
+    pose: {position: [0.24435, 0.23928, 0.1149], orientation: [0.080028956, -0.082411367, -0.613374059, -0.781393624]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.22068, 0.13426, 0.21405], orientation: [0.608293515, 0.535104054, 0.357755203, -0.464385471]}
+    pose: {position: [-0.19653, 0.14474, 0.23868], orientation: [0.609922899, 0.145806466, -0.769906816, 0.118228703]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.14028, -0.1636, -0.02468], orientation: [0.430277605, 0.048530016, 0.48846557, -0.757566767]}
+    pose: {position: [0.10375, 0.16411, -0.21326], orientation: [0.689845696, 0.35785384, 0.603734916, 0.177644861]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.00993, 0.23683, -0.04641], orientation: [0.37397158, -0.565957152, -0.707023032, -0.19989045]}
+    pose: {position: [-0.15557, -0.10634, 0.08538], orientation: [0.111613403, 0.663566314, -0.656126206, -0.341643963]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.09019, 0.09519, 0.20724], orientation: [0.210029448, -0.20605482, 0.561417238, 0.773459584]}
+    pose: {position: [0.14304, 0.08757, 0.19151], orientation: [0.151721992, -0.120139723, 0.905032996, -0.378763991]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.17009, -0.21432, -0.18459], orientation: [0.861319293, -0.317826125, -0.298227288, 0.261105561]}
+    pose: {position: [-0.24788, -0.12274, 0.21102], orientation: [0.410140943, 0.452151725, 0.576942025, 0.54266115]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 958815536
+# Made by: graspsynth scene --object C --seed 373361572
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.11019, 0.13142, -0.17282], orientation: [0.755369159, -0.430793535, 0.242431905, -0.430187326]}
+    pose: {position: [-0.04412, 0.10115, -0.04244], orientation: [0.509830142, -0.125785677, -0.713171464, 0.464368014]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.16686, 0.09211, -0.03955], orientation: [0.033533344, 0.88650133, 0.144851122, -0.438188382]}
+    pose: {position: [-0.20299, 0.23386, -0.24713], orientation: [0.13666534, -0.216186564, -0.399210219, -0.88046417]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.16315, -0.05742, 0.08672], orientation: [0.782830195, 0.063495994, 0.179678863, 0.592334914]}
+    pose: {position: [0.10887, -0.18619, 0.17297], orientation: [0.808171752, 0.218645696, 0.066347677, 0.542817155]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.14413, 0.22675, 0.06864], orientation: [0.58437094, 0.692068373, 0.408165585, 0.113810483]}
+    pose: {position: [0.09696, -0.02932, -0.17271], orientation: [0.552461043, -0.828751099, 0.033375766, 0.082731308]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.12603, -0.21998, -0.09279], orientation: [0.438749402, -0.088443815, -0.349007559, -0.823328839]}
+    pose: {position: [-0.00358, -0.20756, -0.24064], orientation: [0.396898043, 0.130859282, -0.518493433, -0.745997555]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.18536, 0.17333, 0.22739], orientation: [0.079920502, -0.023272095, -0.360049655, 0.92921223]}
+    pose: {position: [-0.1214, -0.18349, 0.17106], orientation: [0.871815498, 0.09729669, -0.08776719, -0.471983063]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.24239, -0.18974, 0.00421], orientation: [0.527244556, 0.68166432, 0.507292826, 0.000959686]}
+    pose: {position: [0.06865, 0.21449, 0.00799], orientation: [0.586617005, -0.456884684, -0.04932651, 0.666861133]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.24997, -0.11415, 0.06691], orientation: [0.71520937, 0.105601228, -0.122958098, 0.679856782]}
+    pose: {position: [0.22022, -0.05864, 0.01807], orientation: [0.649481571, 0.620888125, -0.120232689, -0.422156044]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.13863, 0.12668, 0.19005], orientation: [0.090657242, 0.813945107, -0.108487949, 0.563475813]}
+    pose: {position: [0.22506, 0.12744, 0.17688], orientation: [0.29143734, -0.675656574, 0.67699228, 0.015294542]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

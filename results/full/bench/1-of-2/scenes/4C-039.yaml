@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 665028472
+# Made by: graspsynth scene --object C --seed 52061398
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.13994, 0.04824, -0.03734], orientation: [0.234146173, 0.352632957, 0.749833165, 0.508503482]}
+    pose: {position: [0.04676, 0.13236, 0.12047], orientation: [0.524475798, 0.822767777, 0.2097471, -0.063122716]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.16711, 0.17839, 0.10618], orientation: [0.688167779, 0.645806522, -0.130250691, -0.303963486]}
+    pose: {position: [0.19856, 0.24076, -0.02022], orientation: [0.244638346, 0.104943714, -0.863930886, -0.4275071]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.00244, 0.2264, -0.05624], orientation: [0.147701231, 0.269536456, 0.948634245, 0.075016756]}
+    pose: {position: [-0.08843, 0.21146, -0.17178], orientation: [0.931677887, 0.005014434, -0.081351743, -0.354024101]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.22234, 0.1264, -0.24551], orientation: [0.774146806, -0.532032387, -0.101684846, -0.327564428]}
+    pose: {position: [-0.15848, 0.08261, -0.12058], orientation: [0.206495912, -0.720110479, 0.47371647, 0.463025963]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.10857, -0.21442, 0.13627], orientation: [0.930682212, 0.09151485, 0.24123505, -0.259347841]}
+    pose: {position: [0.12227, 0.12533, -0.18435], orientation: [0.11293032, -0.261178948, -0.45606158, -0.843231958]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.09151, -0.13224, -0.13624], orientation: [0.033415321, -0.19995256, -0.81920582, 0.536473871]}
+    pose: {position: [-0.04463, -0.22993, -0.22942], orientation: [0.730132043, 0.221383066, 0.186999733, 0.618811634]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.23935, -0.13697, 0.04847], orientation: [0.333095152, -0.382771135, 0.795427507, -0.331404526]}
+    pose: {position: [0.0817, -0.20022, 0.15411], orientation: [0.502234806, -0.487530515, 0.61843448, 0.357229605]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.10507, 0.09601, -0.05577], orientation: [0.265103263, 0.478899304, -0.422600624, 0.722346474]}
+    pose: {position: [-0.23603, 0.00584, -0.00251], orientation: [0.141172338, 0.265177527, -0.948564359, -0.099884472]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.23378, 0.20405, -0.22164], orientation: [0.152655894, 0.789922299, 0.578073342, -0.136198937]}
+    pose: {position: [-0.18409, -0.24548, 0.01011], orientation: [0.252701778, -0.464215467, -0.288019676, 0.798555244]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

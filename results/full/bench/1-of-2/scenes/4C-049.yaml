@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 335137657
+# Made by: graspsynth scene --object C --seed 128896983
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.12012, -0.11918, -0.19444], orientation: [0.962919357, -0.071376167, 0.047758399, -0.255755528]}
+    pose: {position: [0.1521, 0.17123, -0.05709], orientation: [0.652533732, -0.393860844, 0.29670431, 0.575360684]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.23269, -0.15046, 0.0646], orientation: [0.531170468, -0.843137657, 0.079565949, 0.025418202]}
+    pose: {position: [-0.00924, 0.18559, -0.03789], orientation: [0.384347999, 0.208789834, 0.165082106, -0.88398604]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.09319, 0.22035, 0.11201], orientation: [0.333978819, 0.431245835, 0.312752669, 0.777605907]}
+    pose: {position: [0.23419, 0.01839, 0.02158], orientation: [0.074932143, -0.953644913, -0.245008797, -0.157851965]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.16504, -0.06307, 0.11299], orientation: [0.269246141, 0.455644659, -0.726367988, 0.438502003]}
+    pose: {position: [-0.05295, 0.07705, -0.22474], orientation: [0.296742563, -0.931577967, -0.050561423, -0.203837888]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.0286, 0.17366, -0.1093], orientation: [0.006977724, -0.152558827, -0.716759478, -0.680391774]}
+    pose: {position: [0.04722, -0.22353, -0.01156], orientation: [0.221517377, 0.252072237, -0.939145464, -0.073453629]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.23716, -0.20768, -0.24992], orientation: [0.343351781, 0.419123291, 0.772941986, 0.330160428]}
+    pose: {position: [-0.15002, -0.09747, 0.20847], orientation: [0.467394742, 0.665755916, -0.069899243, 0.577429919]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.23871, 0.2442, 0.0992], orientation: [0.157066158, -0.205561588, -0.617834188, -0.742533213]}
+    pose: {position: [-0.16787, 0.17618, 0.03878], orientation: [0.096057544, 0.32966086, -0.92900611, 0.138001132]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.00806, 0.04515, 0.18039], orientation: [0.27829594, 0.773940578, 0.536312085, 0.189569773]}
+    pose: {position: [-0.0576, 0.1332, 0.14503], orientation: [0.475955188, 0.689641299, -0.297607344, 0.457483778]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.06987, -0.22555, 0.23259], orientation: [0.835447246, 0.519145537, -0.096978139, -0.152023193]}
+    pose: {position: [-0.22446, -0.2376, -0.2272], orientation: [0.726320558, 0.525054178, -0.343328345, -0.280895363]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 33732495
+# Made by: graspsynth scene --object C --seed 755146898
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.10838, -0.02671, 0.16448], orientation: [0.0224083, -0.121246208, 0.718216029, -0.684808703]}
+    pose: {position: [0.24001, -0.05939, -0.2401], orientation: [0.664812204, 0.720921809, 0.002752876, -0.195675497]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.14469, 0.18175, 0.15079], orientation: [0.105912188, 0.172994717, -0.979168068, -0.009237493]}
+    pose: {position: [0.09601, -0.01134, 0.14916], orientation: [0.881456107, -0.13152695, -0.387344154, -0.236009109]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.04825, 0.16023, -0.20584], orientation: [0.881620515, 0.284017302, 0.375510325, 0.032732797]}
+    pose: {position: [0.19941, -0.05973, -0.09698], orientation: [0.387107122, -0.325294781, 0.792861434, -0.340150156]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.0144, -0.13711, 0.23183], orientation: [0.057551055, -0.793139906, 0.497817799, 0.346113283]}
+    pose: {position: [-0.17823, 0.17207, -0.08884], orientation: [0.278473049, -0.225146858, -0.117450844, -0.926265055]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.14172, -0.14335, 0.11709], orientation: [0.887531836, 0.375767299, -0.11378292, -0.241121598]}
+    pose: {position: [0.0565, -0.23018, -0.21088], orientation: [0.004557076, -0.579792056, -0.733942152, -0.353764502]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.16582, -0.07947, -0.04716], orientation: [0.306996481, 0.639736439, -0.436030845, -0.55350479]}
+    pose: {position: [-0.17661, -0.0056, -0.13733], orientation: [0.357430576, -0.260533083, -0.079910987, -0.893297336]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.21799, 0.15619, 0.22596], orientation: [0.101221753, -0.311861861, -0.131921865, 0.935464033]}
+    pose: {position: [0.22349, -0.01578, 0.08545], orientation: [0.551882087, -0.63748243, 0.339486894, 0.416882432]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.2448, 0.08454, 0.14729], orientation: [0.323727743, 0.381866549, 0.116549337, 0.857784669]}
+    pose: {position: [-0.05129, 0.0023, 0.21278], orientation: [0.762187538, 0.27634679, 0.207410399, 0.547433589]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.06734, -0.15499, -0.23783], orientation: [0.538650681, 0.350976181, 0.625687775, 0.441798564]}
+    pose: {position: [0.19179, 0.22579, -0.14699], orientation: [0.794559578, 0.57054374, -0.203106581, -0.043619194]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

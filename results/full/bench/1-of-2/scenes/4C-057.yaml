@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 872942939
+# Made by: graspsynth scene --object C --seed 979139441
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.0178, -0.14717, 0.06662], orientation: [0.39706732, 0.524895175, -0.430992152, -0.61730735]}
+    pose: {position: [-0.20976, 0.03966, -0.03609], orientation: [0.645178894, 0.351175037, 0.660911421, -0.153676225]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.14949, -0.11076, 0.06242], orientation: [0.437234182, -0.57308935, 0.383518452, 0.577328731]}
+    pose: {position: [-0.19436, 0.24539, -0.08265], orientation: [0.871973691, 0.21604964, 0.435489979, -0.057731381]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.17338, 0.07704, 0.16841], orientation: [0.475063153, -0.29527275, -0.793542938, 0.239621807]}
+    pose: {position: [0.15574, -0.1116, 0.12882], orientation: [0.294759275, -0.04821363, 0.934208222, -0.195057461]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.16496, 0.21363, -0.16324], orientation: [0.067430284, -0.671969369, -0.209815506, -0.707027423]}
+    pose: {position: [0.07449, 0.13876, 0.11966], orientation: [0.41609064, 0.15014318, -0.895177816, -0.054610279]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.22568, 0.04957, 0.03853], orientation: [0.785110718, 0.137669286, -0.185957732, 0.574515491]}
+    pose: {position: [0.21778, 0.01765, -0.2403], orientation: [0.172383397, -0.264741392, 0.947712379, 0.045135432]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.16698, 0.11073, -0.07684], orientation: [0.381972231, 0.218379109, -0.87736218, 0.19142462]}
+    pose: {position: [0.02924, -0.21776, -0.24932], orientation: [0.814676592, -0.141804415, 0.358445754, 0.433255352]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.03875, 0.23366, 0.07715], orientation: [0.771014735, 0.164038596, -0.611093098, 0.072061384]}
+    pose: {position: [-0.21389, -0.1734, 0.09281], orientation: [0.402551095, 0.127585144, -0.811368056, -0.40417388]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.10135, -0.05554, 0.23542], orientation: [0.353672243, 0.620712045, -0.530116693, 0.456737116]}
+    pose: {position: [0.10063, -0.18419, -0.03398], orientation: [0.502408571, 0.049832148, 0.674980642, 0.538055311]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.17147, -0.09959, -0.07438], orientation: [0.283935292, -0.58516197, -0.416986007, 0.634892816]}
+    pose: {position: [-0.1446, 0.21005, 0.11765], orientation: [0.830203678, -0.298757792, 0.190262008, -0.430471837]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 890142537
+# Made by: graspsynth scene --object C --seed 865112110
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.15178, -0.05589, -0.18627], orientation: [0.727742114, 0.312115044, -0.551448557, -0.262450194]}
+    pose: {position: [0.03027, 0.02061, 0.1521], orientation: [0.208641252, 0.520035946, 0.825625252, 0.066139149]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.19276, -0.18548, -0.21434], orientation: [0.750839149, -0.508815399, 0.326885969, -0.265505228]}
+    pose: {position: [0.15188, 0.04227, -0.24634], orientation: [0.510332797, 0.056371808, -0.786738804, 0.342672889]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.17752, 0.04831, -0.08564], orientation: [0.117852151, 0.81745064, -0.152745571, -0.542728396]}
+    pose: {position: [0.0983, -0.18413, 0.07491], orientation: [0.222592605, 0.504896124, -0.648600818, -0.524260828]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.19693, -0.18577, 0.18782], orientation: [0.549552513, -0.119176256, 0.794780973, -0.2282811]}
+    pose: {position: [-0.17142, 0.16808, -0.23813], orientation: [0.9352561, -0.278251129, -0.154752936, -0.154673415]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.04282, 0.22842, 0.21109], orientation: [0.387305947, 0.581482943, 0.715019993, -0.024861617]}
+    pose: {position: [-0.10818, -0.17228, -0.00881], orientation: [0.247170056, 0.764159944, 0.015652234, 0.595585049]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.13322, 0.1716, -0.06238], orientation: [0.018724629, 0.954545896, -0.264052547, -0.136995519]}
+    pose: {position: [0.24765, 0.08076, 0.06764], orientation: [0.406552161, -0.19965866, 0.882535942, 0.126420218]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.15638, -0.22102, -0.08532], orientation: [0.531720204, -0.631866861, -0.212600767, -0.522320599]}
+    pose: {position: [-0.21189, 0.08335, 0.16112], orientation: [0.840804245, -0.464763665, 0.152094447, 0.23218578]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.24388, 0.22972, -0.11706], orientation: [0.240000296, 0.0417969, 0.547842641, -0.800325757]}
+    pose: {position: [-0.02866, 0.21277, 0.05551], orientation: [0.449847792, 0.467826172, 0.749764793, 0.128951121]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.05842, -0.20085, 0.14773], orientation: [0.269399297, -0.502146885, -0.744224417, 0.348428676]}
+    pose: {position: [0.02821, 0.22105, -0.19471], orientation: [0.273496526, 0.565503394, 0.220741967, -0.746108937]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

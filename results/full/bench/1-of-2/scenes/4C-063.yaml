@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 800969532
+# Made by: graspsynth scene --object C --seed 574144513
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.07862, 0.17899, -0.20884], orientation: [0.084631801, 0.505017942, -0.581576533, -0.632110017]}
+    pose: {position: [0.20704, 0.21737, -0.13444], orientation: [0.182912818, 0.819102283, 0.015224859, -0.543491081]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.07907, -0.16691, -0.00374], orientation: [0.786705248, -0.094075704, 0.280622024, 0.541752614]}
+    pose: {position: [-0.12128, 0.16932, -0.19516], orientation: [0.181557775, 0.241726659, -0.682905624, 0.665014967]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.12297, 0.10528, -0.1071], orientation: [0.605093958, 0.358055854, -0.435796369, 0.561906427]}
+    pose: {position: [0.03317, 0.1195, 0.21783], orientation: [0.514409907, -0.20587852, -0.552111214, -0.623032656]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.23886, -0.2053, -0.00523], orientation: [0.722459954, 0.487994641, 0.355173799, -0.337289812]}
+    pose: {position: [0.22848, -0.22326, -0.23385], orientation: [0.83895606, 0.052285432, -0.383412971, -0.382640114]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.06663, -0.18657, -0.23289], orientation: [0.742140176, 0.536762934, -0.063023839, 0.396410781]}
+    pose: {position: [-0.10667, -0.16223, -0.08381], orientation: [0.793795174, -0.337490203, 0.03075163, 0.505018734]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.21794, 0.2423, -0.10555], orientation: [0.210823765, 0.21359865, 0.016840597, 0.953753297]}
+    pose: {position: [-0.24123, 0.21667, 0.01887], orientation: [0.602961304, 0.609761013, -0.494906759, -0.140344121]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.19378, -0.161, 0.24378], orientation: [0.619322044, -0.567441411, -0.369515314, 0.397377508]}
+    pose: {position: [-0.23072, -0.23466, 0.11924], orientation: [0.548410125, 0.653339304, 0.181556189, 0.489317319]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.05807, 0.04024, -0.22364], orientation: [0.261296063, 0.605370791, -0.308278419, -0.685722239]}
+    pose: {position: [-0.0853, 0.20021, 0.21916], orientation: [0.102746053, 0.238835843, 0.362990176, -0.894784231]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.20853, -0.18572, 0.12029], orientation: [0.013165231, 0.682978292, -0.364832974, -0.63266439]}
+    pose: {position: [0.0693, -0.1535, -0.03243], orientation: [0.039159108, -0.461727368, -0.816756313, 0.343778312]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 837081535
+# Made by: graspsynth scene --object C --seed 76705675
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.18371, -0.09891, -0.19322], orientation: [0.511050654, 0.821215168, 0.211713185, -0.140037152]}
+    pose: {position: [0.12793, -0.13194, -0.01031], orientation: [0.271139087, -0.847679839, -0.193271055, -0.412999741]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.05849, -0.10598, -0.15616], orientation: [0.541009851, -0.569182565, 0.250508811, -0.566202159]}
+    pose: {position: [-0.19315, 0.22277, 0.16855], orientation: [0.566787252, -0.04176989, -0.806640612, -0.162291127]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.20625, 0.22492, 0.07212], orientation: [0.785409035, -0.005257586, 0.032712312, 0.618089727]}
+    pose: {position: [0.19127, -0.07411, -0.20969], orientation: [0.646364548, 0.745924664, 0.088402337, 0.134142809]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.09521, 0.20138, -0.24862], orientation: [0.581976478, 0.66295742, 0.303772076, -0.359879652]}
+    pose: {position: [-0.24897, 0.00545, 0.09161], orientation: [0.052761334, -0.440869606, 0.873249084, 0.200714399]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.01171, -0.24097, 0.07905], orientation: [0.103027657, -0.848963588, 0.163277345, -0.491921372]}
+    pose: {position: [0.20661, -0.24915, 0.15441], orientation: [0.527704742, -0.688570728, -0.05783606, -0.494017255]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.10314, 0.21645, 0.13023], orientation: [0.782384222, -0.619453385, -0.05595776, -0.031955625]}
+    pose: {position: [-0.00325, -0.18441, 0.24273], orientation: [0.545181473, -0.700680305, -0.414050199, -0.200964435]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.03906, 0.01651, 0.17212], orientation: [0.414373756, -0.373057961, -0.259961525, 0.788379448]}
+    pose: {position: [-0.24959, 0.12492, -0.05099], orientation: [0.489548463, -0.864337856, -0.091084942, 0.070469179]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.23842, -0.1583, 0.19988], orientation: [0.20249865, -0.781001623, 0.099153792, 0.582408179]}
+    pose: {position: [0.13473, 0.13863, -0.08199], orientation: [0.981819615, 0.082498537, 0.119911375, 0.121842098]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.21574, -0.02153, 0.17322], orientation: [0.732055736, 0.593122713, 0.270028716, -0.19845488]}
+    pose: {position: [0.01272, 0.08117, 0.21416], orientation: [0.180494127, -0.719677294, 0.206250147, 0.637924243]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

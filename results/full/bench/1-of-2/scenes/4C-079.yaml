@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 491158322
+# Made by: graspsynth scene --object C --seed 549791348
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.11416, 0.2373, -0.14753], orientation: [0.662661324, 0.124850625, -0.587919614, 0.446814076]}
+    pose: {position: [0.19063, -0.11585, -0.06091], orientation: [0.108546295, 0.905756594, 0.363099828, 0.189687133]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.13094, -0.1278, -0.18685], orientation: [0.323361636, -0.888337213, -0.324999102, -0.025881097]}
+    pose: {position: [0.13098, 0.02376, -0.23429], orientation: [0.595221535, 0.399688839, -0.466558371, -0.51796085]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.08008, -0.04829, 0.18942], orientation: [0.813724183, -0.109785622, -0.160968794, 0.547621327]}
+    pose: {position: [-0.2405, 0.08213, -0.12353], orientation: [0.620539391, 0.525855219, -0.187694067, 0.5506161]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.05022, 0.05707, -0.17258], orientation: [0.122158617, 0.673118751, 0.707518656, 0.177216735]}
+    pose: {position: [0.23833, 0.0355, 0.21577], orientation: [0.05478096, -0.984531986, 0.056470564, 0.156546769]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.09038, -0.18876, 0.08713], orientation: [0.264017235, 0.232851422, 0.506528579, -0.787085709]}
+    pose: {position: [0.12025, 0.16273, -0.0323], orientation: [0.37465155, 0.905508184, -0.171294454, 0.101731782]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.23182, 0.04317, 0.05307], orientation: [0.152468887, -0.796317947, -0.127320936, 0.57133208]}
+    pose: {position: [-0.18159, -0.23989, -0.03811], orientation: [0.712492755, -0.384609755, -0.586209868, 0.02806067]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.04833, 0.11889, -0.0514], orientation: [0.364105047, -0.365841049, -0.844808975, -0.14101644]}
+    pose: {position: [-0.08113, 0.08226, 0.08326], orientation: [0.040044328, 0.462500392, 0.519439353, 0.717406857]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.10614, -0.16832, -0.0718], orientation: [0.012022451, 0.661173108, 0.459079259, -0.59325527]}
+    pose: {position: [0.08622, -0.2296, -0.04953], orientation: [0.023275021, 0.115353054, -0.433357568, 0.893506108]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.22156, 0.22837, -0.19756], orientation: [0.580867862, -0.375690051, 0.010994324, -0.722030911]}
+    pose: {position: [-0.01279, 0.22221, -0.23072], orientation: [0.390336186, 0.273395433, -0.239653147, -0.845848076]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

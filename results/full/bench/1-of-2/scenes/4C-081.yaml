@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 522602007
+# Made by: graspsynth scene --object C --seed 807341640
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.17837, -0.11035, 0.08219], orientation: [0.625193917, 0.104358997, -0.577215256, -0.51484397]}
+    pose: {position: [-0.23641, 0.01774, 0.08399], orientation: [0.110328318, 0.314482562, -0.84476988, -0.41867915]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.1779, -0.01121, -0.17449], orientation: [0.74620132, 0.318990565, -0.147931168, 0.565283097]}
+    pose: {position: [0.17406, -0.13759, 0.13983], orientation: [0.36771654, 0.221688789, 0.892701533, -0.136830549]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.16851, -0.19872, 0.09723], orientation: [0.600929702, -0.510284119, -0.506139333, 0.349737882]}
+    pose: {position: [-0.16178, -0.0231, -0.04493], orientation: [0.666611281, 0.550083662, -0.414275134, -0.285330471]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.1894, -0.0555, 0.24743], orientation: [0.384546167, -0.623479464, 0.675232549, -0.086363228]}
+    pose: {position: [0.07592, 0.01068, 0.19178], orientation: [0.710572481, -0.278061089, 0.116058133, 0.635845335]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.17193, 0.21291, -0.01111], orientation: [0.143879986, -0.574272924, 0.797313063, 0.117477818]}
+    pose: {position: [0.19648, 0.10728, -0.15667], orientation: [0.318773976, -0.930729719, -0.062114985, 0.168128141]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.04136, -0.19118, -0.23266], orientation: [0.727512137, -0.116745256, -0.298752274, -0.606501207]}
+    pose: {position: [-0.06173, -0.13687, 0.22928], orientation: [0.018315832, 0.400863207, 0.135851796, -0.905824215]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.14956, 0.22002, 0.18106], orientation: [0.28524666, 0.509039358, 0.216361764, 0.782752108]}
+    pose: {position: [-0.08999, 0.10612, 0.21565], orientation: [0.920898541, -0.132398119, -0.040097078, 0.36442947]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.05613, 0.24882, -0.08758], orientation: [0.450895362, -0.748237741, -0.075006353, -0.48084062]}
+    pose: {position: [-0.0183, -0.203, -0.22632], orientation: [0.163699667, 0.645146353, -0.057656069, -0.744086272]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.10069, 0.19281, 0.22331], orientation: [0.281117629, -0.456037772, 0.79251518, -0.291413997]}
+    pose: {position: [0.23346, -0.11596, -0.17831], orientation: [0.697557815, 0.354966473, 0.024951342, 0.621923893]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 400217608
+# Made by: graspsynth scene --object C --seed 369335817
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.1326, -0.06307, -0.18659], orientation: [0.351474837, -0.440051214, -0.009535374, -0.826274437]}
+    pose: {position: [-0.14531, -0.1483, 0.23279], orientation: [0.566230347, 0.777315973, -0.110075563, -0.251090507]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.11745, -0.08218, -0.06376], orientation: [0.711205756, -0.597457113, 0.307429158, 0.206684984]}
+    pose: {position: [0.08095, 0.06065, -0.24766], orientation: [0.624433856, -0.619603463, 0.433476985, 0.195631315]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.19187, 0.14263, 0.08112], orientation: [0.6983528, -0.374913439, -0.491714461, 0.360499888]}
+    pose: {position: [-0.19689, -0.00138, 0.24393], orientation: [0.108487627, -0.965005281, 0.227761186, 0.07155476]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.11096, 0.23023, -0.15379], orientation: [0.502844273, -0.636497237, -0.462838748, 0.357490136]}
+    pose: {position: [-0.05076, 0.1468, 0.11609], orientation: [0.189707189, -0.757438733, 0.109860633, -0.615002756]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.01769, 0.20277, 0.13574], orientation: [0.198291877, 0.9706247, -0.03288314, 0.132237369]}
+    pose: {position: [0.24709, -0.04093, 0.03975], orientation: [0.135451167, -0.545039115, 0.290062243, -0.774886598]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.18086, -0.17142, 0.08328], orientation: [0.20093301, -0.025517319, 0.869194401, -0.451083014]}
+    pose: {position: [-0.07055, -0.12133, -0.01534], orientation: [0.022245534, -0.425332488, -0.899245211, -0.099777061]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.1625, 0.05885, 0.24505], orientation: [0.031985607, 0.741335395, 0.670030794, -0.021388983]}
+    pose: {position: [-0.22427, -0.15462, 0.1005], orientation: [0.357965602, 0.122631238, 0.023088533, 0.925358918]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.1053, 0.18321, -0.24444], orientation: [0.252580187, 0.953087271, 0.138246707, -0.09335819]}
+    pose: {position: [0.00157, 0.23577, 0.04855], orientation: [0.76184475, -0.007462388, -0.59584758, -0.253973525]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.20638, 0.03164, -0.12889], orientation: [0.14017007, 0.838701429, 0.021053426, -0.52582223]}
+    pose: {position: [-0.00515, 0.18252, -0.08771], orientation: [0.490411039, -0.361657609, 0.540423177, -0.580209941]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 184717107
+# Made by: graspsynth scene --object C --seed 841404959
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.11796, -0.01718, 0.19132], orientation: [0.900886316, 0.112162446, 0.090875209, -0.409347197]}
+    pose: {position: [0.00673, -0.23912, -0.24911], orientation: [0.930948369, -0.344501317, -0.075527473, -0.09460221]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.24854, 0.19208, -0.13839], orientation: [0.448744893, 0.446280793, -0.72812179, 0.263249186]}
+    pose: {position: [0.13667, 0.02265, -0.16066], orientation: [0.626501171, 0.306853768, 0.26953961, -0.663841432]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.08829, -0.21053, 0.04117], orientation: [0.055212472, -0.144268724, 0.311579894, -0.93757991]}
+    pose: {position: [0.08139, -0.09769, 0.21896], orientation: [0.590769591, 0.292535689, -0.447277114, 0.604447967]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.1889, -0.06044, -0.09644], orientation: [0.400582848, -0.81346376, 0.077938351, -0.41441007]}
+    pose: {position: [-0.21433, 0.01525, -0.09566], orientation: [0.024504639, 0.719014253, -0.591324598, 0.364353189]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.03289, 0.1182, -0.19556], orientation: [0.242902831, -0.116344447, 0.708412344, -0.652391091]}
+    pose: {position: [-0.12451, 0.20527, 0.05023], orientation: [0.802442312, 0.004526333, -0.584495941, 0.120126362]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.21389, -0.02927, -0.23092], orientation: [0.03539244, 0.683533222, -0.710516153, -0.163390658]}
+    pose: {position: [0.23587, -0.15793, 0.13251], orientation: [0.868819995, 0.251132353, -0.382852023, 0.188437485]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.2098, -0.05019, -0.24789], orientation: [0.204063913, -0.770733581, -0.397214066, -0.454476239]}
+    pose: {position: [-0.08421, 0.21179, -0.18956], orientation: [0.569603679, -0.591529966, -0.475537298, -0.315449247]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.23092, 0.09861, 0.22703], orientation: [0.597076031, 0.155055943, 0.040215779, -0.786028345]}
+    pose: {position: [0.21449, -0.10447, -0.06995], orientation: [0.566204886, 0.716500848, -0.029570807, -0.4064039]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.06753, -0.1804, -0.08118], orientation: [0.893127865, 0.148526182, 0.32311297, 0.275428029]}
+    pose: {position: [-0.24815, 0.22887, -0.19508], orientation: [0.760208669, -0.62287134, -0.084129275, -0.164427304]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 397762068
+# Made by: graspsynth scene --object D --seed 721022443
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.03039, 0.11599, -0.21015], orientation: [0.317870733, -0.61536209, 0.693989462, -0.19663754]}
+    pose: {position: [-0.19831, 0.06688, 0.07317], orientation: [0.285833885, 0.606588724, 0.303993402, -0.676710515]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.24816, -0.2165, 0.12674], orientation: [0.601836588, -0.67354766, 0.097930899, -0.417774831]}
+    pose: {position: [-0.07066, 0.1791, -0.18598], orientation: [0.46907116, -0.054646127, -0.737289734, -0.483104435]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.12073, -0.10974, 0.10903], orientation: [0.172612073, -0.117516997, -0.446179082, -0.870240803]}
+    pose: {position: [0.16064, 0.00424, -0.10894], orientation: [0.81484564, 0.310822164, 0.014210084, 0.489095327]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.24823, 0.0837, 0.09486], orientation: [0.6107824, -0.723276415, -0.097658536, -0.307048688]}
+    pose: {position: [-0.22271, -0.09554, 0.21456], orientation: [0.617032193, 0.424662063, 0.525435886, -0.403547438]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.24852, 0.21401, -0.12172], orientation: [0.180726118, -0.885668035, 0.379760422, 0.196754222]}
+    pose: {position: [-0.2303, -0.17143, -0.19428], orientation: [0.123554901, -0.2077271, 0.902072689, 0.357559088]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.04951, 0.23473, 0.20322], orientation: [0.235618741, -0.392861904, -0.259599966, -0.850147746]}
+    pose: {position: [0.21842, -0.18113, 0.03931], orientation: [0.361994528, 0.807134812, -0.438157449, 0.159722906]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.02019, 0.22175, -0.10346], orientation: [0.602982812, -0.290961502, -0.436085224, 0.601317562]}
+    pose: {position: [0.19595, 0.19625, -0.02146], orientation: [0.257662889, 0.391383525, -0.336767405, -0.816710773]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.15617, -0.1148, 0.03412], orientation: [0.373907159, 0.149408349, 0.141471291, 0.904354165]}
+    pose: {position: [-0.08401, 0.16334, 0.12686], orientation: [0.61022559, -0.180902161, 0.590270456, -0.496467448]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.2477, 0.00478, -0.24057], orientation: [0.057661913, -0.315513079, 0.737188894, 0.594709286]}
+    pose: {position: [0.23805, -0.09305, -0.23798], orientation: [0.732583462, -0.426743186, -0.498679161, -0.180363019]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 73015546
+# Made by: graspsynth scene --object D --seed 773699178
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.13711, -0.04024, 0.22598], orientation: [0.695323559, -0.717108378, 0.041132159, -0.024266599]}
+    pose: {position: [-0.12455, -0.08887, 0.01563], orientation: [0.287101719, -0.365952578, -0.743638421, -0.480263691]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.23234, 0.05795, 0.21621], orientation: [0.020098349, -0.005522284, 0.284771947, -0.958368665]}
+    pose: {position: [-0.22596, 0.1696, -0.11804], orientation: [0.666924084, 0.70358437, 0.062690494, -0.237173358]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.10823, 0.01074, -0.21336], orientation: [0.210053703, -0.196635807, 0.646049636, -0.706987743]}
+    pose: {position: [0.03828, -0.06531, 0.22669], orientation: [0.537704529, -0.804523672, -0.180756439, -0.175905116]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.24327, 0.22392, 0.1653], orientation: [0.00376013, 0.451518344, 0.88544402, 0.110026968]}
+    pose: {position: [0.18127, -0.01876, -0.0899], orientation: [0.397593664, -0.486485971, -0.759870462, -0.166875881]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.04979, -0.06222, 0.1519], orientation: [0.777075699, -0.30827522, 0.419862487, 0.353320305]}
+    pose: {position: [-0.16524, -0.19891, 0.17029], orientation: [0.353710265, -0.470767731, 0.801066909, -0.107510925]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.23926, 0.02139, 0.07835], orientation: [0.831408548, -0.380878118, -0.127990792, -0.383809905]}
+    pose: {position: [-0.15197, 0.00547, 0.19625], orientation: [0.433282071, 0.807960078, -0.127907434, 0.378294656]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.17455, -0.197, -0.13751], orientation: [0.645384507, 0.694283142, -0.028347772, 0.317247789]}
+    pose: {position: [0.1339, -0.11183, 0.04147], orientation: [0.49966165, 0.764008783, -0.349702984, 0.21056267]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.19592, 0.21248, 0.01539], orientation: [0.210764668, 0.676638116, 0.264457224, 0.654065357]}
+    pose: {position: [0.15422, 0.04337, 0.10408], orientation: [0.209854635, -0.110399677, 0.964516839, -0.116104311]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.06087, 0.22422, -0.1837], orientation: [0.140706449, -0.934714917, 0.303283822, -0.120534817]}
+    pose: {position: [-0.22073, 0.03038, -0.24281], orientation: [0.505462883, -0.316662317, 0.55803842, 0.576910195]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 361867867
+# Made by: graspsynth scene --object D --seed 795552801
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.0024, -0.15586, -0.20837], orientation: [0.102721111, 0.430737655, 0.896394672, 0.019749375]}
+    pose: {position: [-0.21416, 0.15146, 0.0854], orientation: [0.844656827, -0.264243753, -0.227880304, 0.405956463]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.21708, -0.11428, -0.03337], orientation: [0.155726031, -0.712132024, -0.620730567, -0.288636357]}
+    pose: {position: [0.15296, -0.22302, -0.21807], orientation: [0.875950333, -0.256289929, 0.137268458, -0.384946564]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.07337, -0.06089, 0.09474], orientation: [0.541919291, 0.816135738, -0.099970128, -0.173930768]}
+    pose: {position: [0.19609, -0.11227, 0.20768], orientation: [0.111746922, -0.95496546, 0.274842703, 0.003883855]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.00728, 0.24455, 0.08773], orientation: [0.418728389, 0.40298522, 0.693641362, -0.425595007]}
+    pose: {position: [0.06537, 0.18505, -0.11101], orientation: [0.186667265, -0.904220478, 0.366410474, -0.115256339]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.17087, 0.02472, -0.02744], orientation: [0.420629701, -0.627182406, -0.106869752, -0.646754776]}
+    pose: {position: [-0.14639, -0.09151, -0.18019], orientation: [0.433556708, 0.764030074, 0.097997852, -0.467635592]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.0765, -0.03797, 0.23659], orientation: [0.812248114, -0.327172189, 0.102241137, -0.471972573]}
+    pose: {position: [-0.12531, -0.10608, 0.11058], orientation: [0.199803888, -0.274522137, -0.846232459, 0.410617374]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.07748, -0.2163, -0.07346], orientation: [0.130178164, -0.868084492, -0.433008041, 0.204907286]}
+    pose: {position: [0.20334, -0.14744, 0.02675], orientation: [0.135879124, 0.87482733, 0.430517676, 0.175694443]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.1221, -0.20558, -0.21678], orientation: [0.086213326, 0.402554339, 0.896168561, 0.16552697]}
+    pose: {position: [-0.18218, -0.20696, 0.1738], orientation: [0.418876953, -0.386829167, -0.56653692, -0.594929586]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.17787, 0.14503, -0.22996], orientation: [0.013760972, 0.973081099, 0.000699978, -0.230050689]}
+    pose: {position: [0.04244, 0.05927, 0.20223], orientation: [0.01398458, 0.025394383, 0.910454637, 0.412591699]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 26975254
+# Made by: graspsynth scene --object D --seed 69346543
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.05396, -0.23211, 0.07362], orientation: [0.517740087, -0.154234134, -0.107120822, -0.834674885]}
+    pose: {position: [-0.16904, -0.02386, 0.08973], orientation: [0.120074484, 0.04933193, -0.755070891, 0.642663542]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.10103, -0.17089, 0.0272], orientation: [0.640462293, -0.201121903, 0.732392736, -0.113837214]}
+    pose: {position: [-0.10281, -0.08568, 0.23957], orientation: [0.147535439, -0.898325027, -0.308057264, 0.276308094]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.23214, 0.02761, -0.07538], orientation: [0.644711015, -0.181024642, -0.736629615, -0.094628731]}
+    pose: {position: [0.02877, -0.17005, 0.06189], orientation: [0.385315296, -0.549944544, 0.634131478, -0.383367173]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.16935, 0.20558, -0.2361], orientation: [0.110221872, -0.249155451, -0.413005033, -0.869022176]}
+    pose: {position: [-0.20192, 0.11533, 0.03175], orientation: [0.830198215, -0.173338542, -0.131746193, 0.513193545]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.05557, 0.23749, 0.18591], orientation: [0.151452189, -0.89869351, 0.158119467, 0.380013741]}
+    pose: {position: [-0.02705, 0.14372, 0.23934], orientation: [0.294315146, 0.215538693, -0.768348311, 0.525892137]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.18484, 0.24184, 0.09739], orientation: [0.08440726, -0.835149652, 0.541093124, -0.051173268]}
+    pose: {position: [0.19963, 0.09173, 0.0047], orientation: [0.571569515, -0.06770923, 0.291278223, -0.764120898]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.01067, 0.17763, -0.17475], orientation: [0.251369746, -0.830481575, 0.439555258, 0.232174028]}
+    pose: {position: [-0.14292, -0.01818, -0.17546], orientation: [0.271511815, -0.805401602, -0.507792609, -0.140556962]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.03138, -0.21368, -0.11964], orientation: [0.424084102, 0.809820774, -0.368999358, -0.167876333]}
+    pose: {position: [0.08153, -0.1028, -0.14504], orientation: [0.505264989, -0.788963151, 0.228124727, -0.264959517]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.24293, -0.09304, -0.24439], orientation: [0.639270107, 0.002477865, 0.1800477, -0.747603114]}
+    pose: {position: [-0.20956, -0.21915, 0.13604], orientation: [0.719967004, 0.222518502, 0.160448903, 0.63748661]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 189655809
+# Made by: graspsynth scene --object D --seed 282093613
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.13397, -0.2376, -0.23344], orientation: [0.585643307, 0.620659117, -0.411383667, 0.320261856]}
+    pose: {position: [-0.23289, -0.22263, 0.20514], orientation: [0.840533281, -0.136684532, -0.040939482, -0.522632854]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.12372, -0.04765, -0.00527], orientation: [0.570054911, -0.572245265, -0.389086662, -0.442926997]}
+    pose: {position: [0.22416, -0.24294, -0.1576], orientation: [0.684005734, 0.213768199, -0.637360099, 0.283216203]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.14866, -0.24798, 0.12263], orientation: [0.402151932, 0.610308848, 0.141254549, 0.667715572]}
+    pose: {position: [-0.17128, -0.03099, 0.06312], orientation: [0.662109624, -0.467106602, -0.576311383, -0.106242455]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.00881, 0.24447, -0.10191], orientation: [0.437036082, -0.661710127, -0.347542684, -0.500353128]}
+    pose: {position: [-0.02289, 0.02629, -0.23992], orientation: [0.201201868, -0.174816236, -0.517560068, -0.813073593]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.19692, 0.22587, -0.22539], orientation: [0.229623653, 0.351601148, 0.3128957, -0.851907209]}
+    pose: {position: [-0.24617, -0.22506, -0.04326], orientation: [0.773816549, -0.428195939, 0.225430961, -0.408701686]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.17786, 0.03222, 0.05782], orientation: [0.348966576, -0.731539069, -0.458933925, 0.363940343]}
+    pose: {position: [0.17925, 0.20748, -0.12381], orientation: [0.824702423, 0.398943106, -0.354107589, -0.187931175]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.19345, -0.20608, -0.03968], orientation: [0.149546329, 0.341824635, 0.289177278, 0.881571504]}
+    pose: {position: [0.18816, 0.0755, 0.16377], orientation: [0.685234953, 0.135590245, -0.453001803, -0.55394739]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.1214, 0.08838, -0.24917], orientation: [0.040582385, 0.102301413, -0.910635204, 0.398285093]}
+    pose: {position: [0.23434, -0.12465, 0.02961], orientation: [0.389915974, 0.861369179, -0.008831792, -0.325469922]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.21442, 0.18354, 0.22958], orientation: [0.844071847, -0.358696752, -0.300133146, -0.262296498]}
+    pose: {position: [0.02618, -0.13034, 0.12736], orientation: [0.555671174, 0.458321579, -0.594502904, -0.357403377]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 872192078
+# Made by: graspsynth scene --object D --seed 992109840
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.2325, -0.127, 0.16894], orientation: [0.011497432, -0.971315738, -0.044892377, 0.233234263]}
+    pose: {position: [-0.04038, -0.05555, 0.12991], orientation: [0.394505071, -0.835892719, -0.365161915, -0.110931902]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.13971, 0.02775, 0.21466], orientation: [0.482555503, -0.255368659, -0.103500303, 0.831393242]}
+    pose: {position: [-0.06873, 0.09412, -0.18551], orientation: [0.480709047, 0.804263131, 0.117151301, -0.329173512]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.15398, 0.21795, 0.10954], orientation: [0.031948407, 0.140006579, -0.072219169, -0.986996377]}
+    pose: {position: [0.24202, 0.18017, -0.02511], orientation: [0.336305117, -0.929364637, 0.091165893, 0.121938594]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.15111, 0.08938, -0.13], orientation: [0.100140864, -0.169990895, -0.577349454, 0.792302033]}
+    pose: {position: [-0.14121, 0.02766, 0.20813], orientation: [0.281684464, 0.498282692, 0.803638857, -0.162888946]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.24413, 0.20596, -0.0853], orientation: [0.165390832, 0.687781529, 0.336682168, 0.621488181]}
+    pose: {position: [0.01817, -0.21821, -0.20445], orientation: [0.263778301, -0.690345708, -0.668161835, -0.086044024]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.14047, -0.22393, 0.23503], orientation: [0.585583425, -0.606983001, -0.369395218, -0.390142104]}
+    pose: {position: [-0.23696, -0.06629, 0.05227], orientation: [0.892050357, 0.069605321, 0.43302062, 0.109061462]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.09713, 0.07946, 0.18626], orientation: [0.414979592, -0.537855526, 0.529277604, 0.508299704]}
+    pose: {position: [0.24452, 0.02728, 0.18853], orientation: [0.117350367, -0.138959751, 0.780067656, 0.598676483]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.18029, 0.24761, -0.23359], orientation: [0.400642181, -0.710071413, 0.562394714, -0.137828214]}
+    pose: {position: [-0.20849, -0.21936, -0.06521], orientation: [0.842293146, 0.462003275, 0.024903373, -0.276541232]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.02543, 0.20786, -0.17342], orientation: [0.576880814, 0.055945315, 0.496280458, -0.646362402]}
+    pose: {position: [0.17468, -0.09353, -0.2084], orientation: [0.878743484, -0.355151189, -0.133043094, -0.289787953]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 997397460
+# Made by: graspsynth scene --object D --seed 672061222
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.16857, -0.04055, 0.11061], orientation: [0.35871166, 0.025636657, -0.580691217, -0.730387854]}
+    pose: {position: [0.03058, 0.21415, 0.13508], orientation: [0.89453439, -0.323846508, 0.205687577, -0.229399837]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.21872, -0.24872, -0.0431], orientation: [0.14463411, 0.58982664, -0.259835485, -0.750780281]}
+    pose: {position: [0.14315, 0.05114, 0.13309], orientation: [0.245076024, -0.103984699, 0.656702313, -0.705596908]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.05092, -0.23964, -0.17183], orientation: [0.537794225, -0.189572307, -0.70873295, 0.415376114]}
+    pose: {position: [-0.10125, 0.11548, 0.24284], orientation: [0.803128846, 0.427900057, 0.291704108, -0.294608743]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.21222, 0.17703, 0.19412], orientation: [0.504109252, 0.082580121, 0.141657483, -0.847931332]}
+    pose: {position: [0.19347, -0.19039, -0.03828], orientation: [0.086326988, -0.155614534, 0.220113046, -0.959104799]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.02926, 0.07007, -0.18263], orientation: [0.646368473, 0.556995689, 0.320779707, 0.411173903]}
+    pose: {position: [0.12444, 0.18217, -0.24465], orientation: [0.04420854, -0.215177799, -0.234820035, 0.946891584]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.10999, -0.17028, 0.23933], orientation: [0.536060091, -0.189092568, -0.100419609, -0.816577909]}
+    pose: {position: [-0.23291, -0.14923, 0.20728], orientation: [0.728901233, 0.268665859, 0.346812935, 0.525587706]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.04196, -0.23696, 0.02173], orientation: [0.713131437, -0.176936457, -0.672792778, -0.086527]}
+    pose: {position: [-0.12841, -0.22493, -0.0071], orientation: [0.02391702, 0.764292901, -0.205454441, 0.610796864]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.21698, 0.21077, 0.00418], orientation: [0.678848172, -0.238832839, -0.231639798, -0.654573936]}
+    pose: {position: [-0.14393, -0.1239, -0.18228], orientation: [0.961934085, -0.252179568, 0.104625228, 0.011909801]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.0532, 0.07963, 0.17353], orientation: [0.436106784, 0.648084148, -0.3356912, 0.526411653]}
+    pose: {position: [0.00515, -0.0475, 0.23847], orientation: [0.38255236, 0.328430521, -0.824853882, 0.255740411]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 2142330
+# Made by: graspsynth scene --object D --seed 152985767
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.21731, 0.11035, 0.11466], orientation: [0.025227319, 0.838774352, 0.542712009, -0.035844727]}
+    pose: {position: [0.14484, 0.10512, -0.0373], orientation: [0.314447553, 0.378848997, -0.869457437, 0.040496163]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.14648, 0.06579, 0.23838], orientation: [0.114871476, 0.062355191, 0.625062421, -0.76955399]}
+    pose: {position: [0.19047, 0.00873, 0.21341], orientation: [0.434513734, -0.560644855, 0.079754227, -0.70036735]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.13017, 0.02349, -0.23935], orientation: [0.264014921, 0.382557445, 0.857628796, 0.220042658]}
+    pose: {position: [0.0643, 0.22033, -0.16918], orientation: [0.049334695, -0.735743985, -0.565196022, 0.36986529]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.12004, -0.04757, -0.14646], orientation: [0.352767482, -0.689523915, -0.557758682, 0.298357382]}
+    pose: {position: [0.02255, 0.22998, 0.14111], orientation: [0.66572733, -0.262351813, 0.561898714, -0.415028292]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.23444, -0.22038, -0.09187], orientation: [0.084742646, -0.696429666, 0.497440348, 0.510252393]}
+    pose: {position: [0.17064, -0.23881, -0.23562], orientation: [0.499356799, 0.538114413, -0.678536188, -0.025774157]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.20347, 0.1772, 0.01226], orientation: [0.636031631, 0.237527151, 0.265226008, 0.684616522]}
+    pose: {position: [-0.21161, -0.13898, 0.18406], orientation: [0.819429866, -0.401109143, -0.32837532, -0.244572686]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.0939, -0.17957, 0.18554], orientation: [0.561682437, 0.594795095, -0.175371384, 0.547701116]}
+    pose: {position: [-0.22497, 0.10817, 0.04001], orientation: [0.360707198, 0.627572755, 0.681955467, 0.104783089]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.08926, 0.21357, 0.18802], orientation: [0.348523589, 0.664086682, 0.337803611, -0.56869052]}
+    pose: {position: [-0.08624, 0.19117, 0.0778], orientation: [0.456090474, 0.029832608, -0.660681967, -0.595475301]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.15067, 0.19933, -0.14011], orientation: [0.273603209, -0.708116407, -0.058931592, -0.648258826]}
+    pose: {position: [-0.1503, 0.21832, -0.18752], orientation: [0.078226759, -0.13283164, -0.915112669, 0.372565608]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

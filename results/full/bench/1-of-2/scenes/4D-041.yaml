@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 735901007
+# Made by: graspsynth scene --object D --seed 604179383
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.05284, 0.16354, 0.10447], orientation: [0.158908979, -0.094662746, -0.80151187, 0.568652462]}
+    pose: {position: [-0.22837, 0.01188, 0.07716], orientation: [0.626674064, 0.364609434, 0.526279528, 0.444262802]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.01338, -0.24179, 0.19236], orientation: [0.071162457, -0.893284082, 0.194402272, 0.39898272]}
+    pose: {position: [0.24664, 0.21253, -0.23609], orientation: [0.833103757, -0.340705843, -0.078527873, -0.428591918]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.0299, -0.14614, -0.17317], orientation: [0.624573246, -0.022304854, 0.549313704, -0.554675769]}
+    pose: {position: [0.01536, -0.03518, -0.24123], orientation: [0.178733022, 0.285414923, -0.900709719, -0.274435476]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.15551, 0.21494, -0.17853], orientation: [0.037026294, 0.128366033, -0.081409585, -0.98768603]}
+    pose: {position: [0.21266, 0.21519, -0.02427], orientation: [0.346103955, 0.29549905, -0.888623429, 0.05692772]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.18034, 0.03525, 0.10696], orientation: [0.332907276, -0.504793952, -0.640199491, -0.473814756]}
+    pose: {position: [-0.07842, -0.1664, 0.12423], orientation: [0.287284719, -0.356965265, 0.331679016, -0.824640722]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.12912, -0.02688, 0.10453], orientation: [0.14151651, -0.803394391, -0.554861986, -0.16327494]}
+    pose: {position: [0.22765, -0.09409, 0.21596], orientation: [0.212025246, -0.023661203, -0.968242298, 0.130354501]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.02908, -0.18482, 0.03358], orientation: [0.615061007, -0.569123637, 0.094653093, -0.537437471]}
+    pose: {position: [0.00331, -0.20466, -0.22975], orientation: [0.499465894, 0.354540179, 0.736190109, -0.287852751]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.11847, 0.07782, -0.16067], orientation: [0.547029865, -0.54187066, -0.301230607, 0.562489676]}
+    pose: {position: [0.16921, -0.18333, 0.16438], orientation: [0.136718558, -0.857547824, -0.464267461, -0.17428566]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.11208, 0.12415, -0.21607], orientation: [0.266039021, -0.864082625, -0.199347804, -0.377948291]}
+    pose: {position: [-0.14009, 0.16175, -0.10291], orientation: [0.021394814, -0.598647614, 0.800023335, 0.033555332]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

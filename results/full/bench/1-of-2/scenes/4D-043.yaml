@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 916961137
+# Made by: graspsynth scene --object D --seed 220364385
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.13693, 0.15887, -0.13188], orientation: [0.045099865, 0.275743248, -0.951786604, 0.126625133]}
+    pose: {position: [-0.2218, 0.17349, 0.16888], orientation: [0.670160895, -0.305612247, -0.533652214, 0.415572911]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.1955, 0.10214, 0.22788], orientation: [0.098004801, -0.867777082, 0.08834552, 0.479116962]}
+    pose: {position: [0.14616, -0.11434, -0.02388], orientation: [0.693695801, 0.314082461, 0.488855335, -0.425627542]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.0143, -0.17265, -0.19596], orientation: [0.111423033, 0.940120341, -0.320183091, 0.035234085]}
+    pose: {position: [0.24972, 0.23848, -0.01515], orientation: [0.044750627, 0.954964433, -0.138566569, -0.258533592]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.1634, 0.03683, -0.24363], orientation: [0.670567395, 0.465122388, -0.553695001, 0.165597038]}
+    pose: {position: [0.09939, -0.03976, -0.2072], orientation: [0.21829012, 0.222477461, 0.546470843, -0.777317709]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.2045, -0.17612, 0.13319], orientation: [0.39994035, -0.199437053, 0.858796396, 0.250482193]}
+    pose: {position: [0.02574, -0.15211, 0.20777], orientation: [0.649963612, 0.545785349, 0.399263564, 0.346776965]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.18709, 0.02801, 0.07627], orientation: [0.539121146, -0.739461823, -0.007359033, 0.403101038]}
+    pose: {position: [0.02345, 0.23107, 0.20984], orientation: [0.503982123, 0.775836343, 0.181411015, 0.333421703]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.07688, 0.08216, 0.23021], orientation: [0.041176152, 0.081813025, 0.927556535, -0.362284456]}
+    pose: {position: [-0.20334, -0.14882, -0.17562], orientation: [0.728244386, 0.512340211, 0.431837816, -0.143818371]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.19707, -0.18009, 0.16831], orientation: [0.062472611, -0.59756817, 0.17058113, -0.780968331]}
+    pose: {position: [-0.08525, 0.12795, -0.20418], orientation: [0.202153759, 0.588619146, -0.512946862, -0.591224894]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.00078, 0.16145, -0.10964], orientation: [0.082140728, -0.206092222, -0.854384221, 0.46990052]}
+    pose: {position: [0.14787, 0.15156, -0.0018], orientation: [0.653450674, 0.131599925, 0.540898878, -0.512944519]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 124144428
+# Made by: graspsynth scene --object D --seed 121428327
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.24962, 0.07102, 0.09585], orientation: [0.49530446, 0.838173309, -0.002780758, -0.228322717]}
+    pose: {position: [-0.00748, -0.22343, 0.18808], orientation: [0.42154058, 0.811678669, 0.404242906, 0.00830363]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.04149, -0.15103, 0.22635], orientation: [0.346330501, -0.503303189, 0.711116087, -0.347929585]}
+    pose: {position: [-0.11024, -0.06356, -0.2425], orientation: [0.587711496, 0.628737897, 0.403471307, -0.310636056]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.03493, -0.22157, -0.2194], orientation: [0.503764692, -0.815592161, -0.056254179, -0.279044852]}
+    pose: {position: [0.18554, 0.13863, -0.09589], orientation: [0.787853424, -0.436203122, -0.105015425, -0.421883372]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.22034, 0.16107, -0.23048], orientation: [0.755942036, -0.178088313, -0.408308781, 0.47970838]}
+    pose: {position: [-0.13735, 0.00289, 0.13597], orientation: [0.514083995, -0.814976008, -0.21028327, -0.16526554]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.18127, 0.20862, 0.06978], orientation: [0.164545159, 0.894832805, 0.412408008, -0.046030179]}
+    pose: {position: [-0.13895, 0.23413, 0.01181], orientation: [0.653191773, -0.587776301, 0.213122797, -0.427127851]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.15894, -0.14643, -0.23183], orientation: [0.794548362, 0.042358006, 0.384182331, -0.468297594]}
+    pose: {position: [0.08009, 0.22576, -0.01522], orientation: [0.797564645, -0.17029446, -0.576465808, -0.050770139]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.20304, -0.04104, 0.04615], orientation: [0.234026837, -0.445847986, 0.862546078, -0.049651546]}
+    pose: {position: [-0.23062, 0.18316, -0.24765], orientation: [0.824921926, -0.041268478, -0.506323434, 0.247865506]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.20109, 0.2236, -0.21987], orientation: [0.462961878, -0.524725442, 0.079031873, 0.709988361]}
+    pose: {position: [0.16846, 0.1026, 0.14016], orientation: [0.388423011, -0.661162271, -0.640880907, 0.035548266]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.11435, -0.09173, 0.03393], orientation: [0.80489301, -0.550019708, -0.192546018, -0.112033896]}
+    pose: {position: [0.19581, -0.2434, 0.14471], orientation: [0.681068861, -0.728313712, -0.024308276, 0.071508405]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

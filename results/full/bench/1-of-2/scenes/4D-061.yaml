@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 510497773
+# Made by: graspsynth scene --object D --seed 368832991
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.22934, -0.21569, -0.04824], orientation: [0.075262195, 0.014500156, -0.338047501, -0.93800279]}
+    pose: {position: [0.21886, -0.20139, 0.18618], orientation: [0.182094192, -0.814645791, -0.316929948, 0.450276968]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.14459, 0.20197, 0.13108], orientation: [0.714146643, 0.56741722, -0.291348789, -0.288354215]}
+    pose: {position: [-0.05763, 0.17938, 0.13563], orientation: [0.183782853, 0.618027395, 0.764325076, 0.008554487]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.07668, -0.14137, 0.21642], orientation: [0.631761531, -0.431390986, 0.479112004, -0.430384564]}
+    pose: {position: [0.0485, 0.17653, -0.05724], orientation: [0.812178307, -0.134056359, -0.4797409, 0.303716905]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.24746, 0.18054, -0.15723], orientation: [0.157080243, -0.687346987, -0.604428231, 0.370872526]}
+    pose: {position: [-0.19994, 0.10248, -0.00281], orientation: [0.743306742, -0.252575215, 0.322883614, -0.528627486]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.11123, -0.04917, 0.12994], orientation: [0.017666531, 0.280078958, -0.853659412, 0.438758794]}
+    pose: {position: [0.1211, -0.04427, -0.2247], orientation: [0.247966456, -0.618623861, 0.298215147, 0.68328975]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.22095, 0.1927, -0.01751], orientation: [0.547998157, -0.310045894, 0.593269941, 0.501597787]}
+    pose: {position: [-0.2433, 0.05519, 0.20681], orientation: [0.419265855, -0.641215925, 0.572025969, -0.292992443]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.14276, -0.05736, -0.14906], orientation: [0.054507882, -0.634638781, 0.562777949, 0.526823964]}
+    pose: {position: [-0.08904, -0.21247, -0.20507], orientation: [0.445365363, -0.50640147, -0.513873993, -0.530227087]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.20855, -0.2293, 0.1122], orientation: [0.383793695, 0.834805512, -0.207230973, 0.335942675]}
+    pose: {position: [-0.02538, 0.00782, -0.24759], orientation: [0.202389044, -0.126500872, -0.55185635, 0.799056176]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.24079, -0.09103, -0.08877], orientation: [0.278729412, 0.858280318, 0.429487937, 0.034711997]}
+    pose: {position: [-0.23407, -0.08375, -0.01276], orientation: [0.255640083, -0.832467776, 0.129594799, 0.474184287]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

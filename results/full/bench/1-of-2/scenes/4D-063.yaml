@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 381980010
+# Made by: graspsynth scene --object D --seed 502726381
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.14309, 0.12384, 0.22761], orientation: [0.056155918, 0.669339114, 0.542244684, -0.504779522]}
+    pose: {position: [0.23067, 0.12418, -0.17918], orientation: [0.029216763, -0.210161263, 0.870927414, -0.443242669]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.18048, -0.17916, 0.20292], orientation: [0.208004093, 0.144743858, 0.586238227, 0.769485707]}
+    pose: {position: [-0.18727, 0.18591, 0.16714], orientation: [0.09306947, 0.565296138, -0.407192349, 0.711317609]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.12145, -0.19359, -0.00327], orientation: [0.242894972, 0.418094907, 0.698615882, 0.527384614]}
+    pose: {position: [-0.16909, -0.05084, -0.24056], orientation: [0.138171207, -0.230268366, -0.13958401, 0.953100992]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.17804, 0.18771, 0.03219], orientation: [0.771583045, -0.330338809, 0.507020677, -0.196127277]}
+    pose: {position: [0.20201, -0.20055, 0.04633], orientation: [0.129572323, 0.402000225, 0.440764695, 0.792043759]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.20586, 0.22922, -0.18224], orientation: [0.02052138, -0.437190518, -0.462419579, 0.771110535]}
+    pose: {position: [-0.24348, -0.20568, 0.14267], orientation: [0.006989752, -0.858928887, -0.069488383, -0.507310235]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.16205, 0.20815, -0.22686], orientation: [0.25466606, -0.393566745, 0.469600155, 0.748148454]}
+    pose: {position: [0.19641, 0.06752, 0.22902], orientation: [0.739643858, 0.652404075, 0.111862534, 0.121583961]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.22684, 0.01621, -0.22383], orientation: [0.628074035, -0.362302162, -0.688664122, 0.001370522]}
+    pose: {position: [0.20753, 0.06102, 0.03244], orientation: [0.506857288, 0.213754542, -0.128270251, 0.825197812]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.07569, 0.20722, 0.09278], orientation: [0.124830761, -0.551982936, 0.805022164, -0.177964702]}
+    pose: {position: [0.12785, 0.15742, -0.17208], orientation: [0.191628245, 0.262596043, 0.886159608, -0.330216723]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.17835, -0.20201, 0.24508], orientation: [0.611130338, 0.694814428, 0.371896922, 0.073792277]}
+    pose: {position: [0.14907, -0.13408, -0.21703], orientation: [0.115914411, -0.256884636, -0.192946039, 0.939864862]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 598888431
+# Made by: graspsynth scene --object D --seed 357548801
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.1192, 0.19314, 0.05817], orientation: [0.794493277, -0.222334243, -0.262534366, -0.500423444]}
+    pose: {position: [0.15386, -0.21568, 0.12265], orientation: [0.169488635, 0.173169098, 0.934388782, 0.261158323]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.09484, 0.11966, -0.18054], orientation: [0.670256001, -0.439892235, 0.526010437, -0.283839276]}
+    pose: {position: [0.1424, -0.24774, -0.08562], orientation: [0.067754516, 0.065959322, 0.994441382, -0.04631447]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.23431, -0.18245, 0.09071], orientation: [0.044368127, 0.797127883, 0.226753301, 0.557854414]}
+    pose: {position: [0.06668, -0.01882, 0.21868], orientation: [0.043133857, -0.407997852, -0.858978822, 0.306321084]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.08915, 0.1892, 0.19806], orientation: [0.03766263, -0.847671523, -0.03150756, 0.528244061]}
+    pose: {position: [-0.12055, 0.02332, 0.2145], orientation: [0.236363424, -0.930549183, -0.279587945, -0.006413259]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.24511, 0.02308, -0.00073], orientation: [0.503348278, -0.805172545, 0.211830439, -0.231226186]}
+    pose: {position: [-0.24184, -0.21551, 0.19104], orientation: [0.670765916, 0.397927109, -0.137181889, -0.610662125]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.11833, 0.22997, -0.05255], orientation: [0.078017007, 0.637010425, 0.590732805, 0.489045824]}
+    pose: {position: [-0.1608, 0.16165, -0.22856], orientation: [0.057329906, -0.156445616, -0.70888757, -0.68535864]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.16532, -0.20732, -0.24335], orientation: [0.056934803, -0.723288906, -0.160300432, 0.66926479]}
+    pose: {position: [-0.03486, -0.1378, 0.07073], orientation: [0.61971165, -0.580106766, -0.320414342, 0.420438177]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.15489, -0.05882, -0.24746], orientation: [0.66099991, -0.086842875, -0.69635412, 0.265759993]}
+    pose: {position: [0.04147, 0.16419, 0.00442], orientation: [0.623116419, -0.679893054, 0.312075739, 0.22821064]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.21716, -0.001, -0.01476], orientation: [0.24906856, -0.294555615, -0.84285058, 0.375239579]}
+    pose: {position: [-0.24952, -0.23625, -0.23253], orientation: [0.171552332, -0.797498258, 0.575827024, -0.054676907]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

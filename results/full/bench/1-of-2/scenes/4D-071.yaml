@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 562464978
+# Made by: graspsynth scene --object D --seed 742331055
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.145, 0.14887, -0.16576], orientation: [0.575989615, 0.720117162, 0.239670665, -0.303686036]}
+    pose: {position: [-0.01731, -0.05986, -0.2093], orientation: [0.093519553, 0.509412731, 0.290374279, -0.804633793]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.12999, 0.02422, 0.22793], orientation: [0.513940416, 0.747474682, 0.316829725, -0.27706637]}
+    pose: {position: [0.14968, -0.02407, 0.17476], orientation: [0.455415855, -0.549600704, -0.179505318, 0.67698841]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.09757, 0.2312, -0.00905], orientation: [0.49337414, 0.261253941, -0.580969127, -0.592286425]}
+    pose: {position: [0.09097, -0.23093, -0.16986], orientation: [0.59579784, -0.769452301, 0.229630127, 0.015430329]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.07157, 0.12244, -0.17968], orientation: [0.560023471, 0.241583534, -0.792433904, 0.007721097]}
+    pose: {position: [0.06499, 0.1856, -0.11339], orientation: [0.160725439, -0.077131877, 0.489037431, -0.853850337]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.06628, -0.21761, -0.162], orientation: [0.383948448, -0.058925173, 0.803157761, -0.45171786]}
+    pose: {position: [-0.12341, 0.04357, 0.17845], orientation: [0.010431495, 0.323388182, 0.914145236, -0.244232995]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.24778, -0.0995, -0.11931], orientation: [0.620104462, 0.410212142, 0.660154275, 0.106737002]}
+    pose: {position: [-0.22516, -0.16144, -0.15911], orientation: [0.477713358, 0.73900406, 0.35963198, -0.310367178]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.08552, -0.21169, -0.01843], orientation: [0.030362638, -0.046035202, 0.912312214, 0.405765073]}
+    pose: {position: [0.21982, 0.15625, -0.22021], orientation: [0.672954198, -0.34535618, 0.387686586, 0.526840458]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.13699, 0.23069, 0.2482], orientation: [0.772406416, 0.507651533, -0.096324984, -0.369323363]}
+    pose: {position: [0.20685, -0.22076, -0.0248], orientation: [0.690280977, -0.169143178, 0.605211501, 0.358638813]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.1614, -0.15897, -0.19396], orientation: [0.164966897, 0.187978961, 0.665762921, 0.703000403]}
+    pose: {position: [-0.01452, 0.24731, 0.08158], orientation: [0.705386286, 0.611724576, -0.280161752, 0.223008125]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 152038349
+# Made by: graspsynth scene --object D --seed 408658702
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.17497, -0.16106, -0.00095], orientation: [0.273865055, -0.048532515, -0.88140831, 0.381787792]}
+    pose: {position: [-0.05232, -0.24247, 0.11701], orientation: [0.515102924, 0.170139093, 0.772091848, 0.331052633]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.15878, -0.24024, -0.2332], orientation: [0.986098228, -0.060775655, 0.14762927, -0.046067369]}
+    pose: {position: [0.08041, -0.19838, -0.08227], orientation: [0.069334502, -0.588901622, 0.704114147, 0.390654419]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.03886, 0.17206, 0.02196], orientation: [0.862045078, 0.052047234, 0.498771487, -0.073460014]}
+    pose: {position: [-0.12826, -0.02417, -0.19968], orientation: [0.205795418, 0.002432606, -0.966414365, -0.153901281]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.14021, -0.00343, 0.24406], orientation: [0.169147472, -0.639991758, -0.388537954, -0.640966412]}
+    pose: {position: [-0.1937, 0.2432, -0.06222], orientation: [0.894631625, -0.141992787, -0.418956326, 0.062832326]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.21652, 0.11359, 0.09437], orientation: [0.638750098, -0.217999472, -0.723961268, 0.142669634]}
+    pose: {position: [-0.22018, -0.09072, 0.00618], orientation: [0.338543527, -0.865397407, -0.366852409, -0.043530654]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.20894, 0.10768, -0.10972], orientation: [0.053144772, 0.969629098, -0.104202571, -0.21479495]}
+    pose: {position: [-0.22454, 0.08326, 0.22381], orientation: [0.260785025, 0.834941237, 0.483872149, 0.027056339]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.20336, 0.14999, 0.05872], orientation: [0.08003147, 0.418298114, 0.385077158, 0.81874125]}
+    pose: {position: [0.08714, 0.24506, -0.20194], orientation: [0.369974944, -0.797102917, 0.458856864, -0.131132985]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.05377, -0.24847, -0.07047], orientation: [0.606661743, 0.108236128, 0.786406355, 0.042561889]}
+    pose: {position: [0.16679, 0.12954, 0.13328], orientation: [0.345754679, 0.632542, 0.494384499, 0.485724497]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.21109, 0.00702, -0.2392], orientation: [0.388449442, 0.611300959, -0.275514908, 0.6320678]}
+    pose: {position: [0.1511, 0.03321, -0.21069], orientation: [0.187220755, -0.184693085, 0.9208092, -0.288005678]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 533112455
+# Made by: graspsynth scene --object D --seed 25811486
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.06224, -0.20896, 0.05271], orientation: [0.880033781, 0.391876858, -0.15050365, -0.222084946]}
+    pose: {position: [-0.21165, 0.0737, -0.17844], orientation: [0.533121838, 0.078916243, 0.32732417, -0.776152189]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.04518, -0.20574, -0.0925], orientation: [0.459557633, -0.653935591, -0.5483498, -0.245942108]}
+    pose: {position: [-0.14497, -0.10311, 0.20655], orientation: [0.039489436, -0.637573111, 0.393675758, 0.661029886]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.22623, 0.23819, -0.10065], orientation: [0.871856096, -0.478292694, 0.105370944, 0.000102299]}
+    pose: {position: [0.11739, -0.08544, 0.15233], orientation: [0.127205856, 0.12176165, 0.795047274, 0.580424503]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.15355, 0.12594, 0.12567], orientation: [0.141881076, 0.237506845, 0.923557358, 0.265522249]}
+    pose: {position: [0.10151, 0.243, -0.14339], orientation: [0.854255939, -0.327916623, -0.114722703, 0.386724941]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.04648, -0.1222, 0.18209], orientation: [0.108337495, -0.905782018, -0.338486843, -0.230756538]}
+    pose: {position: [-0.21966, 0.23695, 0.21937], orientation: [0.041512318, -0.286890335, 0.851708912, -0.436534756]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.02194, -0.19122, -0.2018], orientation: [0.074372633, -0.339673839, 0.916648624, -0.197093112]}
+    pose: {position: [0.16566, -0.23315, -0.24081], orientation: [0.374267426, -0.667246179, 0.209904759, 0.608807377]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.11484, 0.03475, -0.24703], orientation: [0.809922663, -0.504998739, 0.221351552, -0.200012608]}
+    pose: {position: [-0.15134, 0.21066, -0.02939], orientation: [0.073578691, 0.906676192, 0.164216092, -0.381520032]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.23872, 0.11173, 0.09139], orientation: [0.530205066, -0.121671738, 0.827144189, -0.14110658]}
+    pose: {position: [0.14269, 0.16898, 0.05941], orientation: [0.325948974, 0.131535976, -0.911834051, 0.212165543]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.2346, -0.08659, 0.06651], orientation: [0.794448123, -0.284490751, 0.130872178, -0.520374544]}
+    pose: {position: [0.01646, 0.2264, -0.24944], orientation: [0.139520541, 0.448603902, 0.539152272, -0.699001706]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 522052204
+# Made by: graspsynth scene --object D --seed 435229187
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.23887, 0.08021, -0.22072], orientation: [0.598340609, -0.692936009, 0.087351332, -0.392680465]}
+    pose: {position: [-0.23715, 0.03505, -0.07436], orientation: [0.375054126, 0.867030494, -0.291872281, 0.149676642]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.23691, -0.10295, 0.13968], orientation: [0.648293884, 0.306380492, -0.247685818, 0.651534934]}
+    pose: {position: [-0.00467, 0.1207, 0.1789], orientation: [0.265256358, 0.295909249, 0.606537698, 0.688613681]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.2178, 0.23504, -0.05223], orientation: [0.225144523, 0.673522956, 0.511423856, 0.483861975]}
+    pose: {position: [-0.13436, 0.19983, -0.0902], orientation: [0.265583412, 0.250538963, 0.928736633, -0.064373481]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.22236, 0.05231, -0.09242], orientation: [0.238026194, -0.028859818, 0.970133115, -0.036774735]}
+    pose: {position: [-0.20113, 0.13776, 0.22055], orientation: [0.626287507, -0.15481769, -0.725240421, 0.240461582]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.12948, 0.23462, -0.06186], orientation: [0.649215972, -0.502616897, 0.549749917, 0.153850271]}
+    pose: {position: [0.15515, -0.05698, 0.10215], orientation: [0.511767731, 0.539895279, -0.032263881, -0.667507243]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.24382, -0.11699, -0.24527], orientation: [0.377648089, -0.719890862, 0.054492664, 0.57980136]}
+    pose: {position: [0.16528, -0.21595, -0.2438], orientation: [0.253236538, -0.950854265, 0.06338029, 0.166524358]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.00129, -0.22491, 0.0234], orientation: [0.874194183, 0.407454106, -0.204394175, -0.167298246]}
+    pose: {position: [-0.14568, -0.21408, 0.03063], orientation: [0.07299433, 0.54704301, 0.696439393, 0.458680657]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.05629, 0.18744, 0.18994], orientation: [0.247785015, 0.453856224, -0.529167384, -0.67275478]}
+    pose: {position: [0.20253, 0.11353, -0.10493], orientation: [0.20442084, 0.47704908, -0.043220024, 0.853679287]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.24403, -0.16374, -0.21402], orientation: [0.739166223, -0.649110138, 0.170455716, -0.056869785]}
+    pose: {position: [0.14682, 0.24552, 0.07851], orientation: [0.24628337, -0.83632538, 0.475281252, 0.118372685]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

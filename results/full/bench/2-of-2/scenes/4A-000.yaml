@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 420371626
+# Made by: graspsynth scene --object A --seed 182356463
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.01361, 0.17631, 0.2242], orientation: [0.399126275, 0.452568351, -0.795487388, 0.055497026]}
+    pose: {position: [-0.11843, 0.17799, -0.23723], orientation: [0.805609298, 0.241820806, 0.036284467, -0.539629311]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.08177, 0.11409, 0.08312], orientation: [0.085229968, -0.874105712, -0.408465982, -0.248657593]}
+    pose: {position: [0.09538, -0.10689, -0.21835], orientation: [0.459124509, -0.495518322, 0.355941521, 0.645733623]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.06213, -0.2346, -0.23347], orientation: [0.021822793, 0.42465364, 0.569798444, -0.70322314]}
+    pose: {position: [0.01314, -0.19315, -0.01474], orientation: [0.162163053, -0.419259001, -0.889018441, 0.08701291]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.17249, 0.14299, -0.2193], orientation: [0.129709526, -0.372189451, -0.444497283, -0.80440824]}
+    pose: {position: [0.2485, 0.23753, 0.02328], orientation: [0.498021212, -0.337453734, 0.688147572, -0.405651044]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.15622, 0.23646, 0.02899], orientation: [0.274396179, -0.445893034, 0.190947452, -0.830316331]}
+    pose: {position: [-0.16706, 0.16287, -0.07687], orientation: [0.250493355, 0.28439973, -0.69071535, -0.615858895]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.03613, -0.22178, 0.04886], orientation: [0.102153401, -0.784072224, 0.29976813, -0.533792562]}
+    pose: {position: [0.09916, 0.15667, -0.15434], orientation: [0.227854838, 0.510221468, 0.76639871, -0.316842617]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.10599, -0.23358, -0.16086], orientation: [0.10901218, -0.718032806, -0.536466584, 0.429824196]}
+    pose: {position: [-0.23707, -0.21141, -0.00422], orientation: [0.07649478, 0.726442279, 0.647564988, 0.217001729]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.15345, 0.0713, -0.13555], orientation: [0.558923539, 0.649947138, -0.389090911, -0.337315074]}
+    pose: {position: [0.23902, -0.22986, 0.08794], orientation: [0.059608764, 0.947675791, 0.180256449, -0.256641779]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.16366, -0.13584, 0.11592], orientation: [0.946285948, 0.094227151, -0.138365655, 0.276620849]}
+    pose: {position: [0.15032, 0.17271, 0.16573], orientation: [0.324997437, 0.909910314, 0.151343003, 0.208650861]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

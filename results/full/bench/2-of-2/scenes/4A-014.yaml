@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 583327409
+# Made by: graspsynth scene --object A --seed 148928331
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.14153, -0.21278, -0.00567], orientation: [0.777231145, 0.156476011, 0.593129129, 0.14008869]}
+    pose: {position: [-0.10435, 0.23428, -0.16414], orientation: [0.899457651, -0.023764387, -0.146692564, -0.410965303]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.0853, -0.11096, -0.07718], orientation: [0.423925203, -0.171032943, -0.88564681, -0.081638736]}
+    pose: {position: [-0.02552, 0.19446, 0.12683], orientation: [0.155199747, -0.431881837, 0.013134739, -0.888379759]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.19342, 0.19863, -0.16975], orientation: [0.296789495, 0.317526055, 0.310872088, 0.845252474]}
+    pose: {position: [0.08108, -0.12509, 0.14631], orientation: [0.011909762, -0.632199232, 0.511119392, -0.582184898]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.18475, -0.23143, 0.18101], orientation: [0.433724999, 0.421410504, -0.105873528, 0.789358353]}
+    pose: {position: [-0.21091, -0.08308, -0.18653], orientation: [0.016230168, -0.171852137, -0.912931765, 0.369809432]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.21131, 0.17315, 0.10122], orientation: [0.250386379, 0.189124912, 0.485453694, 0.816010502]}
+    pose: {position: [-0.13651, -0.18561, 0.00034], orientation: [0.232087917, -0.609086336, 0.715772913, 0.250635535]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.21615, 0.07976, 0.15413], orientation: [0.241113606, 0.156679057, 0.534091873, 0.795023127]}
+    pose: {position: [0.12907, -0.08471, -0.17626], orientation: [0.167754917, 0.796913606, 0.576303637, 0.068272327]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.0086, 0.04241, 0.24344], orientation: [0.841979924, 0.465183793, -0.034432292, 0.271087187]}
+    pose: {position: [0.10037, 0.21601, -0.01417], orientation: [0.523768984, 0.725301575, 0.222360544, -0.387504149]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.20094, -0.10465, 0.05978], orientation: [0.571929813, -0.294988157, 0.291466456, -0.707760963]}
+    pose: {position: [-0.10151, 0.02164, -0.05608], orientation: [0.82110357, 0.396190888, -0.409219761, -0.03689031]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.11564, -0.17355, 0.22065], orientation: [0.579051186, 0.006593467, 0.050903421, -0.813673824]}
+    pose: {position: [0.24501, 0.15335, 0.19307], orientation: [0.743353251, -0.49620741, -0.370296182, -0.253149932]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 63324626
+# Made by: graspsynth scene --object A --seed 962115825
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.23489, 0.14178, -0.03971], orientation: [0.403320551, 0.107744309, 0.893127832, -0.167470512]}
+    pose: {position: [0.18254, 0.15333, 0.03495], orientation: [0.56955024, 0.097065332, 0.437416756, 0.689098997]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.015, -0.15557, 0.1665], orientation: [0.306944109, -0.415244055, 0.614097185, -0.596860399]}
+    pose: {position: [0.00337, -0.22483, -0.17257], orientation: [0.748780886, -0.422380212, -0.202496786, -0.468953295]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.06331, -0.18433, -0.18852], orientation: [0.250909904, -0.50958092, -0.689149445, -0.449938382]}
+    pose: {position: [0.00921, 0.09096, -0.03276], orientation: [0.250314316, 0.610228666, 0.65643218, 0.366142747]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.07514, -0.14806, -0.07913], orientation: [0.220092926, -0.042530665, 0.145426264, -0.963639688]}
+    pose: {position: [-0.06392, 0.23706, 0.21728], orientation: [0.567831002, 0.189762172, -0.118099543, 0.792218889]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.24633, 0.21088, -0.22679], orientation: [0.035207778, -0.483380731, -0.240582583, -0.840965815]}
+    pose: {position: [0.22472, -0.00828, -0.24746], orientation: [0.567610931, 0.581286568, 0.365413055, -0.454309428]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.24815, 0.16261, 0.20807], orientation: [0.527551625, 0.113326581, -0.353722723, 0.764020028]}
+    pose: {position: [-0.03933, -0.17333, 0.07285], orientation: [0.201686548, -0.226551071, -0.308973079, 0.901406005]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.20942, -0.06336, 0.02266], orientation: [0.510762483, -0.838636297, 0.070429754, 0.175643097]}
+    pose: {position: [0.16145, 0.19473, 0.17719], orientation: [0.520939258, -0.547257549, -0.622360536, -0.204447617]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.14032, -0.13325, 0.07847], orientation: [0.769060896, 0.267526438, 0.432750385, 0.38691349]}
+    pose: {position: [0.17361, -0.21671, 0.2243], orientation: [0.080193425, -0.842842355, 0.5320934, 0.007898935]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.1344, 0.1502, -0.20476], orientation: [0.223329214, 0.545574425, -0.672096525, -0.448061235]}
+    pose: {position: [-0.01082, 0.20504, -0.14671], orientation: [0.468806703, -0.370225711, -0.535308055, 0.597158676]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 13866956
+# Made by: graspsynth scene --object A --seed 762325526
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.23903, 0.08174, 0.03247], orientation: [0.21212379, -0.265444244, 0.832871227, -0.436884847]}
+    pose: {position: [0.19876, -0.19476, 0.21277], orientation: [0.200945068, -0.099000376, -0.756360028, 0.614605168]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.09545, -0.09537, 0.23504], orientation: [0.566446889, 0.447908731, 0.625858756, -0.294646413]}
+    pose: {position: [-0.01338, 0.15497, -0.17654], orientation: [0.539682939, -0.445024787, 0.426652994, -0.573290927]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.04765, 0.10874, 0.22251], orientation: [0.331720877, 0.849533474, -0.082423807, -0.401821418]}
+    pose: {position: [0.0661, -0.23636, -0.02022], orientation: [0.933419586, -0.011329691, 0.153456051, 0.324115343]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.19067, -0.07801, -0.16862], orientation: [0.048555272, 0.189027286, -0.486184054, -0.85178409]}
+    pose: {position: [-0.11055, 0.23377, 0.1626], orientation: [0.809702036, 0.440462205, 0.109568965, -0.371981588]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.23696, -0.19861, -0.0057], orientation: [0.023256004, -0.369464292, -0.851497067, -0.371359719]}
+    pose: {position: [-0.17097, -0.11791, -0.08803], orientation: [0.231463876, -0.154519771, 0.901085865, -0.332554324]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.18614, 0.18929, -0.21955], orientation: [0.281832174, -0.894938286, -0.1882769, -0.290185974]}
+    pose: {position: [0.22475, 0.11109, -0.02493], orientation: [0.410005754, 0.343210963, -0.143409794, -0.832787577]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.04896, -0.17057, -0.00344], orientation: [0.79495813, 0.528275441, -0.263629965, -0.139520146]}
+    pose: {position: [0.1512, 0.12396, 0.09365], orientation: [0.70759777, 0.656330189, -0.058708122, 0.255126312]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.16101, 0.01824, 0.01753], orientation: [0.657936704, -0.647760181, -0.265223847, -0.27781712]}
+    pose: {position: [-0.13294, -0.21354, 0.23062], orientation: [0.962703872, -0.207093572, -0.131637422, -0.113952162]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.23894, 0.19565, -0.06403], orientation: [0.140079974, 0.849171015, 0.507942728, 0.0357823]}
+    pose: {position: [-0.20188, -0.1633, 0.19974], orientation: [0.571444816, 0.356035897, -0.548709117, 0.495588102]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 636418353
+# Made by: graspsynth scene --object A --seed 395969695
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.08213, -0.13121, 0.0901], orientation: [0.237566349, -0.052118195, -0.957608175, 0.154377807]}
+    pose: {position: [0.1285, 0.16308, -0.1342], orientation: [0.460022446, -0.746663003, 0.472196586, -0.088904972]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.15634, 0.1732, 0.07126], orientation: [0.553005019, 0.39318401, 0.398845372, 0.616858292]}
+    pose: {position: [0.02361, -0.19713, 0.21388], orientation: [0.311105507, 0.921084286, -0.233150354, 0.021401255]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.23058, 0.01827, -0.15836], orientation: [0.502990573, 0.468147055, 0.726449468, 0.010487558]}
+    pose: {position: [-0.244, -0.0488, 0.08879], orientation: [0.159775687, 0.644669799, -0.731985606, 0.151886977]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.1639, -0.23735, -0.23577], orientation: [0.926631853, -0.328280026, -0.091180041, -0.158971169]}
+    pose: {position: [-0.22121, -0.23194, -0.2332], orientation: [0.605173554, 0.113920561, 0.083964926, 0.783413662]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.16819, 0.22128, -0.17562], orientation: [0.936560142, -0.14098687, 0.14171176, 0.287915927]}
+    pose: {position: [0.2095, -0.12173, 0.2489], orientation: [0.755826018, 0.515214474, -0.380103818, -0.137120982]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.10023, 0.19974, -0.14242], orientation: [0.205266378, -0.852767464, -0.418859303, 0.234968616]}
+    pose: {position: [0.01066, -0.21082, -0.14266], orientation: [0.647572952, -0.599349025, -0.008919729, -0.470478965]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.23042, 0.17199, 0.09981], orientation: [0.654109035, -0.288209614, 0.220269727, -0.663745309]}
+    pose: {position: [0.23727, -0.20947, -0.00625], orientation: [0.416298672, -0.198562261, 0.592531206, 0.660435625]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.00025, 0.19879, 0.00184], orientation: [0.240140801, -0.067311443, 0.49441354, -0.832680501]}
+    pose: {position: [0.17177, 0.2037, 0.05777], orientation: [0.624159426, -0.605045355, 0.106328958, -0.482741424]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.24946, -0.13107, -0.17343], orientation: [0.411934774, -0.772741486, 0.464328826, 0.132586118]}
+    pose: {position: [-0.23441, 0.15826, 0.13475], orientation: [0.302628316, -0.569677356, -0.123226632, 0.75412135]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

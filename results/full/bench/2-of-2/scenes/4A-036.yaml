@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 905882058
+# Made by: graspsynth scene --object A --seed 432206553
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.19397, 0.19974, -0.11474], orientation: [0.748306084, -0.17416884, -0.448332072, 0.456838673]}
+    pose: {position: [-0.10971, -0.05455, -0.05022], orientation: [0.415053503, 0.012388211, -0.866859569, -0.27591957]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.11661, 0.03182, -0.15394], orientation: [0.46290886, -0.014292667, 0.866556053, 0.185988478]}
+    pose: {position: [-0.20538, -0.21696, -0.23155], orientation: [0.144541186, -0.141935216, -0.310066974, -0.92888143]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.17301, -0.16912, -0.23253], orientation: [0.093122102, -0.140236206, -0.978738732, 0.117186074]}
+    pose: {position: [0.11676, 0.00523, -0.09101], orientation: [0.383237553, -0.845538167, 0.330233157, 0.170705153]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.16942, 0.19735, 0.23083], orientation: [0.106640027, 0.506434187, -0.044873179, 0.854481549]}
+    pose: {position: [0.20139, 0.16648, -0.0911], orientation: [0.309246151, 0.434044113, 0.416313669, -0.736651515]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.21205, -0.17674, 0.19298], orientation: [0.613311479, 0.645042872, -0.328480139, -0.316021394]}
+    pose: {position: [-0.16255, 0.21496, 0.06213], orientation: [0.439373614, 0.440722315, 0.737225653, 0.263083647]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.20502, -0.03196, -0.1374], orientation: [0.229685964, -0.293204346, 0.215002525, 0.90280091]}
+    pose: {position: [-0.2453, -0.22565, 0.12454], orientation: [0.453258774, -0.174379825, -0.44175324, 0.754322368]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.18794, -0.16676, 0.01559], orientation: [0.497726697, 0.699393579, -0.42380921, 0.288968009]}
+    pose: {position: [-0.0799, -0.24468, -0.0293], orientation: [0.518311416, 0.517488918, 0.485323281, 0.477514198]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.20277, -0.09178, 0.13694], orientation: [0.254835959, 0.077963728, -0.776953354, -0.570371612]}
+    pose: {position: [-0.19171, 0.22099, -0.15842], orientation: [0.520232342, 0.79720866, 0.303907737, 0.038167391]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.05005, 0.22615, -0.18301], orientation: [0.287836512, 0.069247468, 0.829595392, -0.473419916]}
+    pose: {position: [0.13241, -0.24541, 0.21269], orientation: [0.027341486, -0.786107456, 0.590571287, -0.180313801]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 972188012
+# Made by: graspsynth scene --object A --seed 509239294
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.11969, -0.03089, -0.2131], orientation: [0.004524759, 0.964109668, 0.253359188, -0.079254001]}
+    pose: {position: [-0.17095, -0.02538, -0.08633], orientation: [0.399605282, -0.442414805, 0.043826502, 0.801663269]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.01418, -0.19602, 0.21042], orientation: [0.013449144, -0.68559164, -0.175701036, -0.706337292]}
+    pose: {position: [0.16823, -0.04872, 0.04678], orientation: [0.317096065, 0.466272738, 0.511021855, 0.648765353]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.08967, 0.17382, 0.1086], orientation: [0.892555627, 0.265270304, -0.026814803, -0.363671673]}
+    pose: {position: [-0.08734, 0.12569, -0.02563], orientation: [0.075454147, -0.431443251, -0.244723565, -0.86502819]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.19628, 0.1724, -0.19297], orientation: [0.71572856, 0.180002839, -0.454115977, 0.499109494]}
+    pose: {position: [0.09198, -0.10132, -0.17268], orientation: [0.011560921, -0.246659193, 0.506879105, -0.825892947]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.06706, -0.12961, -0.16711], orientation: [0.138400434, 0.086811091, 0.540643978, 0.825235266]}
+    pose: {position: [0.08142, 0.19376, -0.159], orientation: [0.321031927, -0.01046173, -0.435719169, -0.840819755]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.12309, 0.22177, -0.14258], orientation: [0.105533657, -0.795570473, -0.365390048, 0.471614655]}
+    pose: {position: [-0.20828, 0.17877, -0.22998], orientation: [0.546058775, 0.147960908, -0.693077677, 0.446733384]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.18246, -0.19303, -0.06194], orientation: [0.913103424, 0.140845674, 0.124695098, 0.361739914]}
+    pose: {position: [0.2121, 0.06314, -0.01915], orientation: [0.725816915, 0.395352879, 0.219231002, -0.518482088]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.20016, -0.14024, 0.1259], orientation: [0.143212736, 0.209350268, -0.357415605, -0.898841845]}
+    pose: {position: [-0.21264, 0.12979, 0.13064], orientation: [0.23911202, 0.625956724, -0.520445084, -0.52928304]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.10861, 0.0918, 0.13949], orientation: [0.060035281, -0.02654968, -0.983093748, 0.170931454]}
+    pose: {position: [-0.15231, -0.08519, 0.14794], orientation: [0.468476758, -0.760978384, -0.129817823, 0.429637939]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

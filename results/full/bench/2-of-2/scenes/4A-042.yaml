@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 237161586
+# Made by: graspsynth scene --object A --seed 464869447
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.13974, 0.17915, -0.18995], orientation: [0.398015775, 0.609242088, -0.680454738, -0.085958545]}
+    pose: {position: [0.07919, -0.10699, 0.1669], orientation: [0.049995026, -0.630274794, -0.03703843, -0.773874884]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.05152, 0.23752, 0.20196], orientation: [0.173508374, 0.964996469, -0.183648855, -0.070354509]}
+    pose: {position: [-0.13448, 0.12639, -0.11572], orientation: [0.117407084, -0.15325655, -0.860647828, -0.471182898]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.23123, -0.04135, -0.07322], orientation: [0.849315017, 0.518859952, 0.051180002, -0.082637523]}
+    pose: {position: [0.2295, -0.22081, -0.05505], orientation: [0.901155722, -0.433336123, 0.007066197, -0.00939355]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.10179, 0.02816, -0.11202], orientation: [0.609477844, 0.457227239, -0.563607115, 0.319103478]}
+    pose: {position: [0.24325, 0.16443, -0.20831], orientation: [0.409162096, -0.736108667, -0.435986534, -0.317247775]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.02994, -0.22927, 0.2166], orientation: [0.406752035, 0.570188336, 0.694566613, -0.164363205]}
+    pose: {position: [-0.20523, -0.12459, 0.10007], orientation: [0.038088764, -0.706619095, 0.496817232, 0.502405551]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.00432, 0.23095, -0.11239], orientation: [0.041431216, -0.34106669, 0.436527064, -0.831505315]}
+    pose: {position: [-0.02199, 0.20494, 0.09701], orientation: [0.639853674, 0.742547382, -0.18958398, -0.057171458]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.21182, 0.21842, 0.08464], orientation: [0.199462742, 0.397211855, -0.659399652, -0.606324546]}
+    pose: {position: [0.07663, -0.23653, -0.2279], orientation: [0.497675623, 0.411585203, -0.282142907, 0.709444835]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.19076, -0.13759, 0.09733], orientation: [0.356826358, 0.842691341, -0.116885228, 0.385855022]}
+    pose: {position: [-0.00621, -0.23107, -0.04141], orientation: [0.113094274, -0.017923877, -0.644515926, 0.755968016]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.20234, 0.17992, 0.10557], orientation: [0.322317417, 0.280910882, 0.243450706, -0.870593081]}
+    pose: {position: [0.23522, 0.09229, -0.06482], orientation: [0.762391323, -0.311654292, -0.371122025, -0.428835068]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 268386765
+# Made by: graspsynth scene --object A --seed 310199366
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.05756, -0.09558, -0.19734], orientation: [0.417108802, -0.883700106, -0.054062426, 0.205357309]}
+    pose: {position: [0.22329, -0.10686, -0.06299], orientation: [0.495342801, 0.570051976, 0.277236173, 0.593983466]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.16376, 0.01923, -0.23614], orientation: [0.207477664, -0.977085058, 0.029581732, 0.037185085]}
+    pose: {position: [-0.24156, -0.22649, -0.18927], orientation: [0.426247686, 0.733928305, -0.198672779, 0.490093135]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.19416, -0.24813, 0.24712], orientation: [0.958964765, 0.052142759, 0.050653305, -0.274047358]}
+    pose: {position: [-0.01623, 0.11675, -0.21103], orientation: [0.374237084, -0.918247989, 0.113944279, 0.061513721]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.03031, 0.24003, -0.09025], orientation: [0.476786739, -0.293451226, -0.480552784, 0.675003559]}
+    pose: {position: [-0.09807, -0.12443, 0.16871], orientation: [0.157044732, 0.557261447, -0.774652587, -0.254381606]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.18793, 0.22433, 0.10111], orientation: [0.419886552, 0.264477719, 0.185257191, 0.848190187]}
+    pose: {position: [-0.06153, 0.14373, -0.0305], orientation: [0.295918292, -0.114988861, 0.622287071, -0.7155199]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.20552, -0.17755, -0.03062], orientation: [0.940218622, -0.013848102, -0.150923569, 0.304990573]}
+    pose: {position: [-0.20364, 0.02161, -0.23067], orientation: [0.084823333, 0.478532315, 0.834573492, 0.259420338]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.06893, 0.13653, 0.13024], orientation: [0.298031678, 0.728614396, -0.497874585, 0.363894323]}
+    pose: {position: [0.14998, 0.17775, 0.04607], orientation: [0.363268531, 0.662273527, 0.650984724, -0.075157422]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.03398, 0.06308, -0.24603], orientation: [0.360617411, -0.860454259, 0.026810732, 0.358963418]}
+    pose: {position: [-0.23417, -0.07527, -0.07776], orientation: [0.562188451, 0.572709076, -0.180449258, -0.568670842]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.187, -0.19486, -0.08608], orientation: [0.56535072, 0.385779804, 0.468179969, 0.558891781]}
+    pose: {position: [0.24299, -0.13237, 0.24905], orientation: [0.370125393, 0.307682138, -0.396597872, 0.781696247]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

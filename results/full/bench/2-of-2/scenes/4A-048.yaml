@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 459098315
+# Made by: graspsynth scene --object A --seed 520906405
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.05216, -0.20351, -0.0266], orientation: [0.544885649, -0.593140942, -0.453770719, -0.381281506]}
+    pose: {position: [0.16209, -0.04525, -0.05928], orientation: [0.665380728, 0.355818886, 0.465610817, 0.462458619]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.1221, 0.17909, -0.01388], orientation: [0.87797344, 0.286382093, -0.340985603, -0.175717823]}
+    pose: {position: [0.08917, 0.11137, 0.10223], orientation: [0.371005948, 0.207342931, 0.903367353, 0.057366558]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.21662, -0.18413, 0.03881], orientation: [0.851545715, 0.101376448, 0.204831583, 0.471843971]}
+    pose: {position: [-0.04949, -0.18367, 0.02392], orientation: [0.263472177, -0.680821552, 0.671915889, 0.124873793]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.03003, -0.19251, 0.16324], orientation: [0.99405252, -0.050679423, -0.013117218, -0.095494098]}
+    pose: {position: [-0.20745, 0.11732, -0.08723], orientation: [0.404568225, 0.691417865, -0.597714139, 0.031681169]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.10046, 0.19827, 0.20554], orientation: [0.01454007, -0.454715404, -0.853828386, 0.252981374]}
+    pose: {position: [-0.20335, 0.23284, 0.17139], orientation: [0.504108849, -0.016630996, -0.722156903, 0.473378375]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.21228, -0.09324, -0.20891], orientation: [0.661487442, -0.349778611, 0.5575314, 0.359510814]}
+    pose: {position: [0.18916, -0.1737, -0.13234], orientation: [0.698147898, -0.699234534, 0.04381339, -0.147448182]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.11851, -0.07558, -0.22191], orientation: [0.694474853, -0.323914081, 0.637526107, -0.079654317]}
+    pose: {position: [0.18015, 0.23011, 0.24288], orientation: [0.653942402, 0.353886401, -0.044889476, 0.667164661]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.01081, 0.24723, -0.07094], orientation: [0.174258824, -0.631696141, -0.561859925, -0.504883425]}
+    pose: {position: [-0.16121, 0.11127, 0.03928], orientation: [0.045800101, -0.448669911, 0.735983445, 0.504902001]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.23551, 0.0598, -0.14081], orientation: [0.440015741, -0.091452292, 0.087724899, -0.889003356]}
+    pose: {position: [-0.04505, 0.21376, -0.17065], orientation: [0.603642822, -0.655514192, -0.28666751, 0.351764447]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

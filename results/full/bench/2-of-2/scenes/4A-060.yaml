@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 66611821
+# Made by: graspsynth scene --object A --seed 415218432
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.07773, 0.22241, -0.00448], orientation: [0.151215134, 0.714887989, -0.557158363, 0.394517053]}
+    pose: {position: [0.12258, 0.23032, -0.02822], orientation: [0.921655416, 0.016083805, 0.014858243, 0.387391065]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.18447, -0.20405, -0.15202], orientation: [0.203570628, 0.420427132, 0.582429209, -0.66526404]}
+    pose: {position: [-0.15399, -0.24544, 0.20227], orientation: [0.578591674, -0.139920839, 0.320617298, -0.736789238]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.03076, 0.1963, -0.18137], orientation: [0.678632968, -0.704125905, -0.205468781, 0.038033992]}
+    pose: {position: [-0.23714, -0.24043, -0.24086], orientation: [0.710621817, -0.646890078, 0.238609609, 0.140054686]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.01925, -0.16805, 0.14442], orientation: [0.699297767, 0.602089435, -0.38514602, -0.011553733]}
+    pose: {position: [0.20513, 0.00965, 0.20641], orientation: [0.44048651, 0.387840592, -0.542359506, -0.601163435]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.09827, -0.1459, -0.24009], orientation: [0.643468245, 0.517778224, -0.032023599, 0.56287549]}
+    pose: {position: [0.17426, -0.14626, -0.088], orientation: [0.566801141, -0.135543711, -0.76580347, 0.271862859]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.19661, 0.19129, 0.19631], orientation: [0.253296555, 0.081453315, 0.927084708, -0.264045747]}
+    pose: {position: [-0.13946, 0.23236, 0.00431], orientation: [0.26125274, 0.626489265, 0.527375936, 0.511011574]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.16783, 0.04769, -0.1322], orientation: [0.272405678, 0.047768928, -0.287189905, 0.917079732]}
+    pose: {position: [-0.07122, -0.14752, 0.05175], orientation: [0.455807772, -0.889712618, 0.001700866, 0.025452684]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.12015, -0.14715, 0.03429], orientation: [0.091385719, 0.47565139, 0.793593882, -0.368256916]}
+    pose: {position: [-0.12021, -0.12597, 0.2156], orientation: [0.529527049, -0.013385011, 0.604335586, -0.595147415]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.22901, -0.09196, -0.24925], orientation: [0.610548086, -0.258564879, 0.713380367, -0.226856101]}
+    pose: {position: [0.18539, 0.14279, -0.11988], orientation: [0.853932634, -0.08083808, 0.428423921, -0.284107737]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

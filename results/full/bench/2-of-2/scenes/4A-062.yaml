@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 182286744
+# Made by: graspsynth scene --object A --seed 890137527
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.1224, -0.15853, 0.06431], orientation: [0.467457094, -0.860298788, 0.135786799, -0.151432514]}
+    pose: {position: [-0.12909, 0.05265, -0.08115], orientation: [0.839957507, 0.473061721, 0.139523357, -0.226312233]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.03834, -0.19354, 0.06017], orientation: [0.60662607, 0.300766139, -0.639957938, -0.363315811]}
+    pose: {position: [0.07009, 0.20449, -0.11868], orientation: [0.542576373, 0.056345481, 0.381288528, -0.746361256]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.11333, 0.2494, 0.01812], orientation: [0.077227706, 0.718927655, -0.60596853, 0.331633908]}
+    pose: {position: [-0.23631, -0.19899, -0.19131], orientation: [0.243340303, 0.329801169, 0.848235687, 0.335429435]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.00206, 0.24003, 0.24746], orientation: [0.365740366, -0.833003972, 0.228953113, 0.346292996]}
+    pose: {position: [0.15783, -0.17118, 0.24553], orientation: [0.481432551, -0.045191679, 0.487490082, -0.727003322]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.24264, 0.1361, -0.1716], orientation: [0.69765677, 0.567822392, 0.115647605, 0.421281846]}
+    pose: {position: [-0.23435, -0.16282, 0.10558], orientation: [0.446917819, -0.135092139, 0.44336461, 0.765142078]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.08613, 0.21727, -0.06604], orientation: [0.605950496, -0.027027857, 0.769660331, 0.199289906]}
+    pose: {position: [-0.13834, 0.23992, -0.08765], orientation: [0.222413751, 0.882545453, 0.222155255, 0.349703716]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.19901, -0.09026, -0.19474], orientation: [0.496599102, 0.770161934, 0.262160412, -0.302509249]}
+    pose: {position: [0.20914, -0.07213, -0.21824], orientation: [0.128610601, -0.198387449, -0.519623094, 0.821032017]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.21769, 0.109, -0.00701], orientation: [0.175385268, 0.547224538, -0.013641932, -0.818290419]}
+    pose: {position: [-0.02828, -0.00696, -0.21386], orientation: [0.833899574, -0.499519553, -0.098997077, 0.212817518]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.03059, -0.24692, -0.2466], orientation: [0.815680569, 0.219150309, 0.50352138, -0.181946617]}
+    pose: {position: [0.23737, 0.16237, 0.19102], orientation: [0.127743972, 0.331964718, 0.018840175, -0.934412089]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 254750782
+# Made by: graspsynth scene --object A --seed 891577003
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.14134, -0.20961, -0.23257], orientation: [0.579059612, 0.301376552, 0.757485993, 0.00878126]}
+    pose: {position: [-0.0891, -0.10336, -0.22493], orientation: [0.480789736, 0.588003097, 0.256285341, -0.597838951]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.10994, 0.17325, -0.16546], orientation: [0.091728841, -0.88989472, -0.284006781, -0.344983123]}
+    pose: {position: [-0.10727, -0.17746, 0.01387], orientation: [0.753348487, 0.317093022, -0.375212105, 0.437188689]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.16262, -0.04866, -0.24065], orientation: [0.256956685, -0.533910888, -0.721030195, -0.359204516]}
+    pose: {position: [0.08017, -0.18758, -0.15966], orientation: [0.410541569, -0.479296494, -0.732556434, -0.255130481]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.1989, 0.11707, -0.21014], orientation: [0.936613523, 0.337238918, 0.039454696, -0.086419596]}
+    pose: {position: [0.17654, -0.15357, 0.12427], orientation: [0.131709147, 0.275730109, 0.61105758, 0.730228897]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.07856, -0.04009, -0.13515], orientation: [0.144886434, -0.839866711, 0.508782296, 0.121541776]}
+    pose: {position: [-0.21052, -0.21418, -0.2049], orientation: [0.262786457, 0.850755877, -0.215196654, 0.401058744]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.18874, 0.22941, 0.06102], orientation: [0.617892225, 0.206052415, 0.369521591, 0.662725731]}
+    pose: {position: [-0.09752, 0.14002, 0.0336], orientation: [0.395451845, 0.475763199, 0.630707588, -0.468481756]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.23468, 0.1676, 0.20403], orientation: [0.579712318, -0.527987754, 0.612017179, -0.102944319]}
+    pose: {position: [0.17511, 0.22192, -0.11002], orientation: [0.450972929, -0.310355127, 0.25921233, 0.795683405]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.17378, -0.20309, 0.11911], orientation: [0.47724136, 0.397548638, -0.151382273, 0.768946794]}
+    pose: {position: [0.02204, -0.18301, -0.06757], orientation: [0.233566567, 0.012790359, -0.91621919, 0.325308254]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.16089, 0.20186, -0.03579], orientation: [0.663232606, 0.115881145, -0.738455591, -0.03711348]}
+    pose: {position: [-0.24268, -0.1704, 0.19538], orientation: [0.403086111, 0.425434434, -0.736373032, 0.338056042]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 63239032
+# Made by: graspsynth scene --object A --seed 36248407
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.23587, -0.02793, 0.2416], orientation: [0.613219264, 0.473057385, 0.275503164, -0.569453115]}
+    pose: {position: [0.12108, 0.15845, -0.12989], orientation: [0.889172007, 0.167121995, -0.142234681, -0.401512984]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.12834, 0.1884, -0.11351], orientation: [0.356986093, 0.193113671, -0.488433301, 0.772464206]}
+    pose: {position: [-0.11611, -0.0404, 0.00396], orientation: [0.364090459, 0.851805168, -0.361118326, 0.107049742]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.19551, -0.24207, -0.00594], orientation: [0.655977718, -0.546261862, -0.513070696, 0.089719963]}
+    pose: {position: [-0.06078, 0.14197, -0.13373], orientation: [0.274804214, -0.667146065, 0.638424853, -0.267978507]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.02635, -0.2254, -0.01182], orientation: [0.764205348, 0.357547563, 0.51957723, 0.134868191]}
+    pose: {position: [0.21221, -0.19021, 0.03471], orientation: [0.512847322, 0.252059481, -0.749027171, 0.335278898]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.17062, 0.02952, -0.17613], orientation: [0.575019057, -0.198801744, -0.43250563, -0.665409521]}
+    pose: {position: [-0.24065, 0.20356, -0.06563], orientation: [0.727403972, -0.273099719, -0.61515187, -0.13374671]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.21587, 0.22939, 0.19152], orientation: [0.208058729, 0.913567926, 0.270659701, 0.221017052]}
+    pose: {position: [-0.01016, -0.11229, 0.11408], orientation: [0.907898679, -0.379315513, 0.113329413, 0.13782661]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.08414, 0.09986, 0.04759], orientation: [0.000125145, -0.423573612, -0.824107595, 0.376074528]}
+    pose: {position: [0.11097, 0.20143, 0.18486], orientation: [0.626050622, 0.51863384, -0.158254614, 0.560388291]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.09461, -0.20866, -0.15848], orientation: [0.5894362, 0.0579646, 0.805680464, 0.009168497]}
+    pose: {position: [0.18606, 0.2419, -0.00698], orientation: [0.383942742, 0.645585192, 0.009819257, -0.660084323]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.15888, -0.03342, -0.13967], orientation: [0.34044703, -0.300401357, 0.882160377, 0.125091622]}
+    pose: {position: [0.06625, -0.10876, -0.2198], orientation: [0.767455959, 0.617024596, -0.083567952, 0.152670879]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 329916763
+# Made by: graspsynth scene --object A --seed 476743826
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.14832, 0.21462, -0.04389], orientation: [0.687783963, 0.012471869, 0.12932404, -0.714193927]}
+    pose: {position: [-0.02433, 0.1879, 0.00886], orientation: [0.417667683, 0.817637778, -0.372376649, -0.135490966]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.23531, 0.03519, -0.1124], orientation: [0.636072522, 0.072180816, 0.032550184, 0.767555967]}
+    pose: {position: [-0.09397, 0.19761, 0.15238], orientation: [0.819037863, -0.373511417, 0.083267955, 0.427472393]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.0253, 0.20451, -0.22048], orientation: [0.673411541, 0.656419514, -0.336741687, 0.047279527]}
+    pose: {position: [0.15187, -0.24275, -0.1306], orientation: [0.528648145, -0.1105875, 0.395724242, 0.742767708]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.15031, 0.23552, 0.19355], orientation: [0.157902067, 0.220805227, 0.745947742, 0.608172636]}
+    pose: {position: [0.24166, 0.09665, 0.17568], orientation: [0.75012279, -0.432580719, 0.422420345, -0.267863348]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.15333, 0.03351, -0.23628], orientation: [0.857239651, -0.44864885, -0.252610417, 0.006508985]}
+    pose: {position: [-0.1141, -0.23331, 0.04308], orientation: [0.783191389, -0.20356327, 0.542104445, 0.226486231]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.16448, -0.2219, -0.11717], orientation: [0.044593482, -0.341351331, 0.938842614, -0.008076877]}
+    pose: {position: [0.17281, -0.21397, 0.15148], orientation: [0.692943491, 0.239352288, 0.100395226, -0.672651915]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.23095, -0.01513, 0.07834], orientation: [0.127447581, -0.433418955, 0.886464431, 0.100428766]}
+    pose: {position: [-0.11333, -0.04601, -0.02214], orientation: [0.880856475, 0.028350722, 0.290750278, -0.372494809]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.18732, 0.20824, 0.15565], orientation: [0.372969461, 0.80056984, 0.341156771, 0.32185986]}
+    pose: {position: [0.06215, 0.09391, -0.08506], orientation: [0.272207328, -0.189724962, -0.052772493, -0.941871899]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.04913, 0.20447, -0.0345], orientation: [0.033700301, 0.092660607, -0.852355049, -0.513584629]}
+    pose: {position: [0.10748, 0.22777, -0.21665], orientation: [0.041433301, -0.356356744, 0.034464476, 0.932794379]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

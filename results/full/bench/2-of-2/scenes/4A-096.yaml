@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 't_shape' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object A --seed 38649425
+# Made by: graspsynth scene --object A --seed 6345878
 object:
   mesh: ../../../../../scenes/objects/t_shape.obj
   collision: ../../../../../scenes/objects/t_shape_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.18489, -0.16393, 0.01177], orientation: [0.020131256, 0.675237474, -0.733920993, 0.070774725]}
+    pose: {position: [0.12865, 0.01542, -0.07492], orientation: [0.002621447, 0.22913664, -0.942092355, -0.24485]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.21555, 0.22313, -0.22329], orientation: [0.609433618, -0.00721699, 0.447473991, -0.654450615]}
+    pose: {position: [-0.21192, -0.05834, -0.12567], orientation: [0.101397532, 0.352207736, 0.245370727, -0.897475046]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.02791, -0.21877, -0.05895], orientation: [0.465863202, 0.676405494, 0.270033631, 0.502522559]}
+    pose: {position: [-0.09938, -0.0627, -0.21757], orientation: [0.362364307, 0.689299894, 0.316180132, -0.541837512]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.23504, -0.04215, -0.04793], orientation: [0.644337224, -0.627011529, 0.379485337, 0.218350553]}
+    pose: {position: [0.11985, 0.16256, 0.22142], orientation: [0.559218178, -0.360828759, -0.377893509, 0.643641307]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.09027, 0.15086, 0.10521], orientation: [0.70640087, -0.703547721, -0.07580091, 0.016511714]}
+    pose: {position: [0.24761, 0.17591, -0.10236], orientation: [0.283011551, -0.117955348, -0.899353459, 0.311695932]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.10541, -0.15323, -0.20922], orientation: [0.917973763, 0.097803565, -0.33729276, -0.184369813]}
+    pose: {position: [-0.02416, -0.17732, 0.11658], orientation: [0.850467272, 0.436358717, 0.170529797, -0.239198824]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.11241, 0.15067, -0.0738], orientation: [0.208924165, 0.848604873, 0.461568854, 0.152232242]}
+    pose: {position: [0.07008, 0.24487, -0.2463], orientation: [0.433124902, -0.381599312, -0.73236595, -0.361143878]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.03637, 0.21968, 0.19632], orientation: [0.306733319, -0.428499296, -0.546431396, 0.650934524]}
+    pose: {position: [-0.15188, 0.2272, -0.05342], orientation: [0.740774164, 0.207848018, 0.445873321, -0.457438325]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.2489, 0.08333, 0.01322], orientation: [0.034929111, -0.60916502, 0.772469068, 0.176038276]}
+    pose: {position: [0.19033, -0.24969, -0.19558], orientation: [0.184484781, 0.920556861, 0.116861584, 0.323857686]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: t_shape

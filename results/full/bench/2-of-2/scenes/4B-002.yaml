@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 593703568
+# Made by: graspsynth scene --object B --seed 399237620
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.24417, 0.20713, 0.22345], orientation: [0.598368168, 0.160474617, -0.748480416, 0.236601988]}
+    pose: {position: [-0.20768, -0.11996, 0.15318], orientation: [0.258072936, -0.176729954, -0.900311163, -0.30266267]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.20292, 0.04474, -0.04614], orientation: [0.699269279, 0.481888588, -0.196539679, -0.490079605]}
+    pose: {position: [0.21092, -0.15779, 0.0535], orientation: [0.697757175, -0.63621813, 0.130067343, 0.302396928]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.21114, -0.1543, -0.08928], orientation: [0.120490357, -0.034678333, 0.974123557, 0.18804995]}
+    pose: {position: [-0.02736, 0.10691, 0.2276], orientation: [0.106191515, 0.813204761, 0.271477212, 0.503707755]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.11662, 0.07581, 0.1038], orientation: [0.702540995, 0.246541693, -0.521826886, 0.416353269]}
+    pose: {position: [0.11472, -0.23389, 0.1404], orientation: [0.400509453, 0.115985357, 0.885197975, -0.206310738]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.06968, 0.16287, -0.09073], orientation: [0.042276254, 0.040271373, 0.470545454, 0.880441884]}
+    pose: {position: [-0.19514, -0.00228, -0.12505], orientation: [0.150819124, -0.128960634, 0.962300532, -0.186011914]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.06876, -0.20677, 0.14934], orientation: [0.303336448, -0.857305654, 0.415158455, 0.025641241]}
+    pose: {position: [-0.08407, 0.24455, 0.04622], orientation: [0.515754399, -0.699695514, -0.479270247, 0.121340916]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.17782, 0.17341, -0.20501], orientation: [0.474332684, 0.78059342, -0.008942409, -0.406942811]}
+    pose: {position: [0.09853, -0.13655, -0.24892], orientation: [0.422202226, 0.312012506, 0.521322356, -0.672767774]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.02421, 0.19152, 0.22458], orientation: [0.838842328, -0.160180908, -0.474801989, 0.212717411]}
+    pose: {position: [0.04961, 0.01226, 0.20665], orientation: [0.678541694, -0.388527243, 0.403643221, -0.475078836]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.20567, -0.04067, -0.0721], orientation: [0.16631751, -0.323833655, 0.722924757, -0.587239343]}
+    pose: {position: [0.2437, -0.00658, 0.1674], orientation: [0.249475733, -0.720570757, -0.63840457, -0.104781906]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

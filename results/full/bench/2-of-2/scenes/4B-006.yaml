@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 484982884
+# Made by: graspsynth scene --object B --seed 846727842
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.08421, 0.08496, -0.18461], orientation: [0.408311206, 0.467295434, 0.641580817, -0.450878024]}
+    pose: {position: [-0.13624, -0.18855, 0.11115], orientation: [0.30864738, 0.600577112, -0.733078879, -0.081481805]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.10345, 0.19599, 0.11893], orientation: [0.368264173, -0.304097157, 0.332963503, 0.813044724]}
+    pose: {position: [-0.07124, 0.21152, 0.09915], orientation: [0.331577238, -0.26831808, -0.904275173, -0.018664253]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.24695, 0.02404, -0.2142], orientation: [0.260816252, 0.943132663, -0.010407591, -0.205833295]}
+    pose: {position: [0.11878, -0.14072, 0.19942], orientation: [0.019978308, 0.741188994, -0.585376659, 0.327984619]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.16994, 0.12721, -0.03973], orientation: [0.469473831, -0.374071123, -0.684172209, 0.414214322]}
+    pose: {position: [-0.13546, 0.01613, -0.16305], orientation: [0.477790592, 0.283570837, -0.83088274, 0.030620304]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.21957, -0.17383, -0.11521], orientation: [0.527775752, 0.659825799, 0.380890037, 0.375506924]}
+    pose: {position: [-0.19263, 0.23527, -0.21843], orientation: [0.444351836, -0.605965372, -0.218859131, -0.62246132]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.18363, 0.09105, 0.18027], orientation: [0.100218677, -0.462923836, -0.346533557, 0.809674152]}
+    pose: {position: [-0.1488, -0.23801, -0.24022], orientation: [0.187693129, -0.391357368, 0.471663213, 0.767557498]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.05518, 0.16306, 0.23396], orientation: [0.348110903, -0.377789326, 0.816424164, -0.263715015]}
+    pose: {position: [0.18943, 0.22769, 0.06586], orientation: [0.160640658, 0.66765979, 0.615322273, -0.387044551]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.19184, -0.20786, 0.07412], orientation: [0.264703306, -0.455114161, 0.814750482, -0.242868096]}
+    pose: {position: [-0.22012, 0.22629, 0.03117], orientation: [0.280481683, -0.00436642, 0.916848505, -0.284077065]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.20595, -0.01289, 0.04668], orientation: [0.511413042, -0.516630291, -0.685826933, 0.034514647]}
+    pose: {position: [0.14058, -0.24308, -0.09198], orientation: [0.474584965, -0.860438058, -0.022093038, -0.184193802]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 165610670
+# Made by: graspsynth scene --object B --seed 627330601
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.18361, -0.13189, -0.05558], orientation: [0.894909809, 0.204551118, -0.020101785, 0.396094927]}
+    pose: {position: [0.12471, 0.0174, -0.14666], orientation: [0.039907056, -0.013490579, 0.438597939, -0.897695538]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.06447, -0.21386, -0.02358], orientation: [0.878869275, 0.189680683, 0.431013134, -0.076404935]}
+    pose: {position: [0.24408, 0.19546, -0.22769], orientation: [0.014794517, 0.922754785, -0.293333975, -0.249519355]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.16231, 0.03569, -0.14468], orientation: [0.766848518, 0.574356467, -0.244498598, 0.149259618]}
+    pose: {position: [-0.24863, -0.23285, 0.19375], orientation: [0.425674251, 0.236879612, -0.238441736, -0.840139881]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.2432, -0.00905, 0.20017], orientation: [0.332242728, 0.305643695, -0.716585597, 0.531697078]}
+    pose: {position: [-0.14188, -0.07755, 0.05366], orientation: [0.504420355, -0.358218322, 0.378729597, -0.688333954]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.24596, -0.10694, 0.08949], orientation: [0.007820419, 0.968432392, 0.242735522, 0.056187279]}
+    pose: {position: [0.04354, -0.20381, 0.17582], orientation: [0.590201565, 0.234487331, -0.172002542, 0.753055728]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.19472, -0.20208, -0.09886], orientation: [0.07343835, -0.171839508, -0.982373141, -0.004583081]}
+    pose: {position: [0.15242, 0.22753, 0.13496], orientation: [0.220009327, -0.774350291, -0.40797535, 0.430736156]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.07978, -0.03855, 0.1504], orientation: [0.030634591, -0.579226451, -0.798503885, -0.161089374]}
+    pose: {position: [-0.01327, 0.21638, -0.02978], orientation: [0.192924489, 0.116279384, -0.485488309, 0.844725013]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.08401, -0.05416, -0.19965], orientation: [0.745500471, -0.010685125, 0.004901975, -0.666401416]}
+    pose: {position: [0.24916, 0.09222, 0.14212], orientation: [0.968789159, 0.183640862, 0.13297375, 0.100207686]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.11989, 0.23133, 0.12312], orientation: [0.135831842, -0.425436568, 0.113651758, -0.887488994]}
+    pose: {position: [0.24758, -0.2351, -0.10142], orientation: [0.321528032, -0.366880795, 0.11894481, 0.864794969]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 413246765
+# Made by: graspsynth scene --object B --seed 563067183
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.0594, 0.17302, 0.083], orientation: [0.575353664, 0.597756931, -0.361744101, -0.425201151]}
+    pose: {position: [-0.24397, 0.00661, 0.03156], orientation: [0.840649104, -0.094332681, 0.524699286, -0.095399626]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.23684, -0.14702, -0.09152], orientation: [0.12305889, -0.561898464, -0.816563161, 0.048489492]}
+    pose: {position: [-0.14284, -0.19431, 0.10155], orientation: [0.142685891, 0.777167403, 0.426567847, -0.440103892]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.20817, -0.14318, -0.12161], orientation: [0.628273966, -0.695215222, 0.346812449, 0.040850257]}
+    pose: {position: [-0.1011, 0.07196, 0.15917], orientation: [0.123590081, -0.021188917, 0.466086425, -0.875808179]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.09959, 0.05878, -0.1601], orientation: [0.296900178, 0.179669417, 0.897602859, -0.271805616]}
+    pose: {position: [0.15272, 0.20572, 0.01551], orientation: [0.570153947, 0.00403894, 0.681266449, 0.459112392]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.08782, -0.14013, 0.10004], orientation: [0.665066966, -0.075628586, 0.574763526, 0.470758045]}
+    pose: {position: [0.14183, 0.11983, -0.22779], orientation: [0.723749, 0.447299461, 0.506362541, 0.140383597]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.19872, -0.00517, 0.07913], orientation: [0.444390384, -0.182456655, -0.874863778, 0.061968742]}
+    pose: {position: [-0.15628, 0.05078, -0.1526], orientation: [0.596890093, -0.345842938, -0.461867601, 0.557488294]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.03299, 0.01832, 0.18624], orientation: [0.113196369, 0.654272556, -0.705800098, 0.246901247]}
+    pose: {position: [0.1631, 0.02126, 0.22018], orientation: [0.319287581, 0.427380247, -0.664747705, -0.522983799]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.03979, 0.15349, -0.24466], orientation: [0.764588359, -0.549971787, -0.326949594, -0.077715104]}
+    pose: {position: [-0.07655, -0.20292, 0.01902], orientation: [0.395506451, 0.301147328, -0.714091952, 0.492907311]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.12718, -0.13436, 0.21902], orientation: [0.033685005, -0.955212239, 0.081323123, 0.282526899]}
+    pose: {position: [0.1557, -0.15555, -0.17888], orientation: [0.870027114, -0.195430491, 0.373022251, 0.256347704]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 240815647
+# Made by: graspsynth scene --object B --seed 567014457
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.12224, 0.2061, -0.13657], orientation: [0.148619796, 0.069651675, 0.965033245, -0.204381105]}
+    pose: {position: [0.1212, -0.15552, 0.00362], orientation: [0.289204802, 0.089981973, 0.945472494, -0.119773073]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.24602, 0.02596, -0.15927], orientation: [0.330025681, 0.382565055, -0.747069333, 0.431988936]}
+    pose: {position: [-0.07677, 0.21809, -0.03988], orientation: [0.53157646, 0.037785962, -0.576213909, 0.619658147]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.02341, -0.19607, -0.04404], orientation: [0.033998259, 0.484484934, 0.873233889, -0.039762322]}
+    pose: {position: [-0.11165, 0.03884, -0.17566], orientation: [0.474325194, -0.16125839, 0.595758423, 0.627760498]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.04666, -0.04217, -0.2191], orientation: [0.526213844, -0.292002589, -0.458604363, -0.653846707]}
+    pose: {position: [0.13125, 0.11695, 0.037], orientation: [0.360736457, 0.860162944, 0.358486133, -0.038426701]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.19766, -0.19328, 0.07509], orientation: [0.038763199, 0.115665801, -0.212696523, -0.969473582]}
+    pose: {position: [-0.06141, -0.21581, 0.16276], orientation: [0.542479047, 0.227771224, 0.180000519, -0.78831248]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.10101, 0.23285, 0.18236], orientation: [0.81203629, 0.184804404, -0.132824691, -0.537403012]}
+    pose: {position: [0.24009, -0.23596, -0.23302], orientation: [0.136306157, -0.266697784, -0.928178741, 0.220855492]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.21418, -0.05959, 0.01891], orientation: [0.193090355, -0.358402942, -0.810824594, 0.420507935]}
+    pose: {position: [0.04168, -0.21428, -0.11014], orientation: [0.68903265, -0.589677241, -0.284416529, 0.310840789]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.13797, -0.17709, -0.23809], orientation: [0.104821164, -0.513380807, 0.337072058, -0.782198887]}
+    pose: {position: [-0.05947, 0.01291, 0.1302], orientation: [0.029261205, 0.3553335, 0.07077827, -0.931596652]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.07614, 0.12066, -0.24239], orientation: [0.926871806, -0.057600787, 0.225307345, -0.294664901]}
+    pose: {position: [-0.20286, 0.10872, 0.0579], orientation: [0.265070511, -0.962217605, 0.001598965, 0.062228198]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 393536348
+# Made by: graspsynth scene --object B --seed 142022801
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.10728, -0.23256, -0.18046], orientation: [0.479833284, -0.141465791, -0.694797063, -0.516724773]}
+    pose: {position: [0.0637, -0.12157, -0.10198], orientation: [0.155516664, -0.410921291, 0.007312443, 0.898278792]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.06218, 0.24511, 0.00256], orientation: [0.426948465, 0.769645605, 0.106222531, -0.462685016]}
+    pose: {position: [-0.18224, 0.23118, 0.14724], orientation: [0.92908547, 0.240522538, 0.19427923, -0.202989355]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.11461, -0.10647, 0.24566], orientation: [0.349885012, 0.871467178, 0.311311691, -0.145638138]}
+    pose: {position: [-0.1666, -0.0091, -0.151], orientation: [0.689154256, 0.381347137, -0.551805541, 0.274137591]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.22179, 0.0869, -0.23188], orientation: [0.322377345, -0.429582242, 0.48385203, 0.69095525]}
+    pose: {position: [-0.19154, -0.16512, -0.02631], orientation: [0.18614656, -0.876416534, -0.168894472, 0.410753179]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.0842, -0.09942, -0.15367], orientation: [0.904407009, 0.371666579, -0.13234595, -0.16246989]}
+    pose: {position: [-0.03033, -0.20002, 0.1865], orientation: [0.946583043, 0.172966314, 0.128874239, -0.23969695]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.20129, -0.05771, -0.24679], orientation: [0.710878867, -0.257798918, -0.579664304, 0.303612005]}
+    pose: {position: [0.18218, 0.01814, 0.16796], orientation: [0.807418748, -0.433923551, 0.190543772, 0.351394918]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.18438, -0.13513, 0.0134], orientation: [0.221675253, 0.668416738, 0.191184141, 0.683760024]}
+    pose: {position: [0.14074, 0.20094, -0.06758], orientation: [0.761303618, -0.106949483, 0.426992255, 0.476084261]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.17853, -0.05901, 0.07598], orientation: [0.029409218, 0.718818369, -0.620561432, 0.311991602]}
+    pose: {position: [-0.07867, 0.15087, 0.12158], orientation: [0.784056236, -0.249610213, 0.217289166, -0.525105682]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.0611, -0.24424, 0.04043], orientation: [0.511581872, -0.351526194, 0.461284097, -0.633979735]}
+    pose: {position: [0.07916, 0.16274, -0.22746], orientation: [0.551821609, -0.662181361, -0.275537101, -0.42554443]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

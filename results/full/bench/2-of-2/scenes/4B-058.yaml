@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 775918224
+# Made by: graspsynth scene --object B --seed 762024531
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.01399, -0.18824, -0.16859], orientation: [0.576172512, 0.15245712, 0.307594298, 0.741732978]}
+    pose: {position: [-0.00466, -0.19372, -0.24959], orientation: [0.039633895, -0.076604063, 0.861002036, -0.50123494]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.10768, -0.0902, -0.10945], orientation: [0.46240322, -0.600266947, 0.346673396, 0.552883723]}
+    pose: {position: [-0.19115, 0.12923, -0.03454], orientation: [0.59061225, 0.551358692, 0.243873003, 0.536382999]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.13145, 0.02722, 0.20725], orientation: [0.104050931, 0.655856074, 0.55006013, -0.506418866]}
+    pose: {position: [-0.06682, 0.05886, -0.22221], orientation: [0.954972355, 0.172089011, 0.01554279, 0.241187882]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.24696, 0.24216, 0.20876], orientation: [0.304125249, 0.667336523, -0.053322444, -0.677736317]}
+    pose: {position: [0.22939, -0.01746, 0.15721], orientation: [0.545784759, -0.172394122, -0.713469074, -0.404179593]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.2408, 0.22585, 0.03262], orientation: [0.011835695, 0.820240098, 0.466515241, -0.330801492]}
+    pose: {position: [0.06224, 0.14783, 0.24457], orientation: [0.878794636, -0.288643588, 0.101385988, 0.366231824]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.2307, -0.19938, -0.11732], orientation: [0.274775885, -0.810234986, -0.277477306, -0.437062725]}
+    pose: {position: [0.2175, 0.21368, 0.07477], orientation: [0.084291455, -0.90292221, 0.125006322, -0.402492053]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.20413, 0.09849, -0.24902], orientation: [0.425469388, 0.500689461, 0.740125759, -0.143177247]}
+    pose: {position: [0.19675, -0.14666, -0.12612], orientation: [0.163173283, 0.037075102, -0.877347039, 0.449735578]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.13672, -0.19182, -0.08242], orientation: [0.142844705, 0.164441475, 0.287586571, 0.932656612]}
+    pose: {position: [-0.10676, -0.09599, -0.03435], orientation: [0.858283588, -0.465651828, -0.004282222, 0.21563701]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.07176, 0.07913, -0.07691], orientation: [0.963478629, 0.099502663, 0.150435734, -0.197932419]}
+    pose: {position: [-0.04491, -0.12846, 0.18309], orientation: [0.126235599, -0.884894963, 0.17541521, 0.412619657]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 697846360
+# Made by: graspsynth scene --object B --seed 500010382
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.12011, -0.06075, 0.05565], orientation: [0.276896723, -0.797064689, -0.309893866, -0.438157367]}
+    pose: {position: [0.08428, 0.21479, 0.23908], orientation: [0.636458987, 0.618885884, 0.360089138, 0.286768259]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.17772, -0.07458, 0.19977], orientation: [0.143149027, 0.913442123, -0.339155593, -0.173508872]}
+    pose: {position: [0.12388, -0.21561, -0.21057], orientation: [0.54493208, -0.539250699, 0.501965112, 0.40036076]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.24449, 0.08215, -0.20193], orientation: [0.036022457, 0.343703256, -0.651896477, 0.674982546]}
+    pose: {position: [0.06682, 0.19041, -0.24886], orientation: [0.452158557, -0.691879035, 0.24051849, 0.508927201]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.24163, 0.13703, 0.21734], orientation: [0.288835115, -0.122088426, 0.450306214, -0.83599821]}
+    pose: {position: [-0.19948, 0.07475, 0.03045], orientation: [0.330391797, 0.528584077, -0.779261802, 0.064739311]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.10093, 0.20896, -0.03264], orientation: [0.399708213, -0.086326377, 0.064255796, -0.910303407]}
+    pose: {position: [-0.23581, -0.19921, 0.08634], orientation: [0.217434628, 0.218469936, 0.466837511, 0.828888296]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.24889, 0.11441, -0.1501], orientation: [0.69716526, -0.335506313, -0.373774691, -0.511555075]}
+    pose: {position: [0.13386, -0.10376, -0.03172], orientation: [0.299830814, 0.724902095, -0.577015209, 0.227314507]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.2498, -0.24078, 0.17695], orientation: [0.806022724, 0.308753072, 0.268348214, -0.427771137]}
+    pose: {position: [-0.20241, -0.13538, -0.07788], orientation: [0.169926546, -0.465218865, 0.836194534, -0.235531479]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.21614, 0.11211, 0.24948], orientation: [0.761750771, 0.325112563, -0.036995614, 0.559168051]}
+    pose: {position: [-0.02012, -0.02231, 0.15446], orientation: [0.432065275, -0.378372593, -0.750183473, -0.327686643]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.18211, -0.20435, -0.01542], orientation: [0.64609097, -0.137449557, 0.659399084, -0.358980398]}
+    pose: {position: [0.03785, 0.10744, -0.024], orientation: [0.73932373, 0.024555959, -0.497423511, 0.453174665]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

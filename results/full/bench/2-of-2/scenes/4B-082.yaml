@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 796152811
+# Made by: graspsynth scene --object B --seed 244874269
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.20355, 0.05764, 0.22276], orientation: [0.848109754, 0.227671265, 0.301861821, 0.371153717]}
+    pose: {position: [0.2391, -0.06353, -0.16316], orientation: [0.079265536, -0.197992904, -0.215431817, -0.95294539]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.04252, 0.21855, 0.21574], orientation: [0.794389624, 0.600266551, -0.048346395, 0.079295766]}
+    pose: {position: [-0.07147, 0.11881, 0.2401], orientation: [0.018990698, 0.308742748, -0.649789661, -0.694327492]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.0127, -0.22423, 0.11699], orientation: [0.139872138, -0.856900438, -0.346463872, -0.355134074]}
+    pose: {position: [-0.20766, -0.16069, 0.01962], orientation: [0.705644087, -0.598049837, -0.376767528, 0.049487823]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.11509, -0.15318, 0.20355], orientation: [0.188206869, -0.178437904, 0.759664998, -0.596361619]}
+    pose: {position: [0.05986, -0.14958, 0.00381], orientation: [0.988712196, -0.056400143, -0.072462236, 0.11839105]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.10793, -0.05783, -0.24678], orientation: [0.460539791, -0.170661861, -0.618842463, 0.613034776]}
+    pose: {position: [-0.24985, -0.17803, -0.2249], orientation: [0.692236847, -0.576956797, 0.25523491, -0.350405684]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.11633, 0.20989, -0.12307], orientation: [0.627128688, -0.263189235, 0.727125762, -0.093429984]}
+    pose: {position: [-0.23638, 0.13289, -0.00184], orientation: [0.590024776, -0.378354514, 0.419179385, 0.57706782]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.08511, 0.16563, -0.15293], orientation: [0.119358143, -0.294651677, 0.893836854, -0.316211483]}
+    pose: {position: [0.09108, 0.17362, -0.17051], orientation: [0.32301813, 0.075778801, 0.885279308, -0.325879437]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.07307, -0.15659, -0.02541], orientation: [0.582296047, -0.196081853, 0.738822204, -0.276812161]}
+    pose: {position: [-0.17065, 0.07848, -0.20754], orientation: [0.806288691, 0.454833271, 0.12531397, 0.356821595]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.22637, -0.17983, -0.16434], orientation: [0.124403736, -0.435772935, -0.453327979, -0.767541141]}
+    pose: {position: [-0.22421, -0.11976, 0.2172], orientation: [0.831562774, -0.543278841, -0.094334464, 0.066726771]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

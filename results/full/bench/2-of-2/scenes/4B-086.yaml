@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 910088
+# Made by: graspsynth scene --object B --seed 445360436
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.19078, -0.24392, -0.02703], orientation: [0.585950999, 0.068592097, -0.547653455, 0.593323053]}
+    pose: {position: [0.21021, 0.21488, 0.00562], orientation: [0.653030101, 0.49521307, 0.572717784, -0.017608026]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.22924, -0.05871, -0.22927], orientation: [0.082340135, 0.535791979, 0.536293484, 0.646943859]}
+    pose: {position: [0.02397, 0.22501, -0.17604], orientation: [0.923781771, 0.070028874, 0.376122458, 0.015971611]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.2324, 0.10941, 0.18398], orientation: [0.098755699, -0.389005985, 0.336626568, -0.851824048]}
+    pose: {position: [-0.11848, -0.17366, -0.14993], orientation: [0.453330456, -0.832527655, -0.113996505, 0.297311281]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.11894, 0.21717, 0.09546], orientation: [0.097974634, -0.798151636, -0.247371514, 0.54052037]}
+    pose: {position: [-0.21176, 0.18072, -0.01109], orientation: [0.721800666, 0.393483036, -0.56613341, -0.060562865]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.02027, 0.19406, -0.19714], orientation: [0.23598042, 0.003037858, -0.50599754, -0.829620698]}
+    pose: {position: [-0.10811, -0.17466, 0.08421], orientation: [0.047822995, -0.147903659, -0.431752045, 0.888497406]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.08486, -0.10874, 0.13892], orientation: [0.747851941, 0.497608865, -0.291811991, -0.328555404]}
+    pose: {position: [-0.1541, -0.00087, -0.2064], orientation: [0.491917235, -0.225510931, 0.839206311, 0.053805398]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.16785, -0.03114, -0.24209], orientation: [0.511907875, -0.638855654, -0.364051086, -0.444162795]}
+    pose: {position: [-0.03997, 0.00568, 0.16347], orientation: [0.714394133, -0.694055384, -0.078264666, 0.042459266]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.01259, -0.10015, 0.21894], orientation: [0.484189645, -0.819701844, 0.305969783, -0.005636209]}
+    pose: {position: [0.07775, -0.04808, 0.07253], orientation: [0.673006401, -0.079191636, 0.304620453, 0.669326115]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.2164, 0.05563, 0.24718], orientation: [0.418840167, 0.907484751, -0.014959278, 0.028645427]}
+    pose: {position: [0.15136, -0.1125, -0.10944], orientation: [0.170393802, 0.182233689, 0.779827234, 0.574130925]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

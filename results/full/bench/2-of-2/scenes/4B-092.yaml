@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 324133567
+# Made by: graspsynth scene --object B --seed 743178504
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.1257, -0.2165, -0.02351], orientation: [0.935432464, 0.345780738, -0.064000739, -0.036134363]}
+    pose: {position: [-0.00605, -0.08331, -0.12473], orientation: [0.609982477, -0.32564034, -0.086354354, -0.717232649]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.08684, -0.03232, 0.20377], orientation: [0.933471681, 0.105393195, -0.261276619, 0.221940135]}
+    pose: {position: [-0.10313, 0.11827, 0.1116], orientation: [0.424084696, 0.846932179, -0.24944378, -0.201583371]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.01365, 0.16955, 0.14807], orientation: [0.853694348, 0.395614585, -0.077775803, -0.329614903]}
+    pose: {position: [0.21948, 0.10541, 0.14215], orientation: [0.751191059, 0.36140533, 0.412167676, 0.367717265]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.1423, 0.24929, 0.24269], orientation: [0.082647229, 0.850290814, 0.431291823, 0.290107445]}
+    pose: {position: [-0.16948, -0.04282, 0.04054], orientation: [0.281964579, -0.066380957, -0.32592396, 0.899923951]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.12292, 0.13402, -0.1539], orientation: [0.186976073, 0.441677709, 0.796699027, -0.367738236]}
+    pose: {position: [-0.23288, 0.22157, -0.03138], orientation: [0.211914029, 0.083616983, 0.74560525, 0.626237539]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.13276, -0.12878, -0.20103], orientation: [0.368469265, 0.380910931, 0.131116277, -0.837822048]}
+    pose: {position: [0.22911, -0.20302, -0.14667], orientation: [0.247020421, -0.070819812, -0.875681788, 0.408835997]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.23521, 0.13605, 0.15822], orientation: [0.299944917, 0.433270116, 0.835940617, -0.153340597]}
+    pose: {position: [0.18573, -0.00969, -0.12391], orientation: [0.707859277, 0.290600479, -0.082908912, 0.638445547]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.19533, 0.13534, -0.10871], orientation: [0.567999595, -0.135578549, -0.807687508, 0.081460454]}
+    pose: {position: [0.13211, 0.24356, -0.10642], orientation: [0.180862419, -0.227143651, -0.919797158, -0.263946464]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.22592, 0.17204, 0.08289], orientation: [0.928016322, -0.22909177, -0.223194349, -0.191015574]}
+    pose: {position: [0.00901, 0.05338, -0.21988], orientation: [0.047754422, 0.005511368, -0.81429879, 0.578451917]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 412343085
+# Made by: graspsynth scene --object B --seed 134171627
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.11309, 0.14959, -0.14943], orientation: [0.033597309, 0.819585817, 0.30488666, 0.483936395]}
+    pose: {position: [-0.09768, 0.19741, -0.16433], orientation: [0.475161354, -0.512772508, -0.61722161, -0.361003499]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.2037, 0.02209, -0.01256], orientation: [0.621017116, 0.199922729, -0.742140137, 0.153612045]}
+    pose: {position: [-0.09405, -0.21245, 0.17798], orientation: [0.549663807, -0.297115117, 0.702812163, -0.340069655]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.18242, -0.19842, -0.01307], orientation: [0.502302034, 0.113068996, 0.846198361, 0.137318617]}
+    pose: {position: [0.17446, 0.03714, 0.19217], orientation: [0.826221215, 0.236396079, 0.176268691, 0.480004944]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.22631, -0.16766, 0.1663], orientation: [0.420406405, 0.076778327, -0.860823121, 0.276309785]}
+    pose: {position: [-0.23046, -0.02547, 0.07726], orientation: [0.498489755, -0.108527818, -0.551233689, 0.660205345]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.07023, -0.2497, -0.20483], orientation: [0.276574393, -0.822596163, 0.123989211, 0.481112081]}
+    pose: {position: [0.15457, -0.23255, -0.02281], orientation: [0.651604115, 0.465841473, 0.099328611, 0.590370753]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.06368, -0.07059, 0.24462], orientation: [0.60718116, -0.703800165, 0.179040432, -0.322398651]}
+    pose: {position: [-0.10148, -0.05249, -0.10683], orientation: [0.638496148, 0.326825336, 0.21436225, 0.66299072]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.23822, -0.19007, -0.12425], orientation: [0.287048241, -0.485198456, 0.543920427, -0.621559598]}
+    pose: {position: [0.024, 0.20565, -0.00565], orientation: [0.602035757, -0.688486398, -0.372831054, 0.15664109]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.04639, 0.2404, -0.09845], orientation: [0.201313089, -0.002584119, 0.94569854, 0.25518745]}
+    pose: {position: [0.0652, 0.11463, 0.08634], orientation: [0.282363543, -0.587982795, 0.441172468, -0.616371573]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.19181, 0.06419, -0.20439], orientation: [0.193111866, 0.529295391, -0.178881299, -0.806570318]}
+    pose: {position: [0.0161, -0.1127, -0.22924], orientation: [0.339758397, 0.605112835, -0.567002459, 0.443746437]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

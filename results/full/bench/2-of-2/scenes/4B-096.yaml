@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 966229702
+# Made by: graspsynth scene --object B --seed 415821454
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.24889, 0.0013, -0.12048], orientation: [0.561604905, 0.309513904, 0.240480364, -0.728677067]}
+    pose: {position: [-0.09589, -0.20964, 0.05737], orientation: [0.060302807, -0.738097445, -0.492906139, -0.456748586]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.03048, -0.19144, 0.03375], orientation: [0.398358531, 0.254484584, -0.560594376, 0.679913247]}
+    pose: {position: [-0.11036, 0.11552, -0.06245], orientation: [0.67845006, -0.269801403, 0.482736149, 0.483609894]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.14443, 0.16666, 0.028], orientation: [0.325764941, -0.540692209, 0.182564512, -0.753789982]}
+    pose: {position: [0.22676, 0.22107, -0.09308], orientation: [0.269626652, 0.896831165, -0.350098629, -0.020646568]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.2355, 0.00409, 0.21032], orientation: [0.737791879, 0.062154028, -0.666914757, -0.083813644]}
+    pose: {position: [-0.13078, -0.18228, -0.24805], orientation: [0.382349623, 0.134809427, -0.22326666, -0.886446379]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.12708, 0.0739, -0.14686], orientation: [0.535107654, -0.080637512, -0.159093228, 0.825740114]}
+    pose: {position: [-0.16742, -0.06538, 0.23928], orientation: [0.971838203, -0.009371203, -0.115240677, 0.205334544]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.16665, 0.19764, -0.21929], orientation: [0.063612363, -0.565468413, 0.743351075, -0.351607907]}
+    pose: {position: [0.12384, -0.12108, 0.0349], orientation: [0.19010007, -0.838882455, -0.357069268, -0.364197376]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.16006, 0.20248, 0.07526], orientation: [0.195362294, -0.773571373, 0.24368923, 0.551395017]}
+    pose: {position: [0.02158, -0.13391, 0.2482], orientation: [0.14429785, -0.9722898, 0.064131573, 0.172388565]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.17613, 0.24456, 0.19849], orientation: [0.626858583, -0.556724137, 0.454249792, -0.30127011]}
+    pose: {position: [-0.05202, -0.11491, -0.0818], orientation: [0.174941791, 0.032012811, 0.654249116, -0.735070502]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.13293, -0.13608, -0.0587], orientation: [0.652776916, 0.0991249, -0.513779204, -0.547802412]}
+    pose: {position: [0.03342, -0.01082, -0.23093], orientation: [0.507424358, -0.805638287, 0.23974502, 0.189709769]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

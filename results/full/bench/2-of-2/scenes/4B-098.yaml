@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_small' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object B --seed 446106739
+# Made by: graspsynth scene --object B --seed 158151684
 object:
   mesh: ../../../../../scenes/objects/mug_small.obj
   collision: ../../../../../scenes/objects/mug_small_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.17945, 0.14502, 0.03394], orientation: [0.103377334, 0.799212419, 0.527122532, 0.269656211]}
+    pose: {position: [0.17167, -0.11917, 0.18381], orientation: [0.621317301, 0.617233397, 0.214138692, 0.432587986]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.04153, -0.23099, 0.0986], orientation: [0.47522163, -0.032856288, -0.478737321, -0.737492674]}
+    pose: {position: [0.16343, -0.03974, -0.23759], orientation: [0.817345698, 0.316722615, -0.303779912, 0.37329688]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.14605, -0.12152, 0.10718], orientation: [0.1301227, -0.534566364, -0.225120891, -0.804131501]}
+    pose: {position: [-0.10798, 0.18217, -0.21711], orientation: [0.715088972, -0.174945433, -0.098927566, 0.669518629]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.23043, -0.09534, -0.12042], orientation: [0.234051109, -0.837680203, -0.195075765, -0.453274092]}
+    pose: {position: [-0.08957, 0.1031, 0.0771], orientation: [0.234469809, 0.380326438, 0.496730336, 0.744066316]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.16156, -0.23677, -0.19486], orientation: [0.365216775, -0.425038018, 0.084838456, 0.82387003]}
+    pose: {position: [0.20701, 0.13406, -0.08349], orientation: [0.018603882, 0.157188107, 0.819921566, -0.550158541]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.24568, 0.16854, 0.10319], orientation: [0.208593503, -0.783074147, 0.076263665, -0.580919516]}
+    pose: {position: [-0.06893, -0.14819, 0.22865], orientation: [0.661309582, -0.693677911, 0.271809445, 0.08717923]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.00514, 0.22641, -0.13875], orientation: [0.30894663, 0.374468097, 0.042696564, -0.873213964]}
+    pose: {position: [-0.17347, 0.05161, -0.2409], orientation: [0.421119013, -0.163109021, 0.555190297, -0.69843966]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.19743, 0.12984, 0.14185], orientation: [0.815880246, -0.057650089, -0.565472372, 0.10609848]}
+    pose: {position: [0.2092, 0.18651, 0.23147], orientation: [0.49412082, 0.376687101, 0.778309321, -0.090476763]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.00889, 0.21199, 0.20872], orientation: [0.636453012, -0.346587625, -0.685516575, -0.069796907]}
+    pose: {position: [0.03427, 0.06643, -0.18334], orientation: [0.637638867, 0.645706765, -0.034898115, 0.418642533]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 100374811
+# Made by: graspsynth scene --object C --seed 411012848
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.07034, 0.13828, 0.23663], orientation: [0.974134878, -0.130154502, 0.050137754, -0.177784282]}
+    pose: {position: [0.07195, 0.16814, -0.11298], orientation: [0.319258145, -0.190538807, 0.923655324, -0.092898021]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.16733, -0.14588, 0.20182], orientation: [0.378107164, -0.133262395, 0.899391956, 0.174270527]}
+    pose: {position: [-0.00642, -0.22117, -0.03014], orientation: [0.497463631, -0.333642883, -0.718380898, 0.353753089]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.0936, -0.21542, 0.08026], orientation: [0.468442192, 0.651344278, -0.318463039, -0.504870119]}
+    pose: {position: [-0.09602, 0.23331, -0.06511], orientation: [0.050460829, -0.532418361, 0.814834639, 0.223671421]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.08129, 0.20361, -0.21484], orientation: [0.03337044, -0.98820981, 0.127583814, -0.077782743]}
+    pose: {position: [-0.2063, 0.17517, 0.21531], orientation: [0.565697044, 0.435303892, -0.342196232, 0.61106392]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.22163, 0.13831, 0.11906], orientation: [0.275056561, -0.301921992, -0.40352659, 0.818751055]}
+    pose: {position: [-0.20764, -0.18724, 0.05841], orientation: [0.485902075, -0.274106825, -0.691441367, -0.458991785]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.14464, -0.1827, -0.12892], orientation: [0.026130929, 0.691275668, 0.720585569, -0.047027261]}
+    pose: {position: [0.22678, 0.17916, -0.04549], orientation: [0.331426309, 0.460686343, -0.415482422, 0.710843901]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.18397, 0.12157, -0.0015], orientation: [0.24396204, 0.89591282, 0.327145205, -0.175495745]}
+    pose: {position: [-0.0501, 0.15815, 0.05814], orientation: [0.790283666, -0.362677992, -0.251662027, 0.424950144]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.05397, -0.00851, 0.17001], orientation: [0.198595729, -0.822286605, 0.523742581, -0.100489725]}
+    pose: {position: [-0.17717, 0.06983, -0.22731], orientation: [0.003699631, 0.858037658, 0.294158394, -0.420985189]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.1493, -0.09984, -0.02222], orientation: [0.500849804, 0.477719284, -0.717354922, 0.07959696]}
+    pose: {position: [0.20147, -0.06556, 0.0211], orientation: [0.593665349, -0.281510006, 0.037237811, 0.752945493]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 416144848
+# Made by: graspsynth scene --object C --seed 285225219
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.16185, -0.1473, 0.07896], orientation: [0.337881328, 0.233423672, -0.729470835, 0.54701179]}
+    pose: {position: [-0.24933, -0.08232, -0.00347], orientation: [0.314189517, -0.403988242, 0.840040845, -0.180027295]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.09259, -0.18626, -0.10526], orientation: [0.408860488, 0.225700067, 0.680407145, -0.564746579]}
+    pose: {position: [0.02367, -0.19254, -0.11767], orientation: [0.602057519, -0.546175109, 0.561065189, -0.15628611]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.04499, 0.14198, 0.05071], orientation: [0.691982983, 0.521590495, -0.274972704, 0.416524811]}
+    pose: {position: [-0.21765, 0.03313, 0.14119], orientation: [0.072445297, 0.642922166, 0.762172889, -0.022254326]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.09838, -0.01822, -0.12432], orientation: [0.258150613, -0.548123847, 0.187397702, 0.773175666]}
+    pose: {position: [0.14536, -0.23803, -0.1686], orientation: [0.075299943, -0.797193841, -0.594637033, -0.07224055]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.17736, -0.07837, 0.24669], orientation: [0.505855189, -0.828869884, 0.028261014, 0.237247883]}
+    pose: {position: [-0.23064, 0.02692, -0.16712], orientation: [0.530471744, -0.811451579, -0.189138751, -0.156117255]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.03811, -0.04054, 0.13085], orientation: [0.029874989, -0.28755995, 0.734035264, -0.614498975]}
+    pose: {position: [0.19846, 0.24254, 0.03195], orientation: [0.032419188, -0.1835606, -0.92530091, -0.330261605]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.13324, -0.20109, 0.02679], orientation: [0.695299953, -0.055827803, 0.217769395, -0.682654908]}
+    pose: {position: [0.02921, 0.07609, 0.21402], orientation: [0.942226529, -0.155959243, -0.21952654, -0.199233481]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.05272, 0.18699, 0.20858], orientation: [0.067375042, 0.479997724, -0.696732279, 0.528797617]}
+    pose: {position: [-0.01608, 0.19006, -0.16453], orientation: [0.0559939, -0.853701317, 0.425553177, -0.294895301]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.19267, 0.18268, -0.15392], orientation: [0.378091299, -0.851057856, 0.360805294, -0.05066591]}
+    pose: {position: [-0.02724, -0.2307, 0.07863], orientation: [0.011929385, -0.433949314, 0.832522584, -0.344168317]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

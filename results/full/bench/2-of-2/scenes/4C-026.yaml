@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 667711311
+# Made by: graspsynth scene --object C --seed 95563937
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.03275, 0.09719, -0.13024], orientation: [0.75248882, 0.052554861, -0.279460185, 0.594054347]}
+    pose: {position: [0.14373, 0.01499, -0.20025], orientation: [0.85840879, -0.234982547, -0.451845382, 0.061264196]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.07875, -0.22829, 0.24216], orientation: [0.076958021, -0.147528576, 0.247248167, -0.954558079]}
+    pose: {position: [0.13892, -0.22943, -0.08418], orientation: [0.421037839, 0.581062126, -0.511051992, 0.473201654]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.19389, 0.06009, -0.11151], orientation: [0.118001729, -0.631328081, 0.425262265, 0.63769307]}
+    pose: {position: [-0.10025, 0.20682, 0.05907], orientation: [0.793673985, 0.17434178, -0.391234852, 0.4319975]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.11644, 0.12457, 0.13139], orientation: [0.154769542, -0.700078318, -0.232892747, -0.657037065]}
+    pose: {position: [-0.14189, -0.08174, 0.22708], orientation: [0.109550116, -0.007667499, 0.939787566, 0.323634535]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.08839, 0.15719, -0.00271], orientation: [0.007738186, -0.541814906, 0.567003796, -0.620389735]}
+    pose: {position: [-0.18065, -0.12938, -0.04187], orientation: [0.907728221, -0.261375852, -0.136210622, 0.29859472]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.17195, -0.21097, -0.01199], orientation: [0.7590272, 0.50716767, 0.408167225, 0.00762762]}
+    pose: {position: [0.22272, 0.22383, -0.17972], orientation: [0.586443143, 0.233296759, 0.363477997, -0.685230477]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.02859, -0.08039, 0.17196], orientation: [0.737307698, 0.553659508, -0.127612904, -0.365449661]}
+    pose: {position: [0.02881, 0.17633, -0.05017], orientation: [0.723615153, -0.481393695, -0.162200546, 0.467260316]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.12595, -0.13106, -0.00778], orientation: [0.307478786, -0.44962718, 0.444388075, 0.711204214]}
+    pose: {position: [0.18615, 0.2198, 0.13646], orientation: [0.531532712, 0.045537587, -0.81779568, -0.215892404]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.1293, -0.05333, 0.22915], orientation: [0.252003952, -0.450694138, 0.74075354, 0.429712688]}
+    pose: {position: [0.08744, -0.14593, 0.1866], orientation: [0.640708237, 0.276243112, -0.381416807, -0.606385947]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 259649004
+# Made by: graspsynth scene --object C --seed 178969571
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.22827, 0.1329, -0.16199], orientation: [0.556473608, -0.653254006, -0.424465907, 0.288833901]}
+    pose: {position: [-0.23618, 0.0678, 0.17914], orientation: [0.527792211, 0.108677268, -0.840763708, -0.052354751]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.01495, -0.04845, 0.24759], orientation: [0.41427311, -0.638920157, -0.45849863, -0.458189731]}
+    pose: {position: [-0.17152, -0.00747, 0.07544], orientation: [0.407524367, -0.508416588, 0.739225178, 0.170242765]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.12611, 0.14494, -0.13917], orientation: [0.690741371, 0.626120928, -0.318918157, 0.170704866]}
+    pose: {position: [0.14795, 0.12147, -0.06474], orientation: [0.055356939, -0.887766907, 0.174256218, 0.422421944]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.19924, -0.14966, 0.01906], orientation: [0.599308816, 0.378181671, -0.590431105, 0.386262446]}
+    pose: {position: [0.17385, -0.00355, 0.24678], orientation: [0.134597613, -0.974764183, -0.138983099, 0.111364129]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.1809, 0.13323, 0.05674], orientation: [0.403738687, 0.082248342, -0.392150284, 0.822464855]}
+    pose: {position: [-0.09484, -0.15498, 0.02598], orientation: [0.247913868, -0.804701372, -0.494956179, 0.214505938]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.24754, -0.13197, -0.18586], orientation: [0.598121917, -0.541815162, -0.112357683, 0.579708766]}
+    pose: {position: [0.21355, -0.11549, -0.1229], orientation: [0.415658553, -0.761432617, 0.328224599, 0.373787306]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.21646, -0.13826, -0.14123], orientation: [0.877521784, -0.429837857, -0.209672797, 0.035103455]}
+    pose: {position: [-0.18907, -0.08697, 0.2239], orientation: [0.281693921, 0.405377526, -0.177602398, -0.851337175]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.24898, -0.02846, 0.24597], orientation: [0.211005305, -0.033811526, 0.090430499, 0.972705437]}
+    pose: {position: [-0.17547, -0.15971, -0.19772], orientation: [0.940047447, -0.111950648, -0.182353285, 0.26556568]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.21436, 0.03932, 0.24155], orientation: [0.280748087, 0.317215241, -0.90497432, -0.039704962]}
+    pose: {position: [-0.11475, 0.19499, -0.13465], orientation: [0.90021478, -0.083318106, -0.426224874, 0.031682793]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 900784795
+# Made by: graspsynth scene --object C --seed 81989016
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.00968, -0.16853, 0.2053], orientation: [0.128654419, 0.297126086, 0.578093187, 0.748980905]}
+    pose: {position: [0.24024, 0.115, -0.16838], orientation: [0.296883875, -0.590670907, -0.383941703, 0.644636807]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.109, 0.13971, 0.05582], orientation: [0.677441022, -0.223298069, -0.06445408, 0.69789491]}
+    pose: {position: [-0.01292, -0.24151, 0.23247], orientation: [0.943593133, -0.243685042, -0.216107595, 0.059557598]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.21134, 0.08523, -0.21178], orientation: [0.889070136, 0.327423395, 0.026225805, 0.318842313]}
+    pose: {position: [-0.03976, -0.24863, -0.19071], orientation: [0.09207189, 0.808962297, -0.055866199, 0.57791153]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.22291, 0.07424, 0.24222], orientation: [0.279577579, -0.950657882, -0.113010876, -0.072900685]}
+    pose: {position: [0.14799, -0.20109, 0.24565], orientation: [0.176118549, -0.193999564, 0.568389323, 0.779923076]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.2268, -0.0867, 0.02486], orientation: [0.633388564, -0.535693183, 0.092361739, -0.550745903]}
+    pose: {position: [0.14064, 0.17897, 0.21003], orientation: [0.434596075, 0.564687276, 0.188102473, -0.675923066]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.0396, -0.18971, 0.04098], orientation: [0.668074385, 0.624686672, -0.316275117, -0.251819833]}
+    pose: {position: [0.12555, -0.19126, -0.09763], orientation: [0.262619454, 0.7638201, 0.307937369, -0.502776745]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.06293, -0.22777, -0.21777], orientation: [0.186360073, -0.779391609, -0.361756805, -0.476393385]}
+    pose: {position: [-0.20992, 0.15232, -0.15226], orientation: [0.878956638, 0.060846129, -0.243501774, -0.405511853]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.16356, 0.17518, -0.12389], orientation: [0.323156406, 0.663539656, 0.041537459, 0.673468412]}
+    pose: {position: [-0.20554, 0.22392, 0.14005], orientation: [0.624530257, 0.511091099, 0.561645532, -0.182488746]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.1233, 0.22746, -0.07666], orientation: [0.345905214, 0.90355256, -0.232106862, 0.100343209]}
+    pose: {position: [-0.05647, 0.17615, -0.22029], orientation: [0.767647331, 0.568973611, -0.001416415, 0.294931516]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 689022761
+# Made by: graspsynth scene --object C --seed 484820438
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.20194, 0.11473, -0.02146], orientation: [0.197948324, -0.124586212, 0.88525697, -0.402013474]}
+    pose: {position: [0.11903, 0.15116, -0.16936], orientation: [0.593391226, 0.392540648, 0.392727258, 0.582721197]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.04502, -0.2115, 0.23258], orientation: [0.287893244, 0.08726036, -0.943592348, 0.138335066]}
+    pose: {position: [0.06543, 0.24081, -0.05089], orientation: [0.816304734, 0.041959788, 0.075738856, 0.571095074]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.03142, -0.13889, -0.01675], orientation: [0.289977739, 0.192547329, 0.930041225, 0.117735961]}
+    pose: {position: [-0.03255, -0.03859, -0.1751], orientation: [0.63894253, -0.4406249, -0.300963647, -0.554096584]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.17212, -0.11574, 0.19936], orientation: [0.073602129, 0.269252248, -0.949475493, -0.143465123]}
+    pose: {position: [-0.2102, -0.2183, 0.11015], orientation: [0.372920913, -0.54399945, -0.314675086, -0.682623015]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.22848, -0.1035, 0.04296], orientation: [0.372661697, -0.456237274, 0.7796903, -0.212258912]}
+    pose: {position: [-0.23288, -0.05802, -0.16315], orientation: [0.157433762, -0.110130558, 0.257461715, 0.946994898]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.20201, 0.02718, 0.07041], orientation: [0.186571216, -0.177480483, 0.933710401, 0.248750371]}
+    pose: {position: [-0.01477, 0.23019, 0.212], orientation: [0.530606468, 0.371351751, -0.05106999, 0.760227932]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.08609, -0.07986, -0.18216], orientation: [0.218168895, -0.343991212, 0.785712706, -0.465540464]}
+    pose: {position: [0.19704, -0.15204, -0.19382], orientation: [0.557973918, -0.153599557, -0.711846492, -0.397928203]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.11263, -0.13301, -0.15974], orientation: [0.000139095, 0.142379338, 0.922073029, -0.359874193]}
+    pose: {position: [0.22496, -0.07976, 0.20635], orientation: [0.190162161, -0.866934212, -0.458666776, -0.04345358]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.22416, 0.15036, -0.1007], orientation: [0.321142428, 0.903958228, -0.273739077, 0.069238582]}
+    pose: {position: [0.21249, 0.11769, 0.10699], orientation: [0.226744353, -0.008027753, 0.534475807, 0.814161019]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 433100715
+# Made by: graspsynth scene --object C --seed 655410510
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.07467, 0.17487, 0.23396], orientation: [0.053705877, -0.632943772, 0.699313605, -0.327808393]}
+    pose: {position: [0.24608, 0.03064, 0.20389], orientation: [0.3530002, -0.637396598, 0.319626609, -0.605768327]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.23673, -0.2023, -0.11179], orientation: [0.739115703, 0.50530746, -0.107053019, 0.432333204]}
+    pose: {position: [0.09632, 0.04092, 0.12423], orientation: [0.39731303, 0.439281645, 0.184861851, 0.784219413]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.02393, -0.2442, -0.08194], orientation: [0.331025202, 0.359081388, 0.548838772, -0.678423817]}
+    pose: {position: [0.08344, 0.0546, -0.17732], orientation: [0.639562263, -0.090682152, -0.439993196, -0.62381315]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.1573, 0.10237, -0.22358], orientation: [0.079072149, 0.807319448, -0.58474832, -0.007232301]}
+    pose: {position: [-0.23677, 0.15619, -0.23133], orientation: [0.686708469, 0.587392488, 0.392610161, -0.171052053]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.13031, -0.03041, 0.24618], orientation: [0.242347172, -0.772038191, 0.139518214, -0.570753491]}
+    pose: {position: [-0.24802, -0.0738, 0.14469], orientation: [0.484042435, 0.468528102, -0.339368607, -0.656516022]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.22827, 0.01209, -0.04343], orientation: [0.084264439, 0.992429188, -0.075322708, -0.048065583]}
+    pose: {position: [0.15896, -0.16677, -0.07653], orientation: [0.12038173, -0.876104261, -0.080622448, 0.459836476]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.13317, -0.22945, 0.05349], orientation: [0.341084498, 0.801169702, 0.016564495, 0.491440831]}
+    pose: {position: [-0.13781, 0.22742, 0.21752], orientation: [0.40461785, 0.801006179, -0.337771671, -0.28387285]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.18126, -0.03944, -0.19234], orientation: [0.233514652, -0.567938657, -0.788271199, 0.039307852]}
+    pose: {position: [-0.03816, 0.17278, -0.04966], orientation: [0.075520499, 0.748996993, 0.535622004, 0.382634589]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.05032, -0.09283, -0.16859], orientation: [0.36111689, -0.309570092, -0.139926024, 0.868436329]}
+    pose: {position: [-0.1634, -0.02721, -0.02679], orientation: [0.481526358, -0.062633114, 0.283138803, -0.827068243]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 452503371
+# Made by: graspsynth scene --object C --seed 656400297
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.21942, -0.1248, 0.00555], orientation: [0.764427402, 0.006884312, 0.271810754, -0.584570156]}
+    pose: {position: [0.128, -0.24013, 0.05621], orientation: [0.493282384, -0.51874073, 0.697705609, 0.028061156]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.1322, -0.21173, -0.2233], orientation: [0.115133738, -0.570116799, 0.091197512, 0.808327948]}
+    pose: {position: [-0.03639, 0.21155, 0.10051], orientation: [0.788083586, 0.067102092, 0.294835192, 0.536184465]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.1488, 0.13958, 0.20312], orientation: [0.213422693, 0.622068505, 0.414668005, 0.628913328]}
+    pose: {position: [-0.09099, 0.08726, -0.24316], orientation: [0.324175135, -0.389250383, -0.825195099, -0.249895317]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.026, -0.23269, 0.11344], orientation: [0.210536342, 0.654836817, 0.012746829, 0.72574149]}
+    pose: {position: [-0.18773, -0.24999, 0.07887], orientation: [0.504120431, -0.295415502, 0.541932219, 0.604070975]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.18191, 0.21768, 0.07236], orientation: [0.476671559, -0.000540232, 0.875525356, 0.078989133]}
+    pose: {position: [0.00288, 0.2479, -0.13816], orientation: [0.324644128, 0.918349784, -0.07329571, -0.214167235]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.03329, 0.03404, -0.19703], orientation: [0.030390352, 0.483299153, 0.431898495, 0.760895555]}
+    pose: {position: [-0.19624, 0.06986, -0.14588], orientation: [0.518106276, 0.288411008, 0.586969814, 0.551227191]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.14547, 0.08073, 0.21382], orientation: [0.233686712, 0.887909898, -0.384438238, -0.095988411]}
+    pose: {position: [0.1237, -0.14499, -0.14714], orientation: [0.997561674, -0.061186693, -0.028097839, 0.01836864]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.20535, -0.2431, -0.06527], orientation: [0.041829798, -0.195948816, 0.689633915, 0.695887486]}
+    pose: {position: [0.24181, -0.15958, 0.11743], orientation: [0.295828153, -0.795327118, 0.015882402, 0.528855585]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.15196, 0.23004, -0.00035], orientation: [0.342180274, 0.577565637, 0.126063794, 0.730368753]}
+    pose: {position: [0.24918, -0.05755, -0.19238], orientation: [0.282871849, -0.136425262, 0.777716138, -0.544545016]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 115095770
+# Made by: graspsynth scene --object C --seed 152453831
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.22559, -0.04782, 0.22485], orientation: [0.253749938, 0.666767742, 0.304052323, -0.631335039]}
+    pose: {position: [0.24685, 0.08292, 0.0525], orientation: [0.547819602, -0.340593416, 0.764095223, 0.006949679]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.23363, 0.13632, 0.18335], orientation: [0.66360126, 0.220622246, 0.587775229, 0.406791682]}
+    pose: {position: [0.24457, -0.15474, 0.24571], orientation: [0.446912754, 0.073010712, -0.401606351, 0.796021837]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.11202, -0.17818, 0.00963], orientation: [0.613927143, -0.42159036, 0.352570726, 0.566611785]}
+    pose: {position: [0.05159, 0.15663, -0.20369], orientation: [0.045838189, -0.818222812, -0.182380912, -0.543274787]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.1756, 0.14167, 0.0088], orientation: [0.864749305, 0.090448866, 0.0872982, -0.486216686]}
+    pose: {position: [-0.13257, 0.12671, -0.0858], orientation: [0.147139049, 0.115176238, 0.16586038, -0.968284498]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.18727, -0.09148, -0.22086], orientation: [0.595627219, 0.618346322, -0.494701296, -0.134709578]}
+    pose: {position: [0.00526, -0.0828, -0.20765], orientation: [0.189770906, -0.789302251, -0.04786629, 0.581977472]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.14659, -0.11623, 0.14883], orientation: [0.458942036, -0.868406788, -0.027345221, -0.185725865]}
+    pose: {position: [-0.16666, -0.09743, 0.20048], orientation: [0.807602859, -0.162587025, -0.538592117, -0.176809539]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.12901, 0.23473, -0.2095], orientation: [0.732719697, -0.629204443, -0.063763533, -0.25131221]}
+    pose: {position: [-0.19675, -0.02618, -0.06691], orientation: [0.572330324, 0.125135655, 0.808278211, 0.058867656]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.04257, 0.15458, -0.03789], orientation: [0.154391715, 0.663604948, -0.72827931, 0.073490934]}
+    pose: {position: [0.01054, -0.24545, 0.18599], orientation: [0.545933615, 0.26435233, -0.748580633, 0.267771115]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.04755, -0.23541, 0.24333], orientation: [0.665663285, -0.376529973, -0.094743595, 0.637292101]}
+    pose: {position: [0.11975, -0.21321, -0.13627], orientation: [0.084957467, 0.261941089, 0.936249671, 0.218187186]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'mug_large' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object C --seed 136468769
+# Made by: graspsynth scene --object C --seed 140372670
 object:
   mesh: ../../../../../scenes/objects/mug_large.obj
   collision: ../../../../../scenes/objects/mug_large_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.07849, 0.11499, 0.0213], orientation: [0.236128484, 0.205514453, -0.314821737, -0.896043762]}
+    pose: {position: [-0.12855, -0.16901, 0.09509], orientation: [0.161599792, 0.395098438, 0.855266174, 0.293772876]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.15298, -0.12648, -0.01005], orientation: [0.473813623, 0.44325792, 0.043471231, 0.759692911]}
+    pose: {position: [0.20412, 0.0319, -0.1601], orientation: [0.465508239, -0.060643271, 0.233948768, 0.851406159]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.17301, 0.16006, 0.12873], orientation: [0.538759101, 0.213194013, -0.425183443, -0.695345946]}
+    pose: {position: [-0.18479, 0.21842, -0.15974], orientation: [0.162447816, 0.403769123, 0.734065952, 0.521275725]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.0126, -0.10251, -0.12831], orientation: [0.517421003, -0.197123361, -0.162082958, 0.816790671]}
+    pose: {position: [0.01967, 0.10837, 0.12886], orientation: [0.116133865, -0.051519802, 0.988084744, 0.086874469]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.13798, -0.19644, 0.21522], orientation: [0.228436156, -0.00774665, 0.548189431, -0.804515543]}
+    pose: {position: [0.24987, -0.16251, 0.23527], orientation: [0.641061803, 0.034596339, 0.686727525, -0.340951851]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.05843, -0.23147, -0.19055], orientation: [0.787007073, -0.221204113, -0.448563817, -0.361218921]}
+    pose: {position: [-0.13633, -0.15264, -0.14389], orientation: [0.305713852, 0.782115159, 0.536131077, -0.086013874]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.04048, 0.23407, -0.01683], orientation: [0.265055275, 0.254163573, -0.510535038, -0.777496337]}
+    pose: {position: [-0.24235, 0.06085, 0.08531], orientation: [0.560856693, 0.098293667, -0.320139757, 0.757158281]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.15679, 0.12736, 0.21478], orientation: [0.452717927, 0.606236144, 0.518975504, -0.397729358]}
+    pose: {position: [-0.01817, -0.00783, 0.11289], orientation: [0.709171409, 0.171799733, -0.683248312, 0.027064889]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.12728, 0.0988, -0.18367], orientation: [0.992651447, 0.119664168, 0.012987787, -0.012446276]}
+    pose: {position: [-0.22737, 0.06758, -0.23688], orientation: [0.895950789, -0.255143601, 0.321398382, -0.169932359]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: mug

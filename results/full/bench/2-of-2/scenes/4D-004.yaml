@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 912151393
+# Made by: graspsynth scene --object D --seed 408933153
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.20092, -0.15501, -0.09624], orientation: [0.871997811, -0.089630195, 0.480335473, -0.029395228]}
+    pose: {position: [0.24891, -0.19018, -0.119], orientation: [0.852945898, 0.318139805, -0.11309919, 0.398094126]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.02197, -0.11483, 0.2167], orientation: [0.102494971, -0.075491222, -0.793862444, -0.594624484]}
+    pose: {position: [0.22432, -0.21536, 0.11285], orientation: [0.779279042, -0.04314836, -0.516273267, -0.352596522]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.12654, 0.23949, 0.00488], orientation: [0.154975296, 0.950881909, -0.267924776, -0.004750524]}
+    pose: {position: [0.18762, 0.0972, -0.00208], orientation: [0.242962533, 0.550068056, -0.551913292, 0.577742209]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.03294, 0.03059, -0.22666], orientation: [0.371221636, -0.609773005, 0.10394693, 0.692507339]}
+    pose: {position: [0.00816, -0.14894, 0.17112], orientation: [0.753697042, 0.187561506, -0.33974504, -0.530409991]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.1479, 0.12676, 0.17007], orientation: [0.360229113, 0.347012245, -0.360319012, -0.787392976]}
+    pose: {position: [0.17367, -0.02326, -0.23598], orientation: [0.783742933, 0.573288797, -0.098583791, -0.217642383]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.19532, -0.18556, -0.15449], orientation: [0.197896694, 0.570418574, 0.501776628, 0.619418892]}
+    pose: {position: [-0.00932, 0.17922, 0.1946], orientation: [0.812092543, 0.023766099, 0.183070648, 0.553557596]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.11711, -0.14388, 0.1015], orientation: [0.669848549, -0.735143653, 0.019110898, 0.102476847]}
+    pose: {position: [-0.15895, -0.21556, -0.23558], orientation: [0.525411389, -0.80843625, -0.113811202, -0.239626193]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.11358, 0.22211, 0.23173], orientation: [0.593269611, 0.358614296, -0.602382971, 0.395678799]}
+    pose: {position: [-0.20803, -0.08975, -0.06123], orientation: [0.202072222, 0.441960859, -0.179314182, 0.8553852]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.15146, 0.24639, -0.152], orientation: [0.422944631, -0.455939544, -0.365382133, 0.69262751]}
+    pose: {position: [-0.17716, 0.13352, 0.22539], orientation: [0.102954824, 0.811607907, -0.464534798, 0.338969514]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

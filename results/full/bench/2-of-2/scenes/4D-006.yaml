@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 427956086
+# Made by: graspsynth scene --object D --seed 799800500
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.03113, 0.15105, 0.15573], orientation: [0.393917928, -0.409106208, 0.214696764, -0.794585474]}
+    pose: {position: [-0.02753, -0.1527, -0.23952], orientation: [0.098232912, -0.188275466, -0.281460323, 0.93577921]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.24408, -0.00707, 0.23248], orientation: [0.103999233, 0.576124383, 0.80933706, 0.047311505]}
+    pose: {position: [-0.22661, 0.16098, -0.13951], orientation: [0.684350649, 0.110648435, -0.643754501, -0.324038973]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.2426, -0.08727, -0.08677], orientation: [0.825058308, 0.286363748, 0.464215671, 0.147575075]}
+    pose: {position: [0.19596, -0.20025, 0.16538], orientation: [0.775260547, -0.343164974, -0.046092992, 0.528284319]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.24611, -0.16467, 0.15155], orientation: [0.008896417, 0.600301008, -0.799673705, 0.009028743]}
+    pose: {position: [-0.21625, -0.17392, -0.05899], orientation: [0.559767911, -0.795176975, 0.147851645, 0.180259134]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.15837, -0.18891, -0.14376], orientation: [0.149743532, 0.46907788, -0.757894995, 0.427946251]}
+    pose: {position: [-0.04213, 0.18229, 0.16641], orientation: [0.554466508, 0.571071416, -0.499505983, -0.341962136]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.21275, 0.10895, -0.11349], orientation: [0.068944646, 0.368573757, -0.66781591, 0.642978951]}
+    pose: {position: [0.17711, 0.22741, -0.04853], orientation: [0.569314908, 0.282744471, -0.755200071, 0.160027973]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.15383, 0.22867, 0.08995], orientation: [0.239376269, 0.475858068, -0.844030692, -0.062211674]}
+    pose: {position: [0.01062, 0.1928, -0.176], orientation: [0.840968186, -0.508193808, -0.151062562, 0.108128007]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.04469, 0.15492, -0.1884], orientation: [0.759698424, -0.119517514, 0.513276361, 0.380947825]}
+    pose: {position: [-0.08926, -0.07546, 0.18891], orientation: [0.150716434, 0.805354272, 0.571288058, -0.04815607]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.02738, -0.02444, 0.209], orientation: [0.031053065, 0.876630289, 0.186896951, -0.442294667]}
+    pose: {position: [0.02436, -0.18795, 0.19707], orientation: [0.197710555, -0.90517842, -0.330652453, -0.179531386]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

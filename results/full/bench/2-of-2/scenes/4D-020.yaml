@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 910763550
+# Made by: graspsynth scene --object D --seed 922992319
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.19848, 0.08995, -0.22504], orientation: [0.221034786, 0.070699446, 0.742710857, 0.628112884]}
+    pose: {position: [0.24554, -0.10801, -0.06706], orientation: [0.229835649, -0.525065487, -0.412706573, -0.707923085]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.07157, 0.22982, -0.23468], orientation: [0.212700243, -0.091076332, -0.301503023, -0.924964667]}
+    pose: {position: [0.05463, 0.1803, -0.15161], orientation: [0.252847204, -0.79600421, 0.347565911, 0.426196582]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.16777, -0.05882, 0.1725], orientation: [0.794134751, 0.169447622, 0.253493889, 0.525716985]}
+    pose: {position: [0.14208, 0.0663, -0.0759], orientation: [0.438924488, 0.404502328, 0.045350184, -0.801040898]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.12977, 0.01786, -0.17706], orientation: [0.553594585, -0.719613005, -0.398229242, 0.130780845]}
+    pose: {position: [-0.07228, -0.08381, 0.17031], orientation: [0.400862887, -0.280345506, -0.802570192, 0.341462192]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.2171, -0.22065, 0.05187], orientation: [0.31708098, 0.189232717, 0.591363423, 0.71689604]}
+    pose: {position: [-0.11705, -0.22474, -0.0762], orientation: [0.864183142, 0.034530806, 0.058651713, -0.498553004]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.22669, -0.07578, -0.17018], orientation: [0.439395604, -0.319154413, 0.593348266, 0.594146277]}
+    pose: {position: [0.18504, 0.16107, 0.06453], orientation: [0.767937267, -0.182112162, 0.378826115, 0.48332007]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.02629, -0.24447, -0.22362], orientation: [0.986574494, -0.140961464, -0.07691043, 0.029755981]}
+    pose: {position: [-0.13366, 0.20148, -0.13116], orientation: [0.259521112, -0.884114238, -0.303232978, 0.242982648]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.13364, -0.02829, 0.08401], orientation: [0.707994208, 0.594135627, 0.078828331, 0.373541365]}
+    pose: {position: [0.23416, 0.21687, -0.23589], orientation: [0.083597795, -0.391476337, 0.350765643, 0.846593852]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.17595, -0.02301, 0.24296], orientation: [0.018397539, 0.415068406, -0.885731209, 0.207026505]}
+    pose: {position: [0.06187, -0.11865, 0.21107], orientation: [0.224167648, 0.779787249, 0.363803526, -0.457523449]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 763277743
+# Made by: graspsynth scene --object D --seed 120910976
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.15602, 0.14609, 0.15273], orientation: [0.223859288, -0.720483495, -0.557788606, 0.345922568]}
+    pose: {position: [-0.16494, -0.12572, 0.19719], orientation: [0.414791993, -0.057661404, -0.195997242, 0.886683622]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.00567, -0.2146, -0.05246], orientation: [0.350398256, -0.124476186, -0.584400021, 0.721251244]}
+    pose: {position: [-0.10998, 0.09835, -0.02283], orientation: [0.133668028, -0.786123979, -0.531336923, -0.286047237]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.07445, 0.20748, 0.13016], orientation: [0.905106676, 0.071011666, -0.102497435, 0.406489267]}
+    pose: {position: [0.03921, -0.04315, 0.22791], orientation: [0.119914702, 0.48110556, 0.08109336, -0.864628111]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.00089, 0.16432, -0.11808], orientation: [0.153366642, -0.135485816, -0.920743459, 0.332195347]}
+    pose: {position: [0.03687, 0.23537, 0.24007], orientation: [0.119489431, -0.777112079, -0.599853405, 0.14830706]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.2196, 0.03646, -0.01569], orientation: [0.742781453, 0.563921888, 0.130504228, -0.33650626]}
+    pose: {position: [0.20558, -0.09491, 0.02838], orientation: [0.402174998, 0.397863344, 0.824560461, -0.007750914]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.23698, 0.11768, 0.0406], orientation: [0.575500681, -0.236049629, 0.778021702, -0.088100911]}
+    pose: {position: [0.21366, 0.16079, 0.14722], orientation: [0.253564203, -0.452758824, 0.334171215, 0.786793646]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.15198, 0.11407, -0.17197], orientation: [0.703132672, -0.679956308, 0.06341829, 0.198095898]}
+    pose: {position: [0.1602, -0.23158, -0.10631], orientation: [0.555459264, 0.550848552, 0.564814254, -0.262708463]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.13804, -0.01448, 0.0649], orientation: [0.604551175, 0.179668743, -0.367167724, 0.683684783]}
+    pose: {position: [-0.05676, 0.05957, -0.23134], orientation: [0.118352247, 0.37129809, 0.819013356, 0.421126581]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.24135, -0.22428, -0.23123], orientation: [0.875184669, 0.024456158, 0.460512734, -0.146224873]}
+    pose: {position: [0.21818, 0.14481, -0.22947], orientation: [0.230617815, 0.548883648, -0.315887936, -0.738753664]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 289004266
+# Made by: graspsynth scene --object D --seed 276814320
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.19511, 0.18329, 0.18656], orientation: [0.330175954, -0.49801866, -0.734467419, 0.321743475]}
+    pose: {position: [-0.11696, -0.06179, 0.17041], orientation: [0.618947761, 0.257088368, 0.666980145, 0.325494588]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.21714, -0.01799, 0.21708], orientation: [0.095397735, 0.680333657, 0.080449229, -0.722200325]}
+    pose: {position: [-0.15115, 0.21433, -0.11127], orientation: [0.750042622, -0.306043226, -0.433627781, -0.394639781]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.13841, -0.1552, -0.07983], orientation: [0.622614247, -0.381378746, -0.367071506, -0.576333463]}
+    pose: {position: [0.14853, -0.01415, 0.07734], orientation: [0.078589027, 0.185697528, 0.219870132, -0.954461795]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.20026, 0.04647, -0.14482], orientation: [0.137471797, -0.317665165, 0.766087876, 0.541571523]}
+    pose: {position: [0.03845, 0.17906, 0.22105], orientation: [0.111487541, 0.353883911, -0.927301295, 0.049487512]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.16502, -0.01003, 0.23924], orientation: [0.782301678, 0.601259876, -0.162687861, 0.004827766]}
+    pose: {position: [-0.08524, -0.19783, 0.03157], orientation: [0.706496069, 0.419580543, 0.405372428, 0.400610368]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.2391, -0.09795, -0.01221], orientation: [0.506896324, -0.278082648, -0.232039758, 0.782229959]}
+    pose: {position: [-0.10038, 0.10088, -0.23211], orientation: [0.001945113, 0.84987432, -0.524846447, 0.04739266]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.00493, 0.12114, -0.17351], orientation: [0.910505149, -0.396273355, -0.035834609, -0.112533033]}
+    pose: {position: [-0.21482, 0.04036, 0.24129], orientation: [0.883452464, 0.061520437, 0.200782597, 0.418823745]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.17803, 0.17817, -0.1911], orientation: [0.04361388, -0.367531899, 0.178927376, 0.911593729]}
+    pose: {position: [-0.16688, -0.24599, -0.15178], orientation: [0.292154072, 0.459481504, 0.83853451, 0.019560713]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.20281, -0.04621, -0.17483], orientation: [0.806279992, 0.304498539, 0.243216657, 0.445015586]}
+    pose: {position: [0.10759, 0.19758, -0.16309], orientation: [0.368119258, -0.465926544, 0.780497932, -0.195508682]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 692359561
+# Made by: graspsynth scene --object D --seed 564181460
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.15595, 0.07003, -0.21739], orientation: [0.094318157, -0.196813845, -0.536250187, 0.815355218]}
+    pose: {position: [0.2406, 0.24511, -0.23096], orientation: [0.902521749, -0.066760904, -0.142806031, 0.400754179]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.2347, 0.17489, 0.17029], orientation: [0.050096812, -0.733443763, -0.667906908, 0.115978089]}
+    pose: {position: [0.16466, 0.21791, 0.12585], orientation: [0.969518063, 0.124433855, -0.206784419, -0.042321934]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.11407, 0.02831, 0.00734], orientation: [0.720811092, 0.682510111, -0.120472396, 0.009885348]}
+    pose: {position: [0.24996, -0.17349, 0.20619], orientation: [0.635203693, 0.086391106, 0.507923783, 0.57538359]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.10255, -0.1459, 0.19673], orientation: [0.281362232, -0.579569717, -0.52018595, -0.560661052]}
+    pose: {position: [0.17962, -0.02459, 0.06773], orientation: [0.063292829, -0.496551951, -0.569887057, 0.651658592]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.14955, -0.21019, 0.16099], orientation: [0.502141914, 0.068035243, -0.066718288, 0.859519269]}
+    pose: {position: [-0.18376, -0.17539, -0.01467], orientation: [0.298455248, 0.945683218, 0.022023984, -0.12697504]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.13778, 0.24417, 0.21482], orientation: [0.506510853, -0.36589593, 0.677447831, 0.388112561]}
+    pose: {position: [0.11333, -0.13557, -0.21321], orientation: [0.730715947, 0.309614894, -0.496358221, 0.351882564]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.22744, -0.03697, 0.11399], orientation: [0.460893774, 0.704110415, -0.393142916, 0.370464708]}
+    pose: {position: [0.04888, 0.16449, -0.19332], orientation: [0.581434745, 0.077214154, -0.809083185, -0.036824064]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.21001, -0.03453, -0.12179], orientation: [0.480454693, 0.259836053, -0.575553878, -0.608593664]}
+    pose: {position: [-0.07929, -0.18163, 0.12683], orientation: [0.45607544, 0.873560237, 0.146377358, 0.086379247]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.19447, -0.23171, -0.09299], orientation: [0.709080463, -0.185759228, -0.136732459, -0.666335231]}
+    pose: {position: [-0.00492, 0.2313, 0.21649], orientation: [0.418936288, 0.621920593, -0.629305871, 0.204159946]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 717883447
+# Made by: graspsynth scene --object D --seed 103269414
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.07806, -0.20999, 0.07316], orientation: [0.211557039, -0.47319903, -0.69742309, -0.494901334]}
+    pose: {position: [-0.0628, 0.18234, -0.06294], orientation: [0.561201262, -0.628363913, 0.522277726, -0.132052689]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.23156, -0.17327, -0.1497], orientation: [0.63013958, -0.000252726, 0.341830326, -0.697191562]}
+    pose: {position: [0.22883, 0.24666, -0.16598], orientation: [0.33986314, -0.665846654, -0.359292838, 0.5586143]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.15062, -0.15015, 0.15163], orientation: [0.282252674, 0.385535841, -0.432972303, 0.764349742]}
+    pose: {position: [-0.07141, -0.24168, -0.21686], orientation: [0.851990883, 0.349362766, 0.385672704, -0.05756525]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.10051, 0.22401, -0.08398], orientation: [0.672779639, -0.405724803, -0.301203772, 0.540399138]}
+    pose: {position: [0.14355, -0.15774, -0.18454], orientation: [0.550565663, -0.551358932, 0.531408086, 0.332394683]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.1637, -0.15384, 0.18091], orientation: [0.334186416, -0.540021214, -0.520861782, 0.570438017]}
+    pose: {position: [0.16493, -0.21553, 0.18453], orientation: [0.062379112, -0.164893357, 0.738992893, -0.650237288]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.21845, 0.22982, 0.15052], orientation: [0.501244468, 0.810791707, 0.280975545, -0.11146091]}
+    pose: {position: [-0.01143, -0.16537, 0.04494], orientation: [0.888259572, 0.421819084, -0.03894673, -0.177614032]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.208, 0.20304, -0.11263], orientation: [0.532284989, -0.775082759, -0.090275517, -0.328283016]}
+    pose: {position: [0.14931, 0.04986, -0.17704], orientation: [0.296431512, 0.008555159, -0.219672968, -0.929407852]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.00252, 0.18437, -0.00508], orientation: [0.08650564, 0.728021938, 0.634178606, -0.2455979]}
+    pose: {position: [0.18297, -0.07279, 0.06104], orientation: [0.102071646, 0.828877351, 0.511212582, 0.202991162]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.08568, 0.23032, 0.15435], orientation: [0.920914983, -0.378631163, -0.092424461, -0.003428574]}
+    pose: {position: [-0.24002, 0.08298, -0.23675], orientation: [0.231762157, 0.417092013, 0.098694084, 0.873258285]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 721298823
+# Made by: graspsynth scene --object D --seed 167747173
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.17174, -0.08165, 0.19181], orientation: [0.368915299, -0.375678769, 0.839853948, 0.131955716]}
+    pose: {position: [-0.23725, -0.07261, -0.05847], orientation: [0.211577898, -0.011387204, 0.972520504, 0.096483126]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.18602, -0.13917, -0.04053], orientation: [0.156090016, 0.180703137, 0.937366953, -0.25362468]}
+    pose: {position: [0.20155, -0.20589, 0.13007], orientation: [0.833099908, 0.021823502, 0.074697337, -0.547620841]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.10998, -0.22608, 0.08978], orientation: [0.195569792, 0.538613495, 0.54064632, 0.615913562]}
+    pose: {position: [0.20509, -0.02658, -0.1841], orientation: [0.714663856, 0.333890363, 0.514192626, -0.3367176]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.19418, -0.08441, -0.21279], orientation: [0.097683355, 0.467557057, 0.77703098, -0.409964897]}
+    pose: {position: [-0.2397, -0.09632, -0.23222], orientation: [0.833863409, 0.501924433, 0.217006246, -0.075179566]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.21286, 0.08446, -0.04005], orientation: [0.436976284, 0.897139873, 0.059899096, -0.024573856]}
+    pose: {position: [0.0062, 0.2411, 0.23562], orientation: [0.019669296, 0.32805654, -0.66458669, 0.671056299]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.20093, -0.19383, -0.02771], orientation: [0.929535399, -0.170551954, 0.171711974, -0.278192328]}
+    pose: {position: [-0.11014, -0.08877, 0.14223], orientation: [0.833907524, -0.279229159, -0.196208074, -0.433741525]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.19219, 0.19334, 0.21613], orientation: [0.743982531, 0.243734574, -0.393818551, -0.481653818]}
+    pose: {position: [0.24232, -0.18605, -0.18131], orientation: [0.20465686, 0.604481245, 0.524288029, -0.563773054]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.10884, 0.14691, -0.0648], orientation: [0.1416673, -0.285416394, -0.857725407, -0.40345382]}
+    pose: {position: [0.17907, 0.2175, 0.10996], orientation: [0.223690253, 0.242510485, -0.914498364, 0.234188123]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.22267, 0.00391, -0.06001], orientation: [0.830164095, 0.16257288, -0.477670271, -0.237126015]}
+    pose: {position: [-0.06658, -0.03354, -0.22168], orientation: [0.451056146, 0.557362468, -0.222735443, 0.660518247]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 881629179
+# Made by: graspsynth scene --object D --seed 897802933
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.10387, -0.12799, -0.00653], orientation: [0.641226655, -0.570891039, -0.507855324, 0.070673674]}
+    pose: {position: [-0.23692, -0.08884, 0.08734], orientation: [0.86365853, -0.132588423, 0.350018579, -0.337640708]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.16065, 0.04858, -0.23349], orientation: [0.739737475, -0.392009811, 0.466144206, 0.286053063]}
+    pose: {position: [0.19448, -0.0442, -0.00588], orientation: [0.831852672, -0.316164071, -0.456120527, 0.00393406]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.08107, -0.04426, 0.18171], orientation: [0.156252574, -0.200188179, -0.947453426, -0.194529772]}
+    pose: {position: [-0.24267, -0.05554, -0.17263], orientation: [0.952869058, -0.007350871, -0.303174718, 0.008462431]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.16054, 0.15612, 0.14857], orientation: [0.649645358, -0.137905568, -0.620380805, 0.417217713]}
+    pose: {position: [-0.21038, 0.12565, 0.1722], orientation: [0.301498538, -0.253520163, -0.791356507, 0.467526509]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.0507, -0.24978, -0.13001], orientation: [0.813411571, -0.342174939, 0.336576472, 0.328624718]}
+    pose: {position: [-0.09405, 0.23339, -0.11268], orientation: [0.369865189, -0.803779183, -0.3666476, -0.287590516]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.15568, 0.13984, -0.11071], orientation: [0.501635248, 0.129279852, 0.819255816, -0.245903855]}
+    pose: {position: [0.08602, 0.15244, 0.22304], orientation: [0.106027434, -0.362352783, 0.875454498, -0.301725148]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.1652, 0.10445, -0.05538], orientation: [0.467304625, -0.623644014, -0.307981026, 0.545749228]}
+    pose: {position: [0.02447, -0.24961, 0.1813], orientation: [0.439064703, -0.082651033, 0.475546138, -0.757790779]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.12914, -0.03865, -0.22471], orientation: [0.424694085, -0.221396202, -0.846435206, 0.232736113]}
+    pose: {position: [0.14945, -0.13412, -0.18053], orientation: [0.777144255, 0.344640726, -0.520359761, -0.080593392]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.16441, -0.1777, -0.17742], orientation: [0.737198973, -0.511118826, -0.14380879, 0.417868702]}
+    pose: {position: [0.21984, -0.2078, 0.20702], orientation: [0.713162285, 0.667586201, -0.190954725, -0.096252336]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

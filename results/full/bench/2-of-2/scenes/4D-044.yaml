@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 195642868
+# Made by: graspsynth scene --object D --seed 62763540
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.00975, -0.20043, 0.02739], orientation: [0.50630037, 0.280658921, -0.582053424, -0.571055441]}
+    pose: {position: [0.01944, -0.24516, -0.19852], orientation: [0.428509395, -0.029832353, -0.452821631, 0.78130807]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.09784, 0.15917, -0.24545], orientation: [0.481590641, 0.494074147, 0.004230341, 0.723839275]}
+    pose: {position: [0.23596, 0.01219, 0.14179], orientation: [0.571775583, 0.328861104, -0.585515968, -0.471268616]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.22741, 0.05164, 0.18094], orientation: [0.044331111, 0.411582153, 0.722053542, -0.55432262]}
+    pose: {position: [-0.2185, 0.2381, -0.05672], orientation: [0.69701917, -0.710013732, -0.048698052, 0.08759724]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.05691, 0.12856, 0.16183], orientation: [0.148621694, 0.848294637, 0.427460575, -0.274927732]}
+    pose: {position: [-0.21301, 0.00948, -0.14109], orientation: [0.480156394, -0.480848651, -0.470219195, 0.563141475]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.22817, 0.11395, -0.23913], orientation: [0.795152098, -0.076658964, -0.512235842, -0.315390215]}
+    pose: {position: [0.24154, 0.19102, 0.04752], orientation: [0.519204811, -0.293837638, -0.580538915, 0.554130287]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.11476, 0.24653, 0.2293], orientation: [0.846746962, -0.182260754, 0.336249461, 0.369779529]}
+    pose: {position: [-0.20496, -0.17687, 0.00781], orientation: [0.505544678, 0.377385906, 0.727978131, 0.268425589]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.12462, -0.14836, -0.22282], orientation: [0.858675695, -0.424128481, -0.163237332, 0.236948634]}
+    pose: {position: [0.22844, -0.24768, 0.21322], orientation: [0.34586205, -0.373543478, 0.062392642, -0.858459009]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.11623, -0.18146, 0.18287], orientation: [0.052377842, 0.013985787, -0.176672268, 0.982775595]}
+    pose: {position: [-0.09655, 0.23709, -0.20348], orientation: [0.321160506, 0.189244799, -0.446891138, 0.813222384]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.19469, -0.20277, 0.02443], orientation: [0.105067183, -0.672593783, -0.003728756, -0.73250569]}
+    pose: {position: [-0.00773, -0.17251, 0.15193], orientation: [0.386991763, -0.566493383, 0.726701882, -0.03502852]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

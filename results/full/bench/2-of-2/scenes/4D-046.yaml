@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 464975775
+# Made by: graspsynth scene --object D --seed 567844853
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.1031, -0.12038, 0.03491], orientation: [0.025104884, 0.925122323, 0.209744647, 0.315476805]}
+    pose: {position: [-0.14363, 0.15387, -0.18839], orientation: [0.126459386, -0.890188005, -0.244371395, 0.36311976]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.20354, 0.14429, 0.14045], orientation: [0.062030363, 0.398653032, -0.436649854, 0.804092594]}
+    pose: {position: [0.1757, 0.06355, 0.0244], orientation: [0.764112231, -0.080780298, 0.600408477, 0.221622886]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.23745, 0.18447, 0.22344], orientation: [0.299646921, -0.698407462, -0.496750464, 0.419139256]}
+    pose: {position: [0.09083, -0.06583, -0.20488], orientation: [0.22207441, 0.907026649, -0.298946129, -0.196511644]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.10133, -0.0998, 0.23335], orientation: [0.201824697, 0.186514126, -0.872559513, -0.403880141]}
+    pose: {position: [-0.04094, -0.24446, -0.21756], orientation: [0.006185726, -0.087136777, 0.365470828, 0.926714623]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.18924, 0.21298, -0.14668], orientation: [0.2121033, 0.685163431, 0.413129188, 0.561148409]}
+    pose: {position: [0.10484, -0.24494, 0.21197], orientation: [0.401016471, 0.193651926, -0.103145366, 0.88940753]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.19795, -0.20204, 0.1341], orientation: [0.404591977, -0.51804071, -0.423165062, 0.623594808]}
+    pose: {position: [-0.16127, 0.12232, 0.06691], orientation: [0.800170005, 0.110120726, 0.202932418, -0.553552005]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.24765, -0.12854, -0.2276], orientation: [0.221353509, 0.253519938, 0.345023456, -0.87617868]}
+    pose: {position: [-0.05999, -0.10671, 0.24339], orientation: [0.416894867, 0.765113843, 0.21002762, 0.443495068]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.24494, 0.07283, 0.06278], orientation: [0.640122582, -0.230297674, -0.667989107, 0.301656451]}
+    pose: {position: [0.1697, 0.12765, 0.15045], orientation: [0.867646992, 0.144031621, 0.232547453, -0.415168967]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.11364, 0.20308, -0.20547], orientation: [0.383465275, -0.610065947, -0.54411241, -0.429785538]}
+    pose: {position: [0.21534, -0.24398, -0.19861], orientation: [0.599643677, 0.340304069, 0.723395977, 0.036316131]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

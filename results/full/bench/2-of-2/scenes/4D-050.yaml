@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 786499174
+# Made by: graspsynth scene --object D --seed 777666097
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.01577, -0.13122, -0.22642], orientation: [0.15408436, 0.571537543, 0.619403519, -0.51569577]}
+    pose: {position: [-0.00376, -0.07217, -0.22216], orientation: [0.72578613, -0.249936564, -0.465534766, -0.44050379]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.02906, -0.05665, 0.13815], orientation: [0.066707118, 0.093097733, 0.881988612, -0.457142276]}
+    pose: {position: [-0.04845, -0.18874, -0.1307], orientation: [0.707022574, 0.479257886, 0.023670326, -0.519490783]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.18075, -0.11365, -0.064], orientation: [0.68943776, 0.111197501, -0.321028731, 0.639727477]}
+    pose: {position: [0.24036, 0.23668, -0.01104], orientation: [0.350041066, 0.366063074, 0.284053599, 0.81411463]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.04536, 0.16087, 0.01823], orientation: [0.043497561, 0.866215697, -0.319124627, -0.382018064]}
+    pose: {position: [-0.14001, -0.12638, 0.23276], orientation: [0.618840908, -0.125777245, 0.512818196, -0.581578467]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.08746, 0.13804, 0.22756], orientation: [0.646240401, 0.454789296, -0.547133133, -0.276016984]}
+    pose: {position: [0.16635, -0.22332, -0.21192], orientation: [0.912421954, 0.182725294, 0.360537276, 0.064113321]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.2497, 0.05129, -0.18089], orientation: [0.888782963, 0.18707471, -0.174765295, 0.380164425]}
+    pose: {position: [0.24453, -0.10371, -0.02743], orientation: [0.299160064, 0.563026364, 0.659517149, 0.398172952]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.12762, 0.12477, -0.03381], orientation: [0.764166681, 0.620563245, -0.019476854, -0.174846203]}
+    pose: {position: [-0.10558, 0.19794, 0.07904], orientation: [0.490899681, -0.34452976, -0.790169683, -0.126287841]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.04412, -0.15726, 0.19279], orientation: [0.005760029, 0.78263315, 0.424988458, 0.454793344]}
+    pose: {position: [-0.13753, -0.05701, 0.03836], orientation: [0.977382107, 0.124013116, -0.152160785, -0.078689641]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.16123, 0.08501, 0.17784], orientation: [0.448617307, -0.68465112, -0.012684337, 0.574312166]}
+    pose: {position: [0.16242, 0.00644, 0.1609], orientation: [0.024981109, 0.322880213, -0.917654553, 0.23029206]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

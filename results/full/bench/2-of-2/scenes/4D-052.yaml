@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 352242052
+# Made by: graspsynth scene --object D --seed 794436636
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.09203, 0.13052, -0.15866], orientation: [0.025681288, -0.083775528, 0.532628175, -0.841801259]}
+    pose: {position: [-0.15728, -0.0246, 0.11536], orientation: [0.738000764, -0.401333085, -0.542170912, 0.018366517]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.2135, -0.24566, -0.0158], orientation: [0.213806053, -0.27076694, 0.65207639, 0.675106375]}
+    pose: {position: [-0.05866, -0.15553, 0.16146], orientation: [0.066353836, -0.449678202, 0.866508768, -0.206274667]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.17704, -0.02116, -0.11278], orientation: [0.205465183, -0.098145571, 0.063727721, -0.971643084]}
+    pose: {position: [-0.02339, -0.22302, -0.14921], orientation: [0.401015564, 0.455934128, -0.787899908, 0.102588125]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.06461, 0.22657, -0.03367], orientation: [0.096520179, -0.018345296, -0.815566448, -0.570261935]}
+    pose: {position: [0.12075, -0.11352, -0.23666], orientation: [0.715753408, 0.469965539, -0.306119925, -0.416076969]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.24538, -0.04236, -0.22959], orientation: [0.686025854, 0.534877841, -0.343820531, -0.353640588]}
+    pose: {position: [0.1852, 0.10218, 0.22082], orientation: [0.556088424, 0.048104281, -0.829725656, -0.002641642]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.22202, 0.21946, 0.12207], orientation: [0.701205019, -0.707359825, -0.05169879, 0.072669346]}
+    pose: {position: [-0.20004, 0.12048, -0.2094], orientation: [0.918703883, -0.384307206, 0.048560202, -0.077026321]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.21834, 0.16042, 0.23908], orientation: [0.962612411, -0.174049867, -0.207519352, -0.004439404]}
+    pose: {position: [0.07835, 0.20191, -0.08619], orientation: [0.13042088, 0.380320486, 0.486021712, -0.775970114]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.05781, -0.0912, 0.21036], orientation: [0.776906124, 0.307428994, 0.038899588, 0.548079474]}
+    pose: {position: [-0.2123, -0.223, -0.16218], orientation: [0.526312316, -0.367967112, -0.231366308, -0.730797634]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.18539, -0.14193, 0.14993], orientation: [0.010416937, -0.945241495, 0.148990317, 0.290192847]}
+    pose: {position: [0.1357, 0.01055, -0.06191], orientation: [0.01123396, -0.402579985, -0.804404106, 0.436734688]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 288571535
+# Made by: graspsynth scene --object D --seed 921946370
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.22132, 0.19653, 0.02488], orientation: [0.070807613, 0.641997198, -0.195206704, -0.73805164]}
+    pose: {position: [0.2076, 0.02368, -0.22634], orientation: [0.390393055, -0.600397408, 0.167103228, -0.677637607]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.05789, -0.22431, -0.22474], orientation: [0.627936371, 0.145998775, -0.247972558, -0.723111252]}
+    pose: {position: [-0.08495, -0.21075, -0.15661], orientation: [0.86636949, 0.336120305, 0.126686458, -0.346954734]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.06907, -0.21748, -0.00383], orientation: [0.732557926, 0.428697573, 0.13056718, -0.512376314]}
+    pose: {position: [0.18503, 0.21265, 0.02034], orientation: [0.419137336, 0.063066381, 0.884671926, -0.194170309]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.22866, -0.01799, -0.16525], orientation: [0.978116556, 0.061617947, 0.164752716, 0.111120534]}
+    pose: {position: [-0.12471, 0.24409, 0.18231], orientation: [0.340321843, 0.330805378, 0.878490851, 0.054796611]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.183, 0.23242, 0.20811], orientation: [0.333324807, 0.912285898, 0.210730963, 0.110550776]}
+    pose: {position: [0.20819, -0.22549, -0.17949], orientation: [0.642957161, -0.062942331, 0.112145269, 0.755028338]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.13605, -0.10101, 0.22413], orientation: [0.435052398, 0.045393184, -0.659267535, -0.611584162]}
+    pose: {position: [-0.18066, -0.24344, 0.22033], orientation: [0.775458172, -0.036755074, -0.389661948, 0.495456612]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.23106, 0.16627, -0.16168], orientation: [0.194745576, -0.131736224, -0.953615445, 0.187982211]}
+    pose: {position: [-0.24183, -0.03656, -0.23859], orientation: [0.469583247, -0.368067067, -0.386588024, -0.703255222]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.20697, -0.24193, -0.0223], orientation: [0.655236097, -0.22475762, 0.417860304, -0.587828577]}
+    pose: {position: [-0.02472, -0.1011, -0.20567], orientation: [0.6890091, 0.210398405, 0.256439702, 0.644389363]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.23275, 0.03161, 0.0701], orientation: [0.673445818, -0.496863803, 0.073630734, -0.542379577]}
+    pose: {position: [0.24788, -0.19507, 0.22859], orientation: [0.20687927, -0.124528926, -0.438243752, 0.865815181]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 857064037
+# Made by: graspsynth scene --object D --seed 853751915
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.12089, 0.22643, -0.19883], orientation: [0.012808872, -0.354374297, -0.789131263, 0.501524317]}
+    pose: {position: [-0.11808, 0.07823, 0.03011], orientation: [0.801230595, -0.064138991, 0.283708652, 0.522900683]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.17686, 0.14218, 0.07441], orientation: [0.18116612, -0.05512685, -0.357236855, 0.914615601]}
+    pose: {position: [-0.1631, -0.20582, -0.221], orientation: [0.255379861, 0.010573881, -0.837561876, -0.482865845]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.20925, 0.08769, -0.06863], orientation: [0.088557896, -0.687405193, -0.354865856, -0.627456631]}
+    pose: {position: [0.05557, -0.23932, 0.12314], orientation: [0.063553693, 0.012406363, 0.47136193, -0.879559516]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.22474, -0.13803, 0.06051], orientation: [0.253758057, -0.081343738, 0.119960988, -0.956346907]}
+    pose: {position: [0.1271, -0.10513, -0.12459], orientation: [0.6502525, 0.672908311, -0.088067342, 0.341482407]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [-0.19088, -0.00769, 0.24134], orientation: [0.909420764, 0.109732959, 0.146857403, 0.373290042]}
+    pose: {position: [-0.22769, -0.06683, 0.21654], orientation: [0.182705985, 0.304540835, 0.924131906, 0.140902888]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [0.14884, -0.07135, -0.20384], orientation: [0.219991059, -0.053881282, -0.660700771, 0.715664189]}
+    pose: {position: [-0.23806, 0.00865, -0.07204], orientation: [0.231325727, 0.130405132, 0.560232623, 0.784616032]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [0.10215, 0.16251, -0.24184], orientation: [0.826976097, -0.405453276, 0.38380739, 0.066408314]}
+    pose: {position: [-0.23243, 0.13996, -0.19315], orientation: [0.620228861, -0.270358702, -0.693679141, -0.247045706]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.2242, -0.08539, -0.03884], orientation: [0.070926863, 0.38615451, -0.216010153, 0.893976335]}
+    pose: {position: [0.03627, 0.23743, -0.0478], orientation: [0.755954394, -0.208588707, 0.518440921, -0.340943862]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [-0.06965, -0.13179, 0.1338], orientation: [0.074479273, 0.233893161, -0.860617242, 0.446189185]}
+    pose: {position: [0.15538, 0.12788, 0.24868], orientation: [0.291983424, -0.183700104, 0.93838999, -0.020595588]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 945402203
+# Made by: graspsynth scene --object D --seed 73274317
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.23399, -0.00551, -0.18303], orientation: [0.242829119, 0.938887106, -0.192860375, -0.149431916]}
+    pose: {position: [-0.22398, -0.02022, -0.04427], orientation: [0.915904504, 0.3890528, 0.077247756, 0.061560069]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.01293, 0.02055, 0.20396], orientation: [0.01495402, 0.606148917, -0.356420818, -0.710861497]}
+    pose: {position: [-0.14514, 0.07573, 0.11638], orientation: [0.728686973, 0.554320525, -0.138822112, 0.377455259]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.24419, -0.23247, 0.08168], orientation: [0.747195959, -0.388129726, 0.153146097, 0.517300481]}
+    pose: {position: [0.08417, -0.23448, 0.01754], orientation: [0.806338474, -0.357692065, -0.38452648, -0.272055211]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [0.05185, 0.0656, -0.19167], orientation: [0.241140442, -0.707977754, -0.573443803, 0.334336645]}
+    pose: {position: [0.22366, 0.1229, -0.23292], orientation: [0.438070012, 0.56469532, -0.517135484, -0.470940284]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.21331, 0.09552, -0.01815], orientation: [0.323986866, -0.434027152, 0.481445363, -0.689103261]}
+    pose: {position: [-0.15235, -0.20715, -0.14973], orientation: [0.469846742, 0.428964368, 0.742413542, -0.209894597]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.19576, -0.10505, -0.22595], orientation: [0.608494257, -0.513732978, -0.563628662, 0.219398946]}
+    pose: {position: [-0.00224, -0.10674, -0.24065], orientation: [0.582603995, 0.38543725, -0.64835463, -0.302732531]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.00826, -0.16282, 0.19421], orientation: [0.655954677, -0.502849016, 0.403850484, 0.392136603]}
+    pose: {position: [-0.14975, 0.24153, 0.19539], orientation: [0.842301097, 0.46190055, 0.233504511, -0.1505071]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [-0.04705, -0.16798, -0.22389], orientation: [0.253162429, 0.297654299, 0.911934057, 0.12524767]}
+    pose: {position: [0.08644, 0.2392, 0.19896], orientation: [0.258971063, 0.915168993, 0.267325542, 0.154715086]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.18636, -0.20329, -0.05802], orientation: [0.332285779, -0.614924012, 0.109796529, 0.706681924]}
+    pose: {position: [-0.12559, -0.13495, 0.24928], orientation: [0.364880741, 0.877579223, -0.080003819, -0.300526438]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue

@@ -1,6 +1,6 @@
 # Random clutter scene (SPEC section 6): object 'dog_statue' at the origin and nine obstacles at
 # random poses with centres in a 0.5 m cube, rejection-sampled until no two bodies are closer than 0.002 m.
-# Made by: graspsynth scene --object D --seed 994575221
+# Made by: graspsynth scene --object D --seed 67728379
 object:
   mesh: ../../../../../scenes/objects/dog_statue.obj
   collision: ../../../../../scenes/objects/dog_statue_pieces.obj
@@ -11,46 +11,46 @@ obstacles:
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [0.15308, 0.23443, 0.16158], orientation: [0.311341952, 0.258629454, 0.691310117, -0.598554355]}
+    pose: {position: [0.07363, 0.1293, 0.18756], orientation: [0.486435956, 0.285727642, -0.469849404, -0.678956046]}
   - name: mug_small_2
     mesh: ../../../../../scenes/objects/mug_small.obj
     collision: ../../../../../scenes/objects/mug_small_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_small_primitives.yaml
-    pose: {position: [-0.20687, -0.01305, 0.15181], orientation: [0.619376676, 0.634428674, -0.161489029, 0.433352148]}
+    pose: {position: [0.18851, 0.11279, -0.00756], orientation: [0.691555862, -0.661680587, 0.257468675, -0.132812545]}
   - name: mug_large_1
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.16147, 0.17495, -0.00539], orientation: [0.543958852, -0.446157543, -0.049476025, -0.708945934]}
+    pose: {position: [-0.18584, 0.01075, -0.098], orientation: [0.380764621, 0.280344491, 0.334445008, -0.815212737]}
   - name: mug_large_2
     mesh: ../../../../../scenes/objects/mug_large.obj
     collision: ../../../../../scenes/objects/mug_large_pieces.obj
     decomposition: ../../../../../scenes/objects/mug_large_primitives.yaml
-    pose: {position: [-0.16337, -0.11308, -0.22226], orientation: [0.969520661, 0.118329995, 0.21408555, 0.013967028]}
+    pose: {position: [0.20513, 0.23439, -0.122], orientation: [0.62051496, -0.241513109, 0.506042758, 0.548227443]}
   - name: box_big_1
     mesh: ../../../../../scenes/objects/box_big_1.obj
     collision: ../../../../../scenes/objects/box_big_1_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_1_primitives.yaml
-    pose: {position: [0.13027, -0.22594, 0.24254], orientation: [0.269738842, 0.752378631, 0.100032396, 0.592588282]}
+    pose: {position: [-0.21856, -0.09247, 0.06405], orientation: [0.712190602, -0.441997189, -0.008105713, 0.545304803]}
   - name: box_big_2
     mesh: ../../../../../scenes/objects/box_big_2.obj
     collision: ../../../../../scenes/objects/box_big_2_pieces.obj
     decomposition: ../../../../../scenes/objects/box_big_2_primitives.yaml
-    pose: {position: [-0.18566, -0.2045, 0.0721], orientation: [0.553548528, -0.801563407, 0.195813891, -0.112858548]}
+    pose: {position: [-0.02602, -0.16303, -0.21339], orientation: [0.36354519, -0.19454996, 0.313003243, -0.855578271]}
   - name: pitcher
     mesh: ../../../../../scenes/objects/pitcher.obj
     collision: ../../../../../scenes/objects/pitcher_pieces.obj
     decomposition: ../../../../../scenes/objects/pitcher_primitives.yaml
-    pose: {position: [-0.21705, 0.06022, -0.18586], orientation: [0.448980595, 0.89089667, 0.067713516, 0.011594322]}
+    pose: {position: [-0.09125, 0.08052, -0.20708], orientation: [0.77262299, -0.14447143, 0.509638866, 0.349928489]}
   - name: ketchup
     mesh: ../../../../../scenes/objects/ketchup.obj
     collision: ../../../../../scenes/objects/ketchup_pieces.obj
     decomposition: ../../../../../scenes/objects/ketchup_primitives.yaml
-    pose: {position: [0.04652, -0.20108, -0.23887], orientation: [0.179881873, 0.198351774, -0.369505623, -0.889811598]}
+    pose: {position: [0.24099, -0.16665, -0.1162], orientation: [0.072208179, 0.721172395, -0.641304148, 0.251843892]}
   - name: dog_statue
     mesh: ../../../../../scenes/objects/dog_statue.obj
     collision: ../../../../../scenes/objects/dog_statue_pieces.obj
     decomposition: ../../../../../scenes/objects/dog_statue_primitives.yaml
-    pose: {position: [0.11663, -0.07649, 0.012], orientation: [0.042556353, 0.309762815, 0.909434083, -0.274163462]}
+    pose: {position: [-0.21431, 0.16564, 0.08904], orientation: [0.32465295, -0.155554861, -0.927615216, 0.099665233]}
 hand: ../../../../../hands/barrett/barrett.yaml
 preshape: statue
