@@ -594,12 +594,18 @@ std::optional<Hand> Hand::LoadPair(const std::filesystem::path& path, YamlMap& r
       where[k] = p->Get(sides[k], true);
       std::filesystem::path file;
       if (!where[k] || !where[k]->AsExistingPath(&file)) continue;
+      // A pair of pairs (this file itself, say) is refused before it is loaded: loading it would
+      // recurse without end.
+      Diagnostics scratch;
+      std::optional<YamlFile> peek = YamlFile::Load(file, scratch);
+      const std::optional<YamlMap> peek_root = peek ? peek->Root() : std::nullopt;
+      if (peek_root && peek_root->Has("pair")) {
+        where[k]->Error("'" + file.string() + "' is itself a pair (expected a one-hand sidecar)");
+        continue;
+      }
       hands[k] = Hand::Load(file, diagnostics);
       if (!hands[k]) {
         where[k]->Error("the " + std::string(sides[k]) + " hand '" + file.string() + "' could not be loaded (see above)");
-      } else if (hands[k]->is_pair()) {
-        where[k]->Error("'" + file.string() + "' is itself a pair (expected a one-hand sidecar)");
-        hands[k].reset();
       }
     }
     forward_value = p->Get("forward", true);

@@ -120,7 +120,10 @@ CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, Ha
     Eigen::Isometry3d X_CP = Eigen::Isometry3d::Identity();
     X_CP.translation().z() = -0.5 * c.cylinder.length;
     g.primitives.push_back({Primitive::Cylinder(c.cylinder.radius, c.cylinder.length), c.X_HC * X_CP});
-    step_ = std::min(step_, c.cylinder.length);
+    // How far the cylinder reaches along H's z (the back-off direction): its length when its axis
+    // is H's z (one hand), its diameter when across it (a pair's wrists), in between otherwise.
+    const double along = std::abs(c.X_HC.linear()(2, 2));
+    step_ = std::min(step_, along * c.cylinder.length + 2 * c.cylinder.radius * std::sqrt(std::max(0.0, 1 - along * along)));
   }
   cylinder_shape_ = std::make_unique<CollisionShape>(g);
 }

@@ -98,7 +98,7 @@ class CostModel {
   std::vector<char> unsafe_;
   HandSamples hand_samples_;
   std::vector<PlacedCylinder> cylinders_;
-  double step_{0};  ///< the shortest cylinder's length: PathClear's step
+  double step_{0};  ///< PathClear's step: the least extent of a cylinder along H's z
   CostParams params_;
   std::unique_ptr<Index> index_;          ///< over every object sample
   std::unique_ptr<Index> surface_index_;  ///< over the surface samples, when hull matches are the fixed part's

@@ -215,6 +215,8 @@ std::string Replace(std::string text, const std::string& from, const std::string
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadPairSidecar,
     ::testing::Values(
+        BadPair{"names_itself", Sidecar("  left: pair.yaml\n  right: HANDS/hrp3_right.yaml\n" + kRest), kGoodPreshapes,
+                "is itself a pair (expected a one-hand sidecar)"},
         BadPair{"one_hand_missing", Sidecar("  left: HANDS/hrp3_left.yaml\n" + kRest), kGoodPreshapes,
                 "missing required key 'right'"},
         BadPair{"unequal_fingers", Sidecar("  left: HANDS/hrp3_left.yaml\n  right: " +

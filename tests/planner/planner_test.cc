@@ -552,6 +552,8 @@ TEST(CostModel, ApproachWithTwoCylindersIsBlockedBehindEitherHandOnly) {
   EXPECT_EQ(approach(pair, {0.215, 0, 0}), 0.0);   // behind the right hand
   EXPECT_EQ(approach(pair, {-0.215, 0, 0}), 0.0);  // behind the left hand
   EXPECT_EQ(approach(pair, {0.27, 0, 0}), 1.0);    // beyond the right cylinder's far end (x 0.2 .. 0.23)
+  EXPECT_EQ(approach(pair, {0.238, 0, 0}), 0.0);   // its last 2 mm (a cylinder placed off its own axis would end at 0.215)
+  EXPECT_EQ(approach(pair, {0.185, 0, 0}), 1.0);   // in front of the right hand (the same misplaced one would start at 0.185)
   EXPECT_EQ(approach(pair, {0, 0, -0.02}), 1.0);   // between the hands: no cylinder there ...
   EXPECT_EQ(approach(one, {0, 0, -0.02}), 0.0);    // ... where one hand's would be
   EXPECT_EQ(approach(pair, {0.2, 0.05, 0}), 0.0);  // within the right cylinder's radius
