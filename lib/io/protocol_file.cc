@@ -26,6 +26,24 @@ MethodRuns ReadMethodRuns(YamlMap map, const std::vector<std::string>& known) {
   return out;
 }
 
+// [{id, file, object}, ...]: with `has_object` false there is no object key and the id stands
+// for it (a two-handed scene is its own object).
+std::vector<ProtocolScene> ReadScenes(YamlSeq& list, bool has_object) {
+  std::vector<ProtocolScene> scenes;
+  for (size_t i = 0; i < list.size(); ++i) {
+    std::optional<YamlMap> s = list[i].AsMap();
+    if (!s) continue;
+    ProtocolScene scene;
+    s->Required("id", &scene.id);
+    s->Required("file", &scene.file);
+    if (has_object) s->Required("object", &scene.object);
+    s->Finish();
+    if (!has_object) scene.object = scene.id;
+    scenes.push_back(scene);
+  }
+  return scenes;
+}
+
 std::optional<Protocol> ReadProtocol(const std::optional<YamlFile>& file, const std::vector<std::string>& known,
                                      Diagnostics& diagnostics) {
   if (!file) return std::nullopt;
@@ -44,18 +62,7 @@ std::optional<Protocol> ReadProtocol(const std::optional<YamlFile>& file, const 
     t1->Finish();
   }
   if (std::optional<YamlMap> t2 = root->GetMap("table2", true)) {
-    if (std::optional<YamlSeq> handmade = t2->GetSeq("handmade", true)) {
-      for (size_t i = 0; i < handmade->size(); ++i) {
-        std::optional<YamlMap> s = (*handmade)[i].AsMap();
-        if (!s) continue;
-        ProtocolScene scene;
-        s->Required("id", &scene.id);
-        s->Required("file", &scene.file);
-        s->Required("object", &scene.object);
-        s->Finish();
-        p.handmade.push_back(scene);
-      }
-    }
+    if (std::optional<YamlSeq> handmade = t2->GetSeq("handmade", true)) p.handmade = ReadScenes(*handmade, true);
     t2->Required("generated", &p.generated, 0, 1000000);
     if (std::optional<YamlMap> m = t2->GetMap("methods", true)) p.table2_methods = ReadMethodRuns(*m, known);
     t2->Finish();
@@ -93,18 +100,7 @@ std::optional<Protocol> ReadProtocol(const std::optional<YamlFile>& file, const 
     TwoHandedExperiment e;
     th->Required("hand", &e.hand);
     if (std::optional<YamlMap> m = th->GetMap("methods", true)) e.methods = ReadMethodRuns(*m, known);
-    if (std::optional<YamlSeq> scenes = th->GetSeq("scenes", true)) {
-      for (size_t i = 0; i < scenes->size(); ++i) {
-        std::optional<YamlMap> s = (*scenes)[i].AsMap();
-        if (!s) continue;
-        ProtocolScene scene;
-        s->Required("id", &scene.id);
-        s->Required("file", &scene.file);
-        s->Finish();
-        scene.object = scene.id;
-        e.scenes.push_back(scene);
-      }
-    }
+    if (std::optional<YamlSeq> scenes = th->GetSeq("scenes", true)) e.scenes = ReadScenes(*scenes, false);
     th->Finish();
     p.two_handed = e;
   }

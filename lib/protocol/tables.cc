@@ -178,15 +178,15 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
   struct SceneStats {
     Count total;
     std::map<int, Count> per_run;
+    void Add(const RawRow& r) {
+      ++total.validated, total.valid += r.valid;
+      ++per_run[r.run].validated, per_run[r.run].valid += r.valid;
+    }
   };
   std::map<std::tuple<std::string, std::string, std::string>, SceneStats> per_scene;  // (hand, method, scene)
   for (const RawRow& r : rows) {
     if (r.experiment != "table2" || !counted(r)) continue;
-    SceneStats& s = per_scene[{r.hand, r.method, r.scene}];
-    ++s.total.validated;
-    s.total.valid += r.valid;
-    ++s.per_run[r.run].validated;
-    s.per_run[r.run].valid += r.valid;
+    per_scene[{r.hand, r.method, r.scene}].Add(r);
   }
   // Groups: scenes 1, 2, 3 alone (the run is the unit), 4X over their scenes (the scene is).
   struct GroupStats {
@@ -281,11 +281,7 @@ std::vector<std::pair<std::string, std::string>> MakeTables(const std::vector<st
     std::map<std::pair<std::string, std::string>, std::pair<double, int>> maps;
     for (const RawRow& r : rows) {
       if (r.experiment != "two_handed" || !counted(r)) continue;
-      SceneStats& s = scenes[{r.hand, r.scene}];
-      ++s.total.validated;
-      s.total.valid += r.valid;
-      ++s.per_run[r.run].validated;
-      s.per_run[r.run].valid += r.valid;
+      scenes[{r.hand, r.scene}].Add(r);
       if (r.rank == 1) maps[{r.hand, r.scene}].first += r.cylcm_s + r.concm_s, ++maps[{r.hand, r.scene}].second;
     }
     if (!scenes.empty()) {
