@@ -167,9 +167,10 @@ int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
                 run.threads == 1 ? "" : "s");
   out << line;
   if (!stats.summary.empty()) out << "  " << stats.summary << "\n";
-  std::snprintf(line, sizeof(line), "  search: %d seeds, %d generations%s, %lld cost evaluations, %.3f s (%.1f us each)\n",
-                stats.seeds, stats.generations, stats.hit_generation_cap ? " (hit the cap)" : "", stats.evaluations, t.cost_s,
-                stats.evaluations ? 1e6 * t.cost_s / stats.evaluations : 0.0);
+  const std::string repeats = stats.repeats ? " (+" + std::to_string(stats.repeats) + " repeated, not re-evaluated)" : "";
+  std::snprintf(line, sizeof(line), "  search: %d seeds, %d generations%s, %lld cost evaluations%s, %.3f s (%.1f us each)\n",
+                stats.seeds, stats.generations, stats.hit_generation_cap ? " (hit the cap)" : "", stats.evaluations, repeats.c_str(),
+                t.cost_s, stats.evaluations ? 1e6 * t.cost_s / stats.evaluations : 0.0);
   out << line;
   if (std::isfinite(stats.best_cost)) {
     std::snprintf(line, sizeof(line), "  cost: best %.6g, median %.6g; %d proposed, %d to validate; snap %.4f s\n", stats.best_cost,

@@ -25,7 +25,7 @@ namespace {
 
 const char kVerifyHelp[] =
     "usage: graspsynth verify SCENE.yaml GRASPS.json [--hand SIDECAR] [--all] [options]\n"
-    "       graspsynth verify --bench DIR [options]\n"
+    "       graspsynth verify --bench DIR [--out FILE.csv [--resume]] [options]\n"
     "\n"
     "Re-checks grasps said to be valid with an independent verifier that shares no scene, hand,\n"
     "contact or force-closure code with the planner: its own forward kinematics, the controller's\n"
@@ -46,6 +46,9 @@ const char kVerifyHelp[] =
     "  --limit N      bench mode: at most N grasps per scene (the first by job order)\n"
     "  --verbose      list the contacts the verifier found (bench mode: of grasps it does not confirm)\n"
     "  --only SCENE   bench mode: that scene's rows only\n"
+    "  --resume       bench mode with --out: the rows are kept in FILE.partial as each scene is\n"
+    "                 checked (FILE appears when all are); a run stopped part way, started again\n"
+    "                 with --resume, checks only the scenes FILE.partial does not hold in full\n"
     "\n"
     "Exit status: 0 when every grasp said to be valid is confirmed, 1 when one is not, 2 bad input.\n";
 
@@ -76,17 +79,62 @@ std::string Describe(const verify::Verdict& v) {
   return out.str();
 }
 
-void WriteCsv(const std::filesystem::path& file, const std::vector<Item>& items) {
+const char kCsvHeader[] =
+    "id,group,claimed_valid,claimed_reason,valid,reason,detail,min_clearance_mm,clearance_body,contacts,links_in_contact,quality,steps\n";
+
+std::string CsvRow(const Item& i) {
+  std::string detail = i.verdict.detail;
+  std::replace(detail.begin(), detail.end(), ',', ' ');
   std::ostringstream out;
-  out << "id,group,claimed_valid,claimed_reason,valid,reason,detail,min_clearance_mm,clearance_body,contacts,links_in_contact,quality,steps\n";
-  for (const Item& i : items) {
-    std::string detail = i.verdict.detail;
-    std::replace(detail.begin(), detail.end(), ',', ' ');
-    out << i.grasp.id << "," << i.group << "," << (i.claimed_valid ? 1 : 0) << "," << i.claimed_reason << "," << (i.verdict.valid ? 1 : 0)
-        << "," << i.verdict.reason << "," << detail << "," << FormatDouble(1e3 * i.verdict.min_clearance) << "," << i.verdict.clearance_body << "," << i.verdict.contacts
-        << "," << i.verdict.links_in_contact << "," << FormatDouble(i.verdict.quality) << "," << i.verdict.steps << "\n";
+  out << i.grasp.id << "," << i.group << "," << (i.claimed_valid ? 1 : 0) << "," << i.claimed_reason << "," << (i.verdict.valid ? 1 : 0)
+      << "," << i.verdict.reason << "," << detail << "," << FormatDouble(1e3 * i.verdict.min_clearance) << "," << i.verdict.clearance_body
+      << "," << i.verdict.contacts << "," << i.verdict.links_in_contact << "," << FormatDouble(i.verdict.quality) << ","
+      << i.verdict.steps << "\n";
+  return out.str();
+}
+
+void WriteCsv(const std::filesystem::path& file, const std::vector<Item>& items) {
+  std::string text = kCsvHeader;
+  for (const Item& i : items) text += CsvRow(i);
+  WriteFileAtomically(file, text);
+}
+
+// The rows of an earlier, stopped --resume run (FILE.partial): each whole line by grasp id; a
+// line cut off by the stop is dropped. Throws on a file that is not such a CSV.
+std::map<std::string, std::string> ReadPartial(const std::filesystem::path& file) {
+  std::map<std::string, std::string> rows;
+  const std::string text = ReadFile(file);
+  if (text.rfind(kCsvHeader, 0) != 0)
+    throw std::runtime_error(file.string() + ":1: not a verify CSV (expected the header '" +
+                             std::string(kCsvHeader, sizeof(kCsvHeader) - 2) + "')");
+  size_t at = sizeof(kCsvHeader) - 1;
+  int line = 1;
+  for (size_t end; (end = text.find('\n', at)) != std::string::npos; at = end + 1) {
+    ++line;
+    const std::string row = text.substr(at, end - at + 1);
+    if (std::count(row.begin(), row.end(), ',') != 12)
+      throw std::runtime_error(file.string() + ":" + std::to_string(line) + ": expected 13 comma-separated fields");
+    rows[row.substr(0, row.find(','))] = row;
   }
-  WriteFileAtomically(file, out.str());
+  return rows;
+}
+
+// An item's verdict back from its CSV row (what the summary and the report use).
+void FromRow(const std::string& row, Item* item) {
+  std::vector<std::string> f;
+  std::istringstream in(row.substr(0, row.size() - 1));
+  for (std::string field; std::getline(in, field, ',');) f.push_back(field);
+  f.resize(13);
+  verify::Verdict& v = item->verdict;
+  v.valid = f[4] == "1";
+  v.reason = f[5];
+  v.detail = f[6];
+  v.min_clearance = 1e-3 * ParseDouble(f[7]);
+  v.clearance_body = f[8];
+  v.contacts = std::stoi(f[9]);
+  v.links_in_contact = std::stoi(f[10]);
+  v.quality = ParseDouble(f[11]);
+  v.steps = std::stoi(f[12]);
 }
 
 // The summary and the exit status: every claimed-valid grasp confirmed?
@@ -132,7 +180,7 @@ int Summarize(const std::vector<Item>& items, std::ostream& out) {
 
 int VerifyCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const ParsedOptions options = ParseOptions(
-      args, {{"help"}, {"params", true}, {"hand", true}, {"all"}, {"out", true}, {"threads", true}, {"bench", true}, {"limit", true}, {"verbose"}, {"only", true}});
+      args, {{"help"}, {"params", true}, {"hand", true}, {"all"}, {"out", true}, {"threads", true}, {"bench", true}, {"limit", true}, {"verbose"}, {"only", true}, {"resume"}});
   auto usage_error = [&](const std::string& message) {
     err << "graspsynth verify: " << message << "\n\n" << kVerifyHelp;
     return 2;
@@ -153,6 +201,7 @@ int VerifyCommand(const std::vector<std::string>& args, std::ostream& out, std::
   if (options.Has("limit") && !ParseUnsigned(options.values.at("limit"), &limit))
     return usage_error("--limit '" + options.values.at("limit") + "' is not a non-negative integer");
   const bool bench = options.Has("bench");
+  if (options.Has("resume") && (!bench || !options.Has("out"))) return usage_error("--resume needs --bench and --out");
   if (bench ? !options.positional.empty() : options.positional.size() != 2)
     return usage_error(bench ? "--bench takes no SCENE or GRASPS arguments" : "expected SCENE.yaml and GRASPS.json");
   if (options.Has("out")) {
@@ -221,6 +270,14 @@ int VerifyCommand(const std::vector<std::string>& args, std::ostream& out, std::
       for (size_t k = 0; k < rows.size(); ++k) groups[{rows[k].hand, rows[k].scene}].push_back(k);
       std::map<std::string, std::vector<std::string>> joint_names;
       items.reserve(rows.size());
+      // The scenes' batches first (no checking yet), so that a resumed run knows which scenes
+      // FILE.partial holds in full.
+      struct Batch {
+        std::string scene_id, hand_name;
+        std::filesystem::path scene, hand;
+        std::vector<Item*> items;
+      };
+      std::vector<Batch> batches;
       for (auto& [key, members] : groups) {
         const auto& [hand_name, scene_id] = key;
         if (options.Has("only") && scene_id != options.values.at("only")) continue;
@@ -236,8 +293,8 @@ int VerifyCommand(const std::vector<std::string>& args, std::ostream& out, std::
         for (const ProtocolScene& s : context->protocol.handmade)
           if (s.id == scene_id) scene = data / s.file;
         if (!std::filesystem::exists(scene)) scene = data / "scenes" / (scene_id + ".yaml");
-        const std::shared_ptr<const verify::Model> model = verify::LoadModel(scene, hand, settings);
-        std::vector<Item*> batch;
+        Batch b{scene_id, hand_name, scene, hand, {}};
+        std::vector<Item*>& batch = b.items;
         for (size_t k : members) {
           if (limit > 0 && batch.size() >= limit) break;
           const RawRow& r = rows[k];
@@ -254,10 +311,48 @@ int VerifyCommand(const std::vector<std::string>& args, std::ostream& out, std::
           items.push_back(std::move(i));
           batch.push_back(&items.back());
         }
-        CheckAll(*model, batch, threads);
+        batches.push_back(std::move(b));
+      }
+
+      // With --out, the rows go to FILE.partial scene by scene and FILE.partial becomes FILE at
+      // the end; --resume first keeps the scenes an earlier run wrote in full.
+      const std::filesystem::path partial = options.Has("out") ? options.values.at("out") + ".partial" : std::string();
+      std::map<std::string, std::string> earlier;
+      if (options.Has("resume") && std::filesystem::exists(partial)) earlier = ReadPartial(partial);
+      std::vector<bool> reuse(batches.size(), false);
+      std::string kept = kCsvHeader;
+      size_t reused = 0;
+      for (size_t b = 0; b < batches.size(); ++b) {
+        reuse[b] = !earlier.empty() && std::all_of(batches[b].items.begin(), batches[b].items.end(),
+                                                   [&](const Item* i) { return earlier.count(i->grasp.id) > 0; });
+        if (!reuse[b]) continue;
+        for (Item* i : batches[b].items) {
+          FromRow(earlier.at(i->grasp.id), i);
+          kept += earlier.at(i->grasp.id);
+        }
+        reused += batches[b].items.size();
+      }
+      if (options.Has("resume"))
+        out << "resuming: " << reused << " grasps of " << std::count(reuse.begin(), reuse.end(), true) << " scenes already checked in "
+            << partial.string() << "\n";
+      if (!partial.empty()) WriteFileAtomically(partial, kept);
+      for (size_t b = 0; b < batches.size(); ++b) {
+        std::vector<Item*>& batch = batches[b].items;
+        if (!reuse[b]) {
+          const std::shared_ptr<const verify::Model> model = verify::LoadModel(batches[b].scene, batches[b].hand, settings);
+          CheckAll(*model, batch, threads);
+          if (!partial.empty()) {
+            std::string text;
+            for (const Item* i : batch) text += CsvRow(*i);
+            std::ofstream file(partial, std::ios::app | std::ios::binary);
+            file << text;
+            file.flush();
+            if (!file) throw WriteError("cannot append to " + partial.string());
+          }
+        }
         int ok = 0;
         for (const Item* i : batch) ok += i->verdict.valid;
-        out << scene_id << " (" << hand_name << "): " << ok << " of " << batch.size() << " confirmed\n";
+        out << batches[b].scene_id << " (" << batches[b].hand_name << "): " << ok << " of " << batch.size() << " confirmed\n";
         for (const Item* i : batch) {
           if (i->verdict.valid) continue;
           out << "  " << i->grasp.id << ": " << Describe(i->verdict) << "\n";
@@ -267,8 +362,16 @@ int VerifyCommand(const std::vector<std::string>& args, std::ostream& out, std::
         }
         out.flush();
       }
+      if (!partial.empty()) {
+        std::error_code ec;
+        std::filesystem::rename(partial, options.values.at("out"), ec);
+        if (ec) throw WriteError("cannot rename " + partial.string() + " to " + options.values.at("out") + " (" + ec.message() + ")");
+      }
     }
-    if (options.Has("out")) WriteCsv(options.values.at("out"), items);
+    if (options.Has("out") && !bench) WriteCsv(options.values.at("out"), items);
+  } catch (const WriteError& e) {
+    err << "graspsynth verify: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     err << "graspsynth verify: " << e.what() << "\n";
     return 2;

@@ -156,21 +156,48 @@ void BM_ValidateGrasp(benchmark::State& state) {
   params.force_closure.solver = state.range(1) == 0 ? "glpk" : "ipopt";
   const Validator validator(*p.scene.hand, *p.m.world, params, p.m.object_centroid, p.m.object_max_radius);
   size_t k = 0;
-  double controller = 0, lp = 0, hull = 0;
+  double refine = 0, controller = 0, contacts = 0, lp = 0, hull = 0;
   int valid = 0;
   for (auto _ : state) {
     const Validation v = validator.Validate(poses[k++ % poses.size()], p.m.preshape_q, true, query);
+    refine += v.timings.refine_s;
     controller += v.timings.controller_s;
+    contacts += v.timings.contacts_s;
     lp += v.timings.lp_s;
     hull += v.timings.hull_s;
     valid += v.valid;
   }
   state.SetLabel(std::string(kNames[state.range(0)]) + (state.range(1) == 0 ? " glpk" : " ipopt"));
   const double n = static_cast<double>(state.iterations());
+  state.counters["refine_ms"] = 1e3 * refine / n;
   state.counters["controller_ms"] = 1e3 * controller / n;
+  state.counters["contacts_ms"] = 1e3 * contacts / n;
   state.counters["lp_ms"] = 1e3 * lp / n;
   state.counters["hull_ms"] = 1e3 * hull / n;
   state.counters["valid_fraction"] = valid / n;
+}
+
+// A whole `graspsynth run` in the process, as a user waits for it: the scene loaded from its
+// file, its models built (samples, clearance maps, cost model), the GA and the validation of its
+// 16 grasps; one thread, GLPK (range 0 as above). Process start and the grasp file are not in it.
+void BM_WholeRun(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0));
+  const std::filesystem::path path = which == 0 ? Source() / "scenes/4B-seed7.yaml"
+                                                : GeneratedScene(which == 1 ? "B" : "D", which == 1 ? 21 : 22);
+  int valid = 0;
+  for (auto _ : state) {
+    Diagnostics d;
+    Params params;
+    params.force_closure.solver = "glpk";
+    auto scene = LoadScene(path, params, d);
+    if (!scene) throw std::runtime_error("cannot load " + path.string());
+    RunOptions options;
+    options.threads = 1;
+    const RunResult r = RunMethod(*scene, options);
+    for (const Validation& v : r.validations) valid += v.valid;
+  }
+  state.SetLabel(kNames[which]);
+  state.counters["valid_per_run"] = static_cast<double>(valid) / state.iterations();
 }
 
 BENCHMARK(BM_CylCM)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
@@ -180,6 +207,7 @@ BENCHMARK(BM_FitOnly)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_GaRun)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RandomSampling)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ValidateGrasp)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WholeRun)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace graspsynth

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Prints the planner-benchmark table (medians) from Google Benchmark's JSON output.
 
-    scripts/bench_table.py [results/planner_bench.json]
+    scripts/bench_table.py [results/planner_bench.json]   (side by side with the baseline when it has one)
 """
 import argparse
 import json
@@ -14,6 +14,22 @@ path = ap.parse_args().path
 if not os.path.isfile(path):
     sys.exit(f"bench_table.py: {path}: no such file (make it with scripts/bench.sh)")
 d = json.load(open(path))
+if "baseline" in d:
+    # scripts/bench.sh --baseline: both builds, measured alternately in one run.
+    base = {b["name"]: b for b in d["baseline"]["benchmarks"]}
+    print(f"| median (5 alternating repetitions) | baseline {d['baseline']['revision'][:7]} | this tree | ratio |")
+    print("|---|---|---|---|")
+    for b in d["benchmarks"]:
+        a = base.get(b["name"])
+        if a is None:
+            continue
+        label = b["name"] + (f" ({b['label']})" if b.get("label") else "")
+        t, u = b["real_time"], b["time_unit"]
+        print(f"| {label} | {a['real_time']:.3g} {u} | {t:.3g} {u} | {t / a['real_time']:.3f} |")
+    ctx = d["context"]
+    print()
+    print(f"Context: {ctx['num_cpus']} CPUs at {ctx['mhz_per_cpu']} MHz, {ctx['date']}; {ctx.get('method', '')}.")
+    sys.exit(0)
 rows = {}
 for b in d["benchmarks"]:
     if b.get("aggregate_name") != "median":

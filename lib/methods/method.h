@@ -50,6 +50,7 @@ struct MethodStats {
   int generations{0};
   bool hit_generation_cap{false};
   long long evaluations{0};      ///< cost evaluations
+  long long repeats{0};          ///< GA children identical to an individual evaluated before (not evaluated again)
   double best_cost{0}, median_cost{0};  ///< of the finite costs ranked (NaN for baselines, inf if none)
   std::string summary;           ///< one line for the run's report (what a baseline built or placed)
   double search_s{0};            ///< seeds and search (or building and placing, for a baseline)

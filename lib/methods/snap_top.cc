@@ -64,6 +64,7 @@ Proposal GaProposal(const Scene& scene, const SceneModels& models, const RunOpti
   p.stats.generations = result.generations;
   p.stats.hit_generation_cap = result.hit_cap;
   p.stats.evaluations = result.evaluations;
+  p.stats.repeats = result.repeats;
   p.to_validate = options.validate > 0 ? options.validate : static_cast<int>(std::round(ga.validate_fraction * ga.population));
   p.refine = true;
   p.stats.search_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

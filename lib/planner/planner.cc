@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace graspsynth {
 
@@ -66,15 +68,45 @@ struct CostModel::Index {
     tree->radiusSearch(query, radius * radius, *found, search);
     for (const auto& hit : *found) out->push_back(ids.empty() ? hit.first : ids[hit.first]);
   }
-  int Nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double a, double* distance) const {
+  /// The nearest point to a directed query point; *warm: a point of the tree likely to be near
+  /// (the previous query's nearest; kNone for none), updated to the nearest. Starting the search
+  /// with the warm point's distance as the bound prunes most of the tree and finds the same point:
+  /// the search replaces its best only by a strictly nearer one, and the bound is the distance the
+  /// search itself would compute for that point (nanoflann's L2_Simple sum, in its order).
+  static constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+  int Nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double a, double* distance, uint32_t* warm) const {
     const double query[6] = {p.x(), p.y(), p.z(), a * d.x(), a * d.y(), a * d.z()};
-    uint32_t index = 0;
-    double squared = 0;
-    tree->knnSearch(query, 1, &index, &squared);
+    Best best;
+    if (*warm != kNone) {
+      const std::array<double, 6>& w = points.data[*warm];
+      double squared = 0;
+      for (int k = 0; k < 6; ++k) {
+        const double diff = query[k] - w[k];
+        squared += diff * diff;
+      }
+      best.index = *warm;
+      best.squared = squared;
+    }
+    tree->findNeighbors(best, query, nanoflann::SearchParams());
+    *warm = best.index;
     // nanoflann gives squared distances; the cost uses distances.
-    *distance = std::sqrt(squared);
-    return static_cast<int>(index);
+    *distance = std::sqrt(best.squared);
+    return static_cast<int>(best.index);
   }
+
+ private:
+  // A one-point result set for nanoflann's search (its KNNResultSet with capacity 1, which
+  // cannot start from a bound).
+  struct Best {
+    uint32_t index{0};
+    double squared{std::numeric_limits<double>::max()};
+    double worstDist() const { return squared; }
+    bool full() const { return true; }
+    bool addPoint(double d, uint32_t i) {
+      if (d < squared) squared = d, index = i;
+      return true;
+    }
+  };
 };
 
 CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, HandSamples hand_samples,
@@ -97,6 +129,7 @@ CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, Ha
         "CostModel: needs object samples, one safety cost per sample, one distal (and fixed) flag per hand sample");
   }
   fingertip_fit_ = params_.fit_set == "min";
+  distal_count_ = static_cast<int>(std::count(hand_samples_.distal.begin(), hand_samples_.distal.end(), true));
   check_backoff_ = params_.approach_check == "backoff";
   fit_at_backoff_ = params_.fit_at == "backoff";
   const double a = params_.direction_weight;
@@ -131,17 +164,23 @@ CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, Ha
 CostModel::~CostModel() = default;
 
 int CostModel::Nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double* distance) const {
-  return index_->Nearest(p, d, params_.direction_weight, distance);
+  uint32_t warm = Index::kNone;
+  return index_->Nearest(p, d, params_.direction_weight, distance, &warm);
 }
 
 int CostModel::Match(size_t i, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double* distance) const {
-  // The surface samples are the first of O_dp, so the surface tree's indices are O_dp's.
-  const bool fixed = !hand_samples_.fixed.empty() && hand_samples_.fixed[i];
-  if (surface_index_ && !fixed) return surface_index_->Nearest(p, d, params_.direction_weight, distance);
-  return Nearest(p, d, distance);
+  Warm warm;
+  return Match(i, p, d, distance, &warm);
 }
 
-CostTerms CostModel::Fit(const Hpo& hpo) const {
+int CostModel::Match(size_t i, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double* distance, Warm* warm) const {
+  // The surface samples are the first of O_dp, so the surface tree's indices are O_dp's.
+  const bool fixed = !hand_samples_.fixed.empty() && hand_samples_.fixed[i];
+  if (surface_index_ && !fixed) return surface_index_->Nearest(p, d, params_.direction_weight, distance, &warm->surface);
+  return index_->Nearest(p, d, params_.direction_weight, distance, &warm->all);
+}
+
+CostTerms CostModel::Fit(const Hpo& hpo, double cutoff) const {
   const Eigen::Isometry3d X_WH = hpo.Pose();
   const Eigen::Matrix3d R = X_WH.linear();
   double sum_all = 0, sum_distal = 0;
@@ -153,12 +192,14 @@ CostTerms CostModel::Fit(const Hpo& hpo) const {
   // (duplicates removed below), for all samples and for the distal ones.
   std::vector<uint32_t> near_all, near_distal;
   std::vector<std::pair<uint32_t, double>> found;
+  // Consecutive hand samples are neighbours on the hand: each search starts from the last match.
+  Warm warm;
   for (size_t i = 0; i < h.size(); ++i) {
     // Hand directions are negated: a perfect fit has d_hand = -n_object.
     double distance = 0;
     const Eigen::Vector3d p_W = X_WH * h[i].p;
     const Eigen::Vector3d d_W = -(R * h[i].n);
-    const int nn = Match(i, p_W, d_W, &distance);
+    const int nn = Match(i, p_W, d_W, &distance, &warm);
     depth = std::max(depth, (object_samples_[nn].p - p_W).dot(object_samples_[nn].n));
     double unsafe = distance <= params_.match_radius ? unsafe_[nn] : 0.0;
     if (unsafe_index_) {
@@ -182,6 +223,24 @@ CostTerms CostModel::Fit(const Hpo& hpo) const {
       unsafe_distal += unsafe;
       ++n_distal;
     }
+    if (cutoff < std::numeric_limits<double>::infinity()) {
+      // A lower bound of C from the partial sums: each is a sum of non-negative terms, and
+      // rounding is monotone, so the final F and S of either set (and C from them, by the same
+      // operations below) can only be larger. (S of safety_set "radius" is counted after the
+      // loop: 0 here.)
+      const double all = sum_all / static_cast<double>(h.size()) + params_.safety_weight * unsafe_all;
+      const double distal = fingertip_fit_ && distal_count_ > 0
+                                ? sum_distal / static_cast<double>(distal_count_) + params_.safety_weight * unsafe_distal
+                                : std::numeric_limits<double>::infinity();
+      const double bound = std::min(all, distal);
+      if (bound >= cutoff) {
+        CostTerms cut;
+        cut.fit = cut.safety = cut.depth = std::numeric_limits<double>::quiet_NaN();
+        cut.cost = bound;
+        cut.cut = true;
+        return cut;
+      }
+    }
   }
   if (unsafe_index_) {
     for (std::vector<uint32_t>* near : {&near_all, &near_distal}) {
@@ -203,15 +262,15 @@ CostTerms CostModel::Fit(const Hpo& hpo) const {
   return terms;
 }
 
-CostTerms CostModel::Evaluate(const Hpo& hpo, ContactQuery& query) const {
+CostTerms CostModel::Evaluate(const Hpo& hpo, ContactQuery& query, double cutoff) const {
   // X first: a blocked approach makes the rest irrelevant (F and S are left NaN, not computed).
   // Against the obstacles' collision pieces, an outer bound of their surfaces: a cylinder in the
   // hollow of a concave obstacle counts as blocked, and the test stays a few convex pairs.
   if (query.MaxPenetration(*cylinder_shape_, hpo.Pose(), BodyFilter::kObstacles, Against::kPieces) > 0) {
     return Blocked(0);
   }
-  CostTerms terms = Fit(hpo);
-  if (check_backoff_ && !PathClear(hpo, terms.depth, query)) return Blocked(terms.depth);
+  CostTerms terms = Fit(hpo, cutoff);
+  if (!terms.cut && check_backoff_ && !PathClear(hpo, terms.depth, query)) return Blocked(terms.depth);
   return terms;
 }
 
@@ -239,7 +298,11 @@ bool CostModel::PathClear(const Hpo& hpo, double distance, ContactQuery& query) 
 }
 
 Candidate CostModel::Assess(const Hpo& hpo, ContactQuery& query) const {
-  if (!fit_at_backoff_) return {hpo, Evaluate(hpo, query)};
+  return Assess(hpo, query, std::numeric_limits<double>::infinity());
+}
+
+Candidate CostModel::Assess(const Hpo& hpo, ContactQuery& query, double cutoff) const {
+  if (!fit_at_backoff_) return {hpo, Evaluate(hpo, query, cutoff)};
   if (query.MaxPenetration(*cylinder_shape_, hpo.Pose(), BodyFilter::kObstacles, Against::kPieces) > 0) {
     return {hpo, Blocked(0)};
   }
@@ -249,7 +312,7 @@ Candidate CostModel::Assess(const Hpo& hpo, ContactQuery& query) const {
   if (!PathClear(hpo, at_pose.depth, query)) return {hpo, Blocked(at_pose.depth)};
   Hpo moved = hpo;
   moved.p -= at_pose.depth * (hpo.q * Eigen::Vector3d::UnitZ());
-  CostTerms terms = Fit(moved);
+  CostTerms terms = Fit(moved, cutoff);
   return {moved, terms};
 }
 
@@ -257,11 +320,12 @@ std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> CostModel::Matches(cons
   const Eigen::Isometry3d X_WH = hpo.Pose();
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> matches;
   const DirectedPoints& h = hand_samples_.points;
+  Warm warm;
   for (size_t i = 0; i < h.size(); ++i) {
     if (distal_set && !hand_samples_.distal[i]) continue;
     double distance = 0;
     const Eigen::Vector3d p_W = X_WH * h[i].p;
-    const int nn = Match(i, p_W, -(X_WH.linear() * h[i].n), &distance);
+    const int nn = Match(i, p_W, -(X_WH.linear() * h[i].n), &distance, &warm);
     matches.emplace_back(p_W, object_samples_[nn].p);
   }
   return matches;
@@ -271,10 +335,11 @@ std::vector<int> CostModel::MatchIndices(const Hpo& hpo, bool distal_set) const 
   const Eigen::Isometry3d X_WH = hpo.Pose();
   std::vector<int> indices;
   const DirectedPoints& h = hand_samples_.points;
+  Warm warm;
   for (size_t i = 0; i < h.size(); ++i) {
     if (distal_set && !hand_samples_.distal[i]) continue;
     double distance = 0;
-    indices.push_back(Match(i, X_WH * h[i].p, -(X_WH.linear() * h[i].n), &distance));
+    indices.push_back(Match(i, X_WH * h[i].p, -(X_WH.linear() * h[i].n), &distance, &warm));
   }
   return indices;
 }
@@ -428,10 +493,54 @@ void SortByCost(std::vector<Candidate>* population) {
 
 }  // namespace
 
+namespace {
+
+// The seven values of an HPO, bit for bit: the key under which its assessment is remembered.
+struct HpoBits {
+  std::array<double, 7> v;
+  explicit HpoBits(const Hpo& h) : v{h.p.x(), h.p.y(), h.p.z(), h.q.w(), h.q.x(), h.q.y(), h.q.z()} {}
+  bool operator==(const HpoBits& o) const {
+    return std::memcmp(v.data(), o.v.data(), sizeof(v)) == 0;
+  }
+};
+struct HpoBitsHash {
+  size_t operator()(const HpoBits& k) const {
+    uint64_t h = 1469598103934665603ull;  // FNV-1a over the bytes
+    const auto* bytes = reinterpret_cast<const unsigned char*>(k.v.data());
+    for (size_t i = 0; i < sizeof(k.v); ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+    return static_cast<size_t>(h);
+  }
+};
+
+}  // namespace
+
 GaResult RunGa(const CostModel& model, const std::vector<Hpo>& seeds, const GaParams& params, Rng& rng, ContactQuery& query) {
   GaResult result;
-  for (const Hpo& s : seeds) result.population.push_back(model.Assess(s, query));
-  result.evaluations = static_cast<long long>(seeds.size());
+  // Assess is a function of the HPO alone: a child that is bit for bit an individual seen before
+  // (a crossover of two individuals sharing a position or an orientation, left unmutated, late in a
+  // converging run) gets that individual's assessment instead of a second evaluation.
+  //
+  // A child whose cost is at least the worst parent's cannot become a parent: the parents stay, and
+  // the sort is stable with them first. Its evaluation may stop there (Assess's cutoff), with a
+  // lower bound as its cost; it then sorts among the others that missed, never into the top
+  // `parents` (nor the watched top, which is within them). The last generation is assessed in
+  // full again where it was cut, and sorted from the same order: the final population is exactly
+  // the one without cutoffs, and so is every generation's top.
+  std::unordered_map<HpoBits, Candidate, HpoBitsHash> seen;
+  auto assess = [&](const Hpo& h, double cutoff) {
+    const HpoBits key(h);
+    if (auto it = seen.find(key); it != seen.end() && (!it->second.terms.cut || it->second.terms.cost >= cutoff)) {
+      ++result.repeats;
+      return it->second;
+    }
+    ++result.evaluations;
+    Candidate c = model.Assess(h, query, cutoff);
+    result.cut += c.terms.cut;
+    seen.insert_or_assign(key, c);
+    return c;
+  };
+  const double none = std::numeric_limits<double>::infinity();
+  for (const Hpo& s : seeds) result.population.push_back(assess(s, none));
   SortByCost(&result.population);
   if (result.population.empty()) return result;
   result.best_history.push_back(Watched(result.population, params.convergence_top));
@@ -439,6 +548,9 @@ GaResult RunGa(const CostModel& model, const std::vector<Hpo>& seeds, const GaPa
   const size_t size = result.population.size();
   if (size < 2) return result;
   const size_t parents = std::clamp<size_t>(static_cast<size_t>(std::round(params.parent_fraction * size)), 2, size);
+  const bool may_cut = params.convergence_top >= 1 && static_cast<size_t>(params.convergence_top) <= parents;
+  std::vector<Candidate> last;  // the last generation before sorting,
+  std::vector<Hpo> last_inputs;  // and the HPO each child was assessed at (fit_at "backoff" moves it)
   while (!Converged(result.best_history, params.convergence_tolerance, params.convergence_generations)) {
     if (result.generations >= params.max_generations) {
       result.hit_cap = true;
@@ -447,6 +559,8 @@ GaResult RunGa(const CostModel& model, const std::vector<Hpo>& seeds, const GaPa
     ++result.generations;
     // The best `parents` survive; random pairs of them fill the rest with mutated children.
     std::vector<Candidate> next(result.population.begin(), result.population.begin() + parents);
+    const double cutoff = may_cut ? next.back().terms.cost : none;
+    std::vector<Hpo> inputs(next.size());
     while (next.size() < size) {
       const size_t i = rng.UniformIndex(parents);
       size_t j = rng.UniformIndex(parents - 1);
@@ -455,13 +569,22 @@ GaResult RunGa(const CostModel& model, const std::vector<Hpo>& seeds, const GaPa
       for (Hpo child : {a, b}) {
         if (next.size() >= size) break;
         child = Mutate(child, params, rng);
-        next.push_back(model.Assess(child, query));
-        ++result.evaluations;
+        next.push_back(assess(child, cutoff));
+        inputs.push_back(child);
       }
     }
+    last = next;
+    last_inputs = std::move(inputs);
     result.population = std::move(next);
     SortByCost(&result.population);
     result.best_history.push_back(Watched(result.population, params.convergence_top));
+  }
+  if (std::any_of(result.population.begin(), result.population.end(), [](const Candidate& c) { return c.terms.cut; })) {
+    for (size_t k = 0; k < last.size(); ++k) {
+      if (last[k].terms.cut) last[k] = assess(last_inputs[k], none);
+    }
+    result.population = std::move(last);
+    SortByCost(&result.population);
   }
   return result;
 }

@@ -7,6 +7,8 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -37,6 +39,9 @@ struct CostTerms {
   bool distal_set{false}; ///< F (and S) came from the fingertip samples, not all samples
   double depth{0};        ///< m; deepest hand sample below its matched object sample's surface
                           ///< (along that sample's normal): the back-off refinement is expected to need
+  /// The evaluation stopped once C was known to be at least the cutoff it was given (Assess with
+  /// a cutoff): `cost` is then that lower bound, F, S and depth are NaN.
+  bool cut{false};
 };
 
 /// One evaluated pose.
@@ -64,13 +69,18 @@ class CostModel {
   CostModel& operator=(const CostModel&) = delete;
 
   /// C and its parts at the pose; `query` (this thread's) tests the cylinder against obstacles.
-  CostTerms Evaluate(const Hpo& hpo, ContactQuery& query) const;
+  /// With a cutoff it may stop once C is known to be at least that (CostTerms::cut).
+  CostTerms Evaluate(const Hpo& hpo, ContactQuery& query,
+                     double cutoff = std::numeric_limits<double>::infinity()) const;
   /// The candidate a pose makes: with `fit_at == "pose"` the pose and its Evaluate; with
   /// "backoff" the pose moved back along -approach by the estimated depth of the hand in the
   /// object (CostTerms::depth), evaluated there, with X also along the way back.
   Candidate Assess(const Hpo& hpo, ContactQuery& query) const;
-  /// The fit part only (no X test), for tests and snap.
-  CostTerms Fit(const Hpo& hpo) const;
+  /// The same, but it may stop as soon as C is known to be at least `cutoff` (the terms say `cut`,
+  /// with the lower bound as cost); a candidate below the cutoff is exactly Assess's.
+  Candidate Assess(const Hpo& hpo, ContactQuery& query, double cutoff) const;
+  /// The fit part only (no X test), for tests and snap; with a cutoff, as Assess's.
+  CostTerms Fit(const Hpo& hpo, double cutoff = std::numeric_limits<double>::infinity()) const;
 
   /// Nearest object sample (6-D metric) to a directed query point; its distance in *distance.
   int Nearest(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double* distance) const;
@@ -91,6 +101,12 @@ class CostModel {
 
  private:
   struct Index;
+  int distal_count_{0};  ///< hand samples flagged distal
+  /// Where the next nearest-sample search of each tree starts (Index::Nearest).
+  struct Warm {
+    uint32_t all{std::numeric_limits<uint32_t>::max()}, surface{std::numeric_limits<uint32_t>::max()};
+  };
+  int Match(size_t i, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double* distance, Warm* warm) const;
   static CostTerms Blocked(double depth);
   /// Whether the cylinder stays clear of obstacles backed off from `hpo` by up to `distance`.
   bool PathClear(const Hpo& hpo, double distance, ContactQuery& query) const;
@@ -142,7 +158,9 @@ struct GaResult {
   std::vector<Candidate> population;  ///< final population, ranked by cost
   int generations{0};
   bool hit_cap{false};
-  long long evaluations{0};
+  long long evaluations{0};  ///< cost evaluations made (seeds, then children not seen before)
+  long long repeats{0};      ///< children identical to an individual already evaluated (its cost reused)
+  long long cut{0};          ///< evaluations stopped early: the child could not have become a parent
   std::vector<double> best_history;
 };
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 namespace graspsynth {
@@ -154,6 +155,14 @@ World::World(std::vector<WorldBody> bodies, const WorldParams& params) : impl_(s
   Impl& w = *impl_;
   w.bodies = std::move(bodies);
   w.params = params;
+  // Bodies that share a geometry (a clutter scene's copies of one mesh) share its Bullet shapes:
+  // a shape is in its body's frame, and building a mesh's BVH is most of a world's cost.
+  struct Shapes {
+    btCollisionShape* ray{nullptr};
+    btCollisionShape* contact{nullptr};
+    bool refine{false};
+  };
+  std::map<const BodyGeometry*, Shapes> built;
   for (size_t i = 0; i < w.bodies.size(); ++i) {
     const WorldBody& body = w.bodies[i];
     const BodyGeometry& g = *body.geometry;
@@ -164,7 +173,11 @@ World::World(std::vector<WorldBody> bodies, const WorldParams& params) : impl_(s
     btCollisionShape* ray_shape = nullptr;
     btCollisionShape* contact_shape = nullptr;
     bool refine = false;
-    if (g.primitive) {
+    if (auto it = built.find(&g); it != built.end()) {
+      ray_shape = it->second.ray;
+      contact_shape = it->second.contact;
+      refine = it->second.refine;
+    } else if (g.primitive) {
       ray_shape = contact_shape = MakePrimitive(*g.primitive, params.collision_margin, w.store);
     } else {
       ray_shape = MakeTriangleMesh(g.surface, w.store);
@@ -184,6 +197,7 @@ World::World(std::vector<WorldBody> bodies, const WorldParams& params) : impl_(s
         refine = !(std::abs(pieces_volume - volume) <= 1e-6 * volume);
       }
     }
+    built[&g] = {ray_shape, contact_shape, refine};
     w.refine.push_back(refine);
     w.ray_shapes.push_back(ray_shape);
     w.contact_shapes.push_back(contact_shape);
@@ -194,7 +208,8 @@ World::World(std::vector<WorldBody> bodies, const WorldParams& params) : impl_(s
     object->setUserIndex(static_cast<int>(i));
     w.ray_objects.push_back(std::move(object));
 
-    Mesh surface = g.primitive ? Tessellate(*g.primitive) : g.surface;
+    const Mesh tessellated = g.primitive ? Tessellate(*g.primitive) : Mesh();
+    const Mesh& surface = g.primitive ? tessellated : g.surface;
     Eigen::AlignedBox3d box;
     for (const Eigen::Vector3d& v : surface.vertices) box.extend(body.X_WB * v);
     if (g.primitive) {

@@ -611,6 +611,164 @@ TEST(Ga, ConvergenceRuleStopsExactlyAsDefined) {
   EXPECT_FALSE(Converged({inf, inf, inf, inf, 0.5}, 1e-4, 4));
 }
 
+// The searches of F start from the previous hand sample's match; they must find the very sample
+// a search from nothing finds.
+TEST(CostModel, WarmStartedMatchesAreTheColdNearest) {
+  Rng rng(testing::TestSeed(11));
+  const DirectedPoints object = RandomPoints(2000, rng);
+  const DirectedPoints hand = RandomPoints(80, rng, 0.05);
+  const CostModel model(object, std::vector<char>(object.size(), 0), MakeHand(hand, std::vector<bool>(hand.size(), true)),
+                        kCylinder, CostParams{});
+  for (int k = 0; k < 30; ++k) {
+    Hpo hpo;
+    hpo.p = Eigen::Vector3d(rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1));
+    hpo.q = rng.UniformRotation();
+    const Eigen::Isometry3d X = hpo.Pose();
+    const std::vector<int> warm = model.MatchIndices(hpo, false);
+    ASSERT_EQ(warm.size(), hand.size());
+    double sum = 0;
+    for (size_t i = 0; i < hand.size(); ++i) {
+      double distance = 0;
+      EXPECT_EQ(warm[i], model.Nearest(X * hand[i].p, -(X.linear() * hand[i].n), &distance));
+      sum += distance;
+    }
+    EXPECT_EQ(model.Fit(hpo).fit, sum / hand.size());  // bit for bit: same matches, same order
+  }
+}
+
+// Below the cutoff the terms are exactly Fit's; at or above it either those or a cut whose cost
+// is a lower bound of the true cost that reaches the cutoff.
+TEST(CostModel, FitWithACutoffIsExactBelowItAndALowerBoundAtOrAboveIt) {
+  Rng rng(testing::TestSeed(12));
+  const DirectedPoints object = RandomPoints(1500, rng);
+  std::vector<char> unsafe(object.size());
+  for (size_t i = 0; i < unsafe.size(); ++i) unsafe[i] = rng.Uniform() < 0.3;
+  const DirectedPoints hand = RandomPoints(60, rng, 0.05);
+  std::vector<bool> distal(hand.size());
+  for (size_t i = 0; i < hand.size(); ++i) distal[i] = i % 4 == 0;
+  CostParams params;
+  params.match_radius = 0.03;  // some matches count in S
+  int cuts = 0, exact_above = 0;
+  for (const std::string safety_set : {"nearest", "radius"}) {
+    for (const std::string fit_set : {"min", "all"}) {
+      params.safety_set = safety_set;
+      params.fit_set = fit_set;
+      const CostModel model(object, unsafe, MakeHand(hand, distal), kCylinder, params);
+      for (int k = 0; k < 40; ++k) {
+        Hpo hpo;
+        hpo.p = Eigen::Vector3d(rng.Uniform(-0.08, 0.08), rng.Uniform(-0.08, 0.08), rng.Uniform(-0.08, 0.08));
+        hpo.q = rng.UniformRotation();
+        const CostTerms exact = model.Fit(hpo);
+        ASSERT_FALSE(exact.cut);
+        for (double factor : {0.3, 0.7, 0.95, 1.0, 1.05, 2.0}) {
+          const double cutoff = factor * exact.cost;
+          const CostTerms t = model.Fit(hpo, cutoff);
+          if (exact.cost < cutoff || !t.cut) {
+            EXPECT_FALSE(t.cut);
+            EXPECT_EQ(t.cost, exact.cost);
+            EXPECT_EQ(t.fit, exact.fit);
+            EXPECT_EQ(t.safety, exact.safety);
+            EXPECT_EQ(t.distal_set, exact.distal_set);
+            EXPECT_EQ(t.depth, exact.depth);
+            exact_above += exact.cost >= cutoff;
+          } else {
+            ++cuts;
+            EXPECT_GE(t.cost, cutoff);
+            EXPECT_LE(t.cost, exact.cost);
+            EXPECT_TRUE(std::isnan(t.fit));
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(cuts, 100);  // the cut was taken, often
+  EXPECT_GT(exact_above, 0);  // and at the cutoff itself a full sum may be needed
+}
+
+// RunGa remembers repeated children and cuts hopeless ones short; every generation's ranking, the
+// stopping point and the final population must be those of the plain algorithm (SPEC §3.5),
+// written out here with the same operators and draws.
+TEST(Ga, RepeatsAndCutoffsLeaveTheRunExactlyThePlainAlgorithms) {
+  Rng rng(testing::TestSeed(13));
+  const DirectedPoints object = RandomPoints(1200, rng, 0.06);
+  std::vector<char> unsafe(object.size());
+  for (size_t i = 0; i < unsafe.size(); ++i) unsafe[i] = rng.Uniform() < 0.2;
+  const DirectedPoints hand = RandomPoints(40, rng, 0.04);
+  std::vector<bool> distal(hand.size());
+  for (size_t i = 0; i < hand.size(); ++i) distal[i] = i % 3 == 0;
+  auto g = std::make_shared<BodyGeometry>();
+  g->primitive = Primitive::Box({0.05, 0.05, 0.05});
+  g->surface = Tessellate(*g->primitive);
+  Eigen::Isometry3d X_obstacle = Eigen::Isometry3d::Identity();
+  X_obstacle.translation() = Eigen::Vector3d(0, 0, 0.15);
+  const World world({WorldBody{g, X_obstacle, false}});
+  for (const std::string fit_at : {"pose", "backoff"}) {
+    CostParams params;
+    params.fit_at = fit_at;
+    const CostModel model(object, unsafe, MakeHand(hand, distal), kCylinder, params);
+    GaParams ga;
+    ga.population = 40;
+    ga.convergence_top = 8;
+    ga.position_mutation = 0.002;  // small steps: a converging run, where repeats and cuts happen
+    ga.quaternion_mutation = 0.01;
+    std::vector<Hpo> seeds;
+    for (int i = 0; i < ga.population; ++i) {
+      Hpo h;
+      h.p = Eigen::Vector3d(rng.Uniform(-0.08, 0.08), rng.Uniform(-0.08, 0.08), rng.Uniform(-0.08, 0.08));
+      h.q = rng.UniformRotation();
+      seeds.push_back(h);
+    }
+    ContactQuery query(world);
+    Rng a(5), b(5);
+    const GaResult fast = RunGa(model, seeds, ga, a, query);
+
+    // The plain algorithm.
+    auto sort = [](std::vector<Candidate>* p) {
+      std::stable_sort(p->begin(), p->end(), [](const Candidate& x, const Candidate& y) { return x.terms.cost < y.terms.cost; });
+    };
+    auto watched = [&](const std::vector<Candidate>& p) {
+      double sum = 0;
+      for (int i = 0; i < ga.convergence_top; ++i) sum += p[i].terms.cost;
+      return sum / ga.convergence_top;
+    };
+    std::vector<Candidate> population;
+    for (const Hpo& s : seeds) population.push_back(model.Assess(s, query));
+    sort(&population);
+    std::vector<double> history{watched(population)};
+    const size_t parents = population.size() / 2;
+    int generations = 0;
+    while (!Converged(history, ga.convergence_tolerance, ga.convergence_generations) && generations < ga.max_generations) {
+      ++generations;
+      std::vector<Candidate> next(population.begin(), population.begin() + parents);
+      while (next.size() < population.size()) {
+        const size_t i = b.UniformIndex(parents);
+        size_t j = b.UniformIndex(parents - 1);
+        if (j >= i) ++j;
+        auto [c, d] = Crossover(next[i].hpo, next[j].hpo);
+        for (Hpo child : {c, d}) {
+          if (next.size() >= population.size()) break;
+          next.push_back(model.Assess(Mutate(child, ga, b), query));
+        }
+      }
+      population = std::move(next);
+      sort(&population);
+      history.push_back(watched(population));
+    }
+
+    EXPECT_EQ(fast.generations, generations) << fit_at;
+    EXPECT_EQ(fast.best_history, history) << fit_at;
+    ASSERT_EQ(fast.population.size(), population.size());
+    for (size_t k = 0; k < population.size(); ++k) {
+      EXPECT_EQ(fast.population[k].terms.cost, population[k].terms.cost) << fit_at << " rank " << k;
+      EXPECT_EQ(fast.population[k].hpo.p, population[k].hpo.p) << fit_at << " rank " << k;
+      EXPECT_EQ(fast.population[k].hpo.q.coeffs(), population[k].hpo.q.coeffs()) << fit_at << " rank " << k;
+      EXPECT_FALSE(fast.population[k].terms.cut);
+    }
+    EXPECT_GT(fast.cut, 0) << fit_at;  // the cutoff was exercised
+    EXPECT_GT(generations, 5) << fit_at;
+  }
+}
+
 TEST(Snap, RigidFitRecoversAKnownTransformAndNeverReflects) {
   Rng rng(testing::TestSeed(7));
   for (int trial = 0; trial < 50; ++trial) {

@@ -84,6 +84,34 @@ TEST(VerifyEndToEnd, EveryValidGraspOfABenchsRawRowsIsConfirmed) {
   const std::string csv = testing::ReadText(dir / "v.csv");
   EXPECT_EQ(csv.rfind("id,group,claimed_valid", 0), 0u);
   EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 5);
+  EXPECT_FALSE(std::filesystem::exists(dir / "v.csv.partial"));
+
+  // A run stopped part way: FILE.partial holds the first scene in full and the second scene's
+  // first row cut off. --resume checks only the second scene again and ends with the same file.
+  auto scene_of = [&](size_t line_start) {  // ids are experiment/scene/method/run/rank
+    const size_t a = csv.find('/', line_start) + 1;
+    return csv.substr(a, csv.find('/', a) - a);
+  };
+  size_t cut = csv.find('\n') + 1;
+  const std::string first = scene_of(cut);
+  int first_rows = 0;
+  while (cut < csv.size() && scene_of(cut) == first) cut = csv.find('\n', cut) + 1, ++first_rows;
+  ASSERT_GT(first_rows, 0);
+  ASSERT_LT(cut + 20, csv.size());  // a second scene follows
+  testing::WriteText(dir / "r.csv.partial", csv.substr(0, cut + 20));
+  ASSERT_EQ(Cli({"verify", "--bench", (dir / "b").string(), "--threads", "2", "--out", (dir / "r.csv").string(), "--resume"}, &out), 0)
+      << out;
+  EXPECT_NE(out.find("resuming: " + std::to_string(first_rows) + " grasps of 1 scenes already checked"), std::string::npos) << out;
+  EXPECT_NE(out.find("confirmed (100.00 %)"), std::string::npos) << out;
+  EXPECT_EQ(testing::ReadText(dir / "r.csv"), csv);
+  EXPECT_FALSE(std::filesystem::exists(dir / "r.csv.partial"));
+
+  // A FILE.partial that is not the verifier's: bad input, named, and left as it was.
+  testing::WriteText(dir / "x.csv.partial", "id,something else\n");
+  EXPECT_EQ(Cli({"verify", "--bench", (dir / "b").string(), "--out", (dir / "x.csv").string(), "--resume"}, &out), 2) << out;
+  EXPECT_NE(out.find("x.csv.partial:1: not a verify CSV"), std::string::npos) << out;
+  EXPECT_EQ(testing::ReadText(dir / "x.csv.partial"), "id,something else\n");
+  EXPECT_EQ(Cli({"verify", "--bench", (dir / "b").string(), "--resume"}, &out), 2) << out;
 }
 
 }  // namespace

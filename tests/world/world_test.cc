@@ -269,6 +269,47 @@ double Nearest(const std::vector<Contact>& contacts) {
   return d;
 }
 
+// Bodies sharing one geometry share its Bullet shapes; every ray, inside test and contact must
+// be what a world of separate copies of that geometry gives (the channel: concave, so contacts
+// near its piece are decided on its triangle mesh too).
+TEST(Contacts, BodiesSharingAGeometryAnswerExactlyAsSeparateCopies) {
+  const std::shared_ptr<BodyGeometry> shared = Channel();
+  Eigen::Isometry3d X1 = At(0.12, 0, 0), X2 = At(-0.1, 0.05, 0.02);
+  X2.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const World one({{shared, At(0, 0, 0), true}, {shared, X1, false}, {shared, X2, false}});
+  const World copies({{Channel(), At(0, 0, 0), true}, {Channel(), X1, false}, {Channel(), X2, false}});
+  std::mt19937_64 rng(testing::UnitTest::GetInstance()->random_seed() + 5);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  const CollisionShape ball = Ball(0.012);
+  ContactQuery q1(one), q2(copies);
+  int hits = 0, touching = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector3d from(u(rng), u(rng), u(rng));
+    // Every other ray aimed near a body's centre.
+    const Eigen::Vector3d centre = k % 3 == 0 ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(k % 3 == 1 ? X1.translation() : X2.translation());
+    const Eigen::Vector3d toward = k % 2 ? Eigen::Vector3d(u(rng), u(rng), u(rng)) : Eigen::Vector3d(centre + 0.1 * Eigen::Vector3d(u(rng), u(rng), u(rng)) - from);
+    const Eigen::Vector3d d = toward.normalized();
+    const RayHit a = one.CastRay(from, d, 0.5, BodyFilter::kAll), b = copies.CastRay(from, d, 0.5, BodyFilter::kAll);
+    ASSERT_EQ(a.hit, b.hit);
+    hits += a.hit;
+    if (a.hit) {
+      EXPECT_EQ(a.distance, b.distance);
+      EXPECT_EQ(a.body, b.body);
+    }
+    EXPECT_EQ(one.IsInside(from, BodyFilter::kAll), copies.IsInside(from, BodyFilter::kAll));
+    const std::vector<Contact> ca = q1.Contacts(ball, At(from.x(), from.y(), from.z()), BodyFilter::kAll, 0.002);
+    const std::vector<Contact> cb = q2.Contacts(ball, At(from.x(), from.y(), from.z()), BodyFilter::kAll, 0.002);
+    ASSERT_EQ(ca.size(), cb.size());
+    for (size_t i = 0; i < ca.size(); ++i) {
+      EXPECT_EQ(ca[i].body, cb[i].body);
+      EXPECT_EQ(ca[i].distance, cb[i].distance);
+    }
+    touching += !ca.empty();
+  }
+  EXPECT_GT(hits, 50);
+  EXPECT_GT(touching, 10);
+}
+
 TEST(Contacts, AConcaveBodyIsTouchedOnItsSurfaceNotOnItsPiece) {
   World world({{Channel(), At(0, 0, 0), true}});
   const CollisionShape ball = Ball(0.005);
