@@ -79,6 +79,9 @@ def make_data_dir(folder, hand, values, handmade=()):
     (folder / "configs" / "protocol.yaml").write_text(yaml.safe_dump(protocol, sort_keys=False))
     hand_dir = folder / "hands" / hand
     hand_dir.mkdir(parents=True)
+    for other in (ROOT / "hands").iterdir():  # the other hands, as they are (scenes may name one)
+        if other.is_dir() and other.name != hand:
+            os.symlink(other, folder / "hands" / other.name)
     for f in (ROOT / "hands" / hand).iterdir():
         if f.name != "preshapes.yaml":
             os.symlink(f, hand_dir / f.name)
@@ -114,6 +117,10 @@ def summarise(args, names):
     for name in names:
         folder = Path(args.out) / name / "bench"
         rows = list(raw_rows.complete_rows([str(folder)]))
+        failed = [r for r in rows if r.get("error")]
+        if failed:  # a job that failed is no measurement: say so rather than count it invalid
+            sys.exit("preshape_sweep.py: %s: %d rows of failed jobs, e.g. %s: %s"
+                     % (folder, len(failed), failed[0]["scene"], failed[0]["error"][:300]))
         for obj in args.objects.split(","):
             per_scene = {}
             for r in rows:

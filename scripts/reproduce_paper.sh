@@ -5,7 +5,10 @@
 # resumable: run it again after an interruption and finished runs are kept.
 #   scripts/reproduce_paper.sh [extra graspsynth bench options...]
 # Environment: SHARDS (default nproc), OUT (default results/full/bench), BUILD (default build),
-# SPLIT (default final: the protocol's split whose scenes no choice saw, configs/protocol.yaml).
+# SPLIT (default final: the protocol's split whose scenes no choice saw, configs/protocol.yaml),
+# PROTOCOL (default configs/protocol.yaml; configs/protocol-shadow.yaml is the Shadow hand's) and
+# RESULTS (where the tables go, default results/full), e.g. for the Shadow hand:
+#   PROTOCOL=configs/protocol-shadow.yaml OUT=results/full-shadow/bench RESULTS=results/full-shadow scripts/reproduce_paper.sh
 # The committed raw rows are xz-compressed (their CSV is ~70 MB): `xz -dk results/full/bench/*/*.xz`
 # before resuming or re-tabulating them.
 # The full protocol (configs/protocol.yaml) takes hours on 2 cores; scripts/slurm_bench.sh and
@@ -16,6 +19,8 @@ build=${BUILD:-"$root/build"}
 out=${OUT:-"$root/results/full/bench"}
 shards=${SHARDS:-$(nproc)}
 split=${SPLIT:-final}
+protocol=${PROTOCOL:-"$root/configs/protocol.yaml"}
+results=${RESULTS:-"$root/results/full"}
 "$root/scripts/build.sh" "$build" >/dev/null
 start=$(date +%s)
 pids=()
@@ -23,7 +28,7 @@ for k in $(seq 1 "$shards"); do
   dir="$out/$k-of-$shards"
   resume=()
   [ -f "$dir/raw-$k-of-$shards.csv" ] && resume=(--resume)
-  "$build/apps/graspsynth" bench --protocol "$root/configs/protocol.yaml" --split "$split" --threads 1 --shard "$k/$shards" \
+  "$build/apps/graspsynth" bench --protocol "$protocol" --split "$split" --threads 1 --shard "$k/$shards" \
     --params "$root/configs/glpk.yaml" --table-cache "$out/tables-cache" --out "$dir" "${resume[@]}" "$@" \
     2> >(sed "s/^/[shard $k] /" >&2) &
   pids+=($!)
@@ -33,6 +38,6 @@ for pid in "${pids[@]}"; do wait "$pid" || status=1; done
 [ "$status" = 0 ] || { echo "reproduce_paper: a shard failed; rerun to resume it" >&2; exit 1; }
 dirs=()
 for k in $(seq 1 "$shards"); do dirs+=("$out/$k-of-$shards"); done
-"$build/apps/graspsynth" tables "${dirs[@]}" --out "$root/results/full"
+"$build/apps/graspsynth" tables "${dirs[@]}" --out "$results"
 echo "reproduce_paper: wall time $(( $(date +%s) - start )) s, $shards shards on $(nproc) cores"
-"$root/scripts/plots.sh" "$root/results/full" || echo "reproduce_paper: plots skipped (see scripts/plots.sh)"
+"$root/scripts/plots.sh" "$results" || echo "reproduce_paper: plots skipped (see scripts/plots.sh)"

@@ -3,12 +3,20 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 namespace graspsynth {
+
+std::filesystem::path CacheDir() {
+  if (const char* dir = std::getenv("GRASPSYNTH_CACHE"); dir && *dir) return dir;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "graspsynth";
+  if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "graspsynth";
+  return std::filesystem::temp_directory_path() / "graspsynth-cache";
+}
 
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents) {
   const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());

@@ -26,4 +26,9 @@ std::string OutputFileProblem(const std::filesystem::path& path);
 /// The whole file as a string; throws std::runtime_error when it cannot be read.
 std::string ReadFile(const std::filesystem::path& path);
 
+/// The tool's cache folder (grasp tables, loaded meshes): $GRASPSYNTH_CACHE, else
+/// $XDG_CACHE_HOME/graspsynth, else ~/.cache/graspsynth, else a folder in the temporary
+/// directory. Not created here.
+std::filesystem::path CacheDir();
+
 }  // namespace graspsynth

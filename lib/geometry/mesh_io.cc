@@ -4,11 +4,19 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <sstream>
+
+#include "core/content_hash.h"
+#include "core/files.h"
 
 namespace graspsynth {
 
@@ -28,10 +36,125 @@ std::string PlyHeaderProblem(const std::filesystem::path& path) {
   return "is a PLY file whose header has no end_header line (expected the header to end with one)";
 }
 
+std::optional<std::vector<Mesh>> ParseMeshParts(const std::filesystem::path& path, double scale,
+                                                const MeshSource& source, Diagnostics& diagnostics);
+
+// ---- The mesh cache: one file per entry, "graspsynth mesh cache 1\n", then the part count and
+// each part's vertex and triangle counts, doubles and indices (native byte order), then the FNV-1a
+// hash of everything before it. ----
+
+constexpr char kCacheMagic[] = "graspsynth mesh cache 1\n";
+
+template <class T>
+void Put(std::string* out, const T& value) {
+  out->append(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+
+std::string CacheBytes(const std::vector<Mesh>& parts) {
+  std::string out = kCacheMagic;
+  Put(&out, static_cast<uint64_t>(parts.size()));
+  for (const Mesh& m : parts) {
+    Put(&out, static_cast<uint64_t>(m.vertices.size()));
+    Put(&out, static_cast<uint64_t>(m.triangles.size()));
+    for (const Eigen::Vector3d& v : m.vertices) Put(&out, v.x()), Put(&out, v.y()), Put(&out, v.z());
+    for (const Eigen::Vector3i& t : m.triangles) Put(&out, static_cast<int32_t>(t[0])), Put(&out, static_cast<int32_t>(t[1])), Put(&out, static_cast<int32_t>(t[2]));
+  }
+  ContentHash h;
+  h.Bytes(out.data(), out.size());
+  out += h.Hex();
+  return out;
+}
+
+// The parts of a cache entry, or nullopt unless it reads back whole and its hash matches.
+std::optional<std::vector<Mesh>> FromCacheBytes(const std::string& bytes) {
+  const size_t magic = sizeof(kCacheMagic) - 1;
+  if (bytes.size() < magic + 8 + 16 || bytes.compare(0, magic, kCacheMagic) != 0) return std::nullopt;
+  const size_t body = bytes.size() - 16;
+  ContentHash h;
+  h.Bytes(bytes.data(), body);
+  if (bytes.compare(body, 16, h.Hex()) != 0) return std::nullopt;
+  size_t at = magic;
+  auto get = [&](auto* value) {
+    if (at + sizeof(*value) > body) return false;
+    std::memcpy(value, bytes.data() + at, sizeof(*value));
+    at += sizeof(*value);
+    return true;
+  };
+  uint64_t count = 0;
+  if (!get(&count) || count > body) return std::nullopt;
+  std::vector<Mesh> parts(count);
+  for (Mesh& m : parts) {
+    uint64_t nv = 0, nt = 0;
+    if (!get(&nv) || !get(&nt) || nv > body / 24 || nt > body / 12) return std::nullopt;
+    m.vertices.resize(nv);
+    m.triangles.resize(nt);
+    for (Eigen::Vector3d& v : m.vertices)
+      if (!get(&v.x()) || !get(&v.y()) || !get(&v.z())) return std::nullopt;
+    for (Eigen::Vector3i& t : m.triangles) {
+      int32_t a = 0, b = 0, c = 0;
+      if (!get(&a) || !get(&b) || !get(&c)) return std::nullopt;
+      if (a < 0 || b < 0 || c < 0 || static_cast<uint64_t>(std::max({a, b, c})) >= nv) return std::nullopt;
+      t = Eigen::Vector3i(a, b, c);
+    }
+  }
+  if (at != body) return std::nullopt;
+  return parts;
+}
+
 }  // namespace
+
+std::filesystem::path DefaultMeshCache() {
+  if (const char* off = std::getenv("GRASPSYNTH_MESH_CACHE"); off && std::string(off) == "off") return {};
+  return CacheDir() / "meshes";
+}
 
 std::optional<std::vector<Mesh>> LoadMeshParts(const std::filesystem::path& path, double scale,
                                                const MeshSource& source, Diagnostics& diagnostics) {
+  return ParseMeshParts(path, scale, source, diagnostics);
+}
+
+std::optional<std::vector<Mesh>> LoadMeshParts(const std::filesystem::path& path, double scale,
+                                               const MeshSource& source, Diagnostics& diagnostics,
+                                               const std::filesystem::path& cache) {
+  std::error_code ec;
+  if (cache.empty() || !std::filesystem::is_regular_file(path, ec)) return ParseMeshParts(path, scale, source, diagnostics);
+  std::string bytes;
+  try {
+    bytes = ReadFile(path);
+  } catch (const std::exception&) {
+    return ParseMeshParts(path, scale, source, diagnostics);
+  }
+  ContentHash key;
+  key.Text(kCacheMagic);
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  key.Text(extension);
+  key.Bytes(&scale, sizeof(scale));
+  key.Bytes(bytes.data(), bytes.size());
+  const std::filesystem::path entry = cache / (key.Hex() + ".mesh");
+  if (std::filesystem::is_regular_file(entry, ec)) {
+    try {
+      if (auto parts = FromCacheBytes(ReadFile(entry))) return parts;
+    } catch (const std::exception&) {
+      // unreadable: parsed and written again below
+    }
+  }
+  auto parts = ParseMeshParts(path, scale, source, diagnostics);
+  if (parts) {
+    try {
+      std::filesystem::create_directories(cache);
+      WriteFileAtomically(entry, CacheBytes(*parts));
+    } catch (const std::exception&) {
+      // a cache that cannot be written only costs the next load a parse
+    }
+  }
+  return parts;
+}
+
+namespace {
+
+std::optional<std::vector<Mesh>> ParseMeshParts(const std::filesystem::path& path, double scale,
+                                                const MeshSource& source, Diagnostics& diagnostics) {
   auto error = [&](const std::string& message) {
     diagnostics.Error(source.where, source.key_path, "mesh '" + path.string() + "': " + message);
   };
@@ -135,9 +258,16 @@ std::optional<std::vector<Mesh>> LoadMeshParts(const std::filesystem::path& path
   return parts;
 }
 
+}  // namespace
+
 std::optional<Mesh> LoadMesh(const std::filesystem::path& path, double scale, const MeshSource& source,
                              Diagnostics& diagnostics) {
-  auto parts = LoadMeshParts(path, scale, source, diagnostics);
+  return LoadMesh(path, scale, source, diagnostics, std::filesystem::path());
+}
+
+std::optional<Mesh> LoadMesh(const std::filesystem::path& path, double scale, const MeshSource& source,
+                             Diagnostics& diagnostics, const std::filesystem::path& cache) {
+  auto parts = LoadMeshParts(path, scale, source, diagnostics, cache);
   if (!parts) return std::nullopt;
   Mesh mesh;
   for (const Mesh& part : *parts) mesh.Append(part);

@@ -166,12 +166,7 @@ GraspTable BuildGraspTable(const Scene& scene, const Params& params, int threads
   return table;
 }
 
-std::filesystem::path DefaultTableCache() {
-  if (const char* dir = std::getenv("GRASPSYNTH_CACHE"); dir && *dir) return dir;
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "graspsynth";
-  if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "graspsynth";
-  return std::filesystem::temp_directory_path() / "graspsynth-cache";
-}
+std::filesystem::path DefaultTableCache() { return CacheDir(); }
 
 GraspTableFile ToTableFile(const GraspTable& table, const Hand& hand) {
   GraspTableFile file;

@@ -15,6 +15,7 @@ namespace {
 // Body geometries loaded in this pass, shared by bodies that use the same files.
 struct GeometryCache {
   std::map<std::string, std::shared_ptr<const BodyGeometry>> entries;
+  std::filesystem::path meshes = DefaultMeshCache();  ///< loaded meshes kept across runs (mesh_io.h)
 };
 
 std::shared_ptr<const BodyGeometry> LoadMeshBody(const std::filesystem::path& mesh_path, double scale,
@@ -25,11 +26,11 @@ std::shared_ptr<const BodyGeometry> LoadMeshBody(const std::filesystem::path& me
   Diagnostics& diagnostics = mesh_value.diagnostics();
   auto geometry = std::make_shared<BodyGeometry>();
   geometry->name = mesh_path.stem().string();
-  auto surface = LoadMesh(mesh_path, scale, {mesh_value.location(), mesh_value.key_path()}, diagnostics);
+  auto surface = LoadMesh(mesh_path, scale, {mesh_value.location(), mesh_value.key_path()}, diagnostics, cache.meshes);
   if (!surface) return nullptr;
   geometry->surface = std::move(*surface);
   if (pieces_value) {
-    auto parts = LoadMeshParts(pieces_path, scale, {pieces_value->location(), pieces_value->key_path()}, diagnostics);
+    auto parts = LoadMeshParts(pieces_path, scale, {pieces_value->location(), pieces_value->key_path()}, diagnostics, cache.meshes);
     if (!parts) return nullptr;
     for (const Mesh& part : *parts) {
       Mesh hull = ConvexHull(part.vertices);

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
+#include <set>
 #include <sstream>
 
 #include "util/test_util.h"
@@ -108,6 +110,84 @@ std::filesystem::path ExportWithAssimp(const std::filesystem::path& source, cons
   const aiReturn status = exporter.Export(scene, format_id, target.string());
   EXPECT_EQ(status, aiReturn_SUCCESS) << format_id << ": " << exporter.GetErrorString();
   return target;
+}
+
+// The cache of loaded meshes: a hit gives exactly the parts a parse gives; an entry is keyed by
+// the file's bytes and the scale; a damaged entry is ignored and written again; a file with a
+// problem is never cached and gives the same error every time.
+TEST(MeshIoTest, CachedLoadsAreExactlyTheParsedParts) {
+  const auto dir = testing::FreshTempDir("mesh_io_cache");
+  const auto cache = dir / "cache";
+  // Two objects with awkward coordinates, so that any rounding would show.
+  std::string text = "o first\n";
+  for (int i = 0; i < 8; ++i) text += "v " + std::to_string(0.1 * i + 1.0 / 3) + " " + std::to_string(std::sqrt(2.0) * i) + " " + std::to_string(-0.7 * i * i) + "\n";
+  text += "f 1 2 3\nf 1 3 4\nf 5 6 7\nf 5 7 8\no second\nv 0 0 0\nv 1e-7 0 0\nv 0 3.14159265358979 0\nf 9 10 11\n";
+  const auto obj = testing::WriteText(dir / "two.obj", text);
+  auto load = [&](const std::filesystem::path& c, double scale) {
+    Diagnostics d;
+    auto parts = LoadMeshParts(obj, scale, kSource, d, c);
+    EXPECT_FALSE(d.HasErrors()) << d.FormatAll();
+    return parts;
+  };
+  auto same = [](const std::vector<Mesh>& a, const std::vector<Mesh>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t k = 0; k < a.size(); ++k)
+      if (a[k].vertices != b[k].vertices || a[k].triangles != b[k].triangles) return false;
+    return true;
+  };
+  auto entries = [&] {
+    std::set<std::filesystem::path> found;
+    if (std::filesystem::exists(cache))
+      for (const auto& e : std::filesystem::directory_iterator(cache)) found.insert(e.path());
+    return found;
+  };
+  const auto parsed = load({}, 0.5);
+  ASSERT_TRUE(parsed);
+  ASSERT_EQ(parsed->size(), 2u);
+  EXPECT_EQ(entries().size(), 0u);
+  const auto first = load(cache, 0.5);
+  const auto half_entries = entries();
+  ASSERT_EQ(half_entries.size(), 1u);
+  const auto hit = load(cache, 0.5);
+  ASSERT_TRUE(first && hit);
+  EXPECT_TRUE(same(*parsed, *first));
+  EXPECT_TRUE(same(*parsed, *hit));
+  // Another scale is another entry.
+  const auto scaled = load(cache, 2.0);
+  auto all = entries();
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_TRUE(same(*scaled, *load({}, 2.0)));
+  // A hit is read from its entry: the scale-2 entry copied over the scale-0.5 one comes back.
+  const std::filesystem::path half = *half_entries.begin();
+  all.erase(half);
+  const std::filesystem::path two = *all.begin();
+  const std::string half_bytes = testing::ReadText(half);
+  testing::WriteText(half, testing::ReadText(two));
+  EXPECT_TRUE(same(*load(cache, 0.5), *scaled));
+  testing::WriteText(half, half_bytes);
+  // A damaged entry (cut off) is ignored, the file parsed and the entry written whole again.
+  for (const auto& e : std::filesystem::directory_iterator(cache)) {
+    const std::string whole = testing::ReadText(e.path());
+    testing::WriteText(e.path(), whole.substr(0, whole.size() / 2));
+  }
+  const auto after_damage = load(cache, 0.5);
+  ASSERT_TRUE(after_damage);
+  EXPECT_TRUE(same(*parsed, *after_damage));
+  // Changed bytes: a new entry, the new parts.
+  testing::WriteText(obj, text + "f 1 2 4\n");
+  const auto changed = load(cache, 0.5);
+  ASSERT_TRUE(changed);
+  EXPECT_FALSE(same(*changed, *parsed));
+  EXPECT_TRUE(same(*changed, *load({}, 0.5)));
+  EXPECT_EQ(entries().size(), 3u);
+  // A file with a problem: the same error each time, nothing cached.
+  const auto bad = testing::WriteText(dir / "nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  for (int k = 0; k < 2; ++k) {
+    Diagnostics d;
+    EXPECT_FALSE(LoadMeshParts(bad, 1.0, kSource, d, cache));
+    EXPECT_NE(d.FormatAll().find("NaN or infinite"), std::string::npos) << d.FormatAll();
+  }
+  EXPECT_EQ(entries().size(), 3u);
 }
 
 TEST(MeshIoTest, GltfGlbAndColladaCubes) {
