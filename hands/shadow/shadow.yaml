@@ -17,6 +17,9 @@ fixed_part:
   # bottom edge lies 0.0891 m behind H; radius from the plate and thumb-base block corners.
   # Rounded up to the mm.
   cylinder: {radius: 0.062, length: 0.090}
+  held:   # what the held wrist joints carry, still while the fingers close: X keeps their cylinders clear too
+    - {link: wrist, radius: 0.040, length: 0.060, pose: {position: [0.0025, 0, 0.046], orientation: [1, 0, 0, 0]}}
+    - {link: forearm, radius: 0.031, length: 0.062, pose: {position: [0, 0, 0.061], orientation: [1, 0, 0, 0]}}
 fingers:                   # joints proximal -> distal (abduction joints included), and the fingertip links
   - {name: ff, joints: [FFJ4, FFJ3, FFJ2, FFJ1], distal_links: [ffdistal]}
   - {name: mf, joints: [MFJ4, MFJ3, MFJ2, MFJ1], distal_links: [mfdistal]}

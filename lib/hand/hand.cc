@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <functional>
 #include <set>
 #include <sstream>
@@ -44,6 +45,10 @@ std::string Number(double x) {
   std::snprintf(buffer, sizeof(buffer), "%.4f", x);
   return buffer;
 }
+
+// Every collision vertex of `links` at configuration q, in the root frame (defined below).
+std::vector<Eigen::Vector3d> CollisionPoints(const KinematicModel& m, const std::vector<std::string>& links,
+                                             const Eigen::VectorXd& q);
 
 }  // namespace
 
@@ -96,6 +101,7 @@ std::optional<Hand> Hand::Load(const std::filesystem::path& path, Diagnostics& d
   }
 
   std::optional<YamlValue> fixed_links_value, cylinder_value;
+  std::vector<YamlValue> held_values;  // each fixed_part.held entry, for messages
   if (auto fixed = root->GetMap("fixed_part", true)) {
     fixed_links_value = fixed->Get("links", true);
     if (fixed_links_value && fixed_links_value->As(&sc.fixed_links) && have_model) {
@@ -110,6 +116,20 @@ std::optional<Hand> Hand::Load(const std::filesystem::path& path, Diagnostics& d
         cylinder->Required("radius", &sc.cylinder.radius, Range::Positive());
         cylinder->Required("length", &sc.cylinder.length, Range::Positive());
         cylinder->Finish();
+      }
+    }
+    if (auto held = fixed->GetSeq("held", false)) {
+      for (size_t i = 0; i < held->size(); ++i) {
+        auto entry = (*held)[i].AsMap();
+        if (!entry) continue;
+        HeldCylinder h;
+        if (auto link = entry->Get("link", true); link && link->As(&h.link) && have_model) CheckLink(m, h.link, *link);
+        entry->Required("radius", &h.cylinder.radius, Range::Positive());
+        entry->Required("length", &h.cylinder.length, Range::Positive());
+        if (auto pose = entry->Get("pose", true)) pose->AsPose(&h.X_LC);
+        held_values.push_back((*held)[i]);
+        entry->Finish();
+        sc.held.push_back(h);
       }
     }
     fixed->Finish();
@@ -222,6 +242,38 @@ std::optional<Hand> Hand::Load(const std::filesystem::path& path, Diagnostics& d
                                  "' (the fixed part is what no joint moves)");
       }
     }
+  }
+  // Each held cylinder: on a link no closing joint moves relative to the approach link (it stays
+  // still while the fingers close), bounding that link's collision geometry in its own frame.
+  for (size_t i = 0; i < sc.held.size(); ++i) {
+    const HeldCylinder& h = sc.held[i];
+    const int link = m.LinkIndex(h.link);
+    if (link < 0) continue;
+    for (const JointInfo& joint : m.joints()) {
+      if (joint.dof < 0 || hand.ClosingSign(joint.name) == 0) continue;
+      const std::vector<int> below = m.LinksBelow(m.JointIndex(joint.name));
+      const bool moves_link = std::find(below.begin(), below.end(), link) != below.end();
+      const bool moves_approach = std::find(below.begin(), below.end(), approach) != below.end();
+      if (moves_link != moves_approach) {
+        held_values[i].Error("held link '" + h.link + "' is moved by the closing joint '" + joint.name +
+                             "' (expected a link that stays still while the fingers close)");
+        break;
+      }
+    }
+    const Eigen::VectorXd zero = hand.Configuration(std::map<std::string, double>{});
+    const Eigen::Isometry3d X_CR = (m.LinkPoses(zero)[link] * h.X_LC).inverse();
+    double reach = 0, behind = 0, front = -std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& p_R : CollisionPoints(m, {h.link}, zero)) {
+      const Eigen::Vector3d p_C = X_CR * p_R;
+      reach = std::max(reach, std::hypot(p_C.x(), p_C.y()));
+      behind = std::max(behind, -p_C.z());
+      front = std::max(front, p_C.z());
+    }
+    constexpr double kHeldSlack = 1e-4;
+    if (h.cylinder.radius + kHeldSlack < reach || h.cylinder.length + kHeldSlack < behind || front > kHeldSlack)
+      held_values[i].Error("the cylinder (radius " + Number(h.cylinder.radius) + ", length " + Number(h.cylinder.length) +
+                           ") does not bound link '" + h.link + "' (its geometry reaches " + Number(reach) + " m from the axis, " +
+                           Number(behind) + " m behind the pose and " + Number(std::max(front, 0.0)) + " m in front of it)");
   }
   double protrusion = 0;
   const BoundingCylinder needed = hand.ComputeBoundingCylinder(sc.fixed_links, hand.Configuration(std::map<std::string, double>{}), &protrusion);
@@ -351,9 +403,13 @@ BoundingCylinder Hand::ComputeBoundingCylinder(const std::vector<std::string>& l
 }
 
 std::vector<PlacedCylinder> Hand::WristCylinders(const Eigen::VectorXd& q) const {
-  if (parts_.empty()) return {PlacedCylinder{Eigen::Isometry3d::Identity(), sidecar_.cylinder}};
   const std::vector<Eigen::Isometry3d> X_RL = model_.LinkPoses(q);
   const Eigen::Isometry3d X_HR = ApproachFrame(q).inverse();
+  if (parts_.empty()) {
+    std::vector<PlacedCylinder> cylinders{PlacedCylinder{Eigen::Isometry3d::Identity(), sidecar_.cylinder}};
+    for (const HeldCylinder& h : sidecar_.held) cylinders.push_back({X_HR * X_RL[model_.LinkIndex(h.link)] * h.X_LC, h.cylinder});
+    return cylinders;
+  }
   std::vector<PlacedCylinder> cylinders;
   for (const PairPart& part : parts_) cylinders.push_back({X_HR * X_RL[part.approach_link] * part.X_LH, part.cylinder});
   return cylinders;

@@ -66,6 +66,15 @@ struct PairPart {
 };
 
 /// The sidecar's contents.
+/// A link that no closing joint moves but a held joint does (a wrist, a forearm behind it), and
+/// a cylinder in its frame that bounds its collision geometry: it spans z in [-length, 0] of the
+/// frame C at X_LC. X keeps it clear of obstacles as it keeps the fixed part's cylinder.
+struct HeldCylinder {
+  std::string link;
+  Eigen::Isometry3d X_LC{Eigen::Isometry3d::Identity()};
+  BoundingCylinder cylinder;
+};
+
 struct HandSidecar {
   std::string name;
   std::filesystem::path urdf;
@@ -73,6 +82,7 @@ struct HandSidecar {
   Eigen::Isometry3d X_LH{Eigen::Isometry3d::Identity()};  ///< H in the approach link
   std::vector<std::string> fixed_links;
   BoundingCylinder cylinder;
+  std::vector<HeldCylinder> held;  ///< fixed_part.held: more of the hand that stays still while the fingers close
   std::vector<FingerSpec> fingers;
   std::vector<std::pair<std::string, int>> closing;  ///< (joint, +1 or −1), in file order
   std::vector<Coupling> couplings;
@@ -150,6 +160,7 @@ class Hand {
   /// The cylinders of the cost's X term in H at configuration q: one hand's fixed-part cylinder
   /// at H; a pair's two wrist cylinders at each hand's approach frame (spread apart as q's slides
   /// place them).
+  /// (One hand: the fixed part's cylinder about H, then each fixed_part.held cylinder placed at q.)
   std::vector<PlacedCylinder> WristCylinders(const Eigen::VectorXd& q) const;
   /// The distance between the pair's two approach-frame origins at configuration q (0 for one hand).
   double PairWidth(const Eigen::VectorXd& q) const;

@@ -143,6 +143,59 @@ TEST(Sidecar, FixedLinkMovedByAClosingJoint) {
       << spread;
 }
 
+// fixed_part.held: more of the hand that stays still while the fingers close (a wrist, a forearm
+// behind it), each with a cylinder in its own link's frame that must bound it; X tests them too.
+TEST(Sidecar, HeldCylindersMustBoundTheirLinkAndStayStill) {
+  const std::string held = "  cylinder: {radius: 0.067, length: 0.080}\n  held:\n    - {link: palm, radius: R, length: 0.080, pose: {position: [0, 0, 0.080], orientation: [1, 0, 0, 0]}}\n";
+  auto with = [&](const std::string& radius, const std::string& link) {
+    std::string h = Replace(held, "radius: R", "radius: " + radius);
+    h = Replace(h, "link: palm", "link: " + link);
+    return Replace(kSidecar, "  cylinder: {radius: 0.067, length: 0.080}\n", h);
+  };
+  EXPECT_EQ(LoadErrors(with("0.067", "palm"), kPreshapes), "");
+  const std::string thin = LoadErrors(with("0.050", "palm"), kPreshapes);
+  EXPECT_NE(thin.find("barrett.yaml:10:7: error: at 'fixed_part.held[0]': the cylinder (radius 0.0500, length 0.0800) does not "
+                      "bound link 'palm' (its geometry reaches 0.0663 m from the axis"),
+            std::string::npos)
+      << thin;
+  const std::string moving = LoadErrors(with("0.067", "f3_proximal"), kPreshapes);
+  EXPECT_NE(moving.find("at 'fixed_part.held[0]': held link 'f3_proximal' is moved by the closing joint 'f3_prox' (expected a "
+                        "link that stays still while the fingers close)"),
+            std::string::npos)
+      << moving;
+  const std::string unknown = LoadErrors(with("0.067", "no_such_link"), kPreshapes);
+  EXPECT_NE(unknown.find("no_such_link"), std::string::npos) << unknown;
+}
+
+// The Shadow hand's held wrist and forearm: their cylinders, placed at a preshape, contain the
+// links' collision geometry there (so X is tested where the links are), after the palm's own.
+TEST(Sidecar, ShadowWristCylindersHoldTheWristAndForearmAtAPreshape) {
+  Diagnostics d;
+  const auto hand = Hand::Load(SourceDir() / "hands/shadow/shadow.yaml", d);
+  ASSERT_TRUE(hand) << d.FormatAll();
+  ASSERT_EQ(hand->sidecar().held.size(), 2u);
+  for (const Preshape& p : hand->preshapes()) {
+    const Eigen::VectorXd q = hand->Configuration(p.values);
+    const std::vector<PlacedCylinder> c = hand->WristCylinders(q);
+    ASSERT_EQ(c.size(), 3u);
+    EXPECT_TRUE(c[0].X_HC.isApprox(Eigen::Isometry3d::Identity()));
+    const std::vector<Eigen::Isometry3d> X_HL = hand->LinkPosesInHand(q);
+    for (size_t k = 0; k < 2; ++k) {
+      const HeldCylinder& h = hand->sidecar().held[k];
+      const int link = hand->model().LinkIndex(h.link);
+      // Every collision vertex of the link, in H, lies in its placed cylinder.
+      for (const PosedPrimitive& prim : hand->model().links()[link].collision.primitives) {
+        for (const Eigen::Vector3d& v : Tessellate(prim.shape, 0.002).vertices) {
+          const Eigen::Vector3d p_C = c[k + 1].X_HC.inverse() * (X_HL[link] * prim.X_BP * v);
+          EXPECT_LE(std::hypot(p_C.x(), p_C.y()), c[k + 1].cylinder.radius + 1e-9) << p.name << " " << h.link;
+          EXPECT_LE(p_C.z(), 1e-9) << p.name << " " << h.link;
+          EXPECT_GE(p_C.z(), -c[k + 1].cylinder.length - 1e-9) << p.name << " " << h.link;
+        }
+      }
+    }
+  }
+}
+
 TEST(Sidecar, ZeroQuaternionIsAnErrorAndNonUnitIsNormalised) {
   const std::string zero = LoadErrors(Replace(kSidecar, "orientation: [1, 0, 0, 0]", "orientation: [0, 0, 0, 0]"), kPreshapes);
   EXPECT_NE(zero.find("barrett.yaml:5:48: error: at 'approach_frame.pose.orientation': expected a unit quaternion [w, x, y, z], "
