@@ -5,8 +5,9 @@
 #         suite unless ctest options choose a subset (e.g. -R 'Check|bad_input')
 #   tsan  ThreadSanitizer (build-tsan/): the tests that run threads (clearance maps, ray casting,
 #         validation and the bench with two threads) unless ctest options choose others
-#   ci    the ASan + UBSan build on the subset CI runs (the loaders' tests, the bad-input corpus,
-#         the fuzz replays, the command line; a few minutes)
+#   ci    the ASan + UBSan build on a subset (the loaders' tests, the bad-input corpus, the fuzz
+#         replays, the command line): 14 minutes from scratch on 2 cores, too long for CI's budget
+#         beside the suite, so CI does not run it
 # Any sanitizer report fails the test it occurs in. Suppressions (tests/sanitizers/*.supp) are for
 # third-party libraries not built with the sanitizers only, each with its reason.
 set -euo pipefail

@@ -148,8 +148,67 @@ struct World::Impl {
   std::vector<btTransform> transforms;
   std::vector<Eigen::AlignedBox3d> world_boxes;  // surface AABB in world, slightly padded
   std::vector<bool> refine;  // per body: contacts near its pieces are decided on its triangle mesh
+  // Per body: how far its surface reaches outside its pieces (pieces inscribed in a curved
+  // surface, vertices on it, lie inside it between their vertices), so that a gap to the pieces
+  // larger than this is a gap to the surface. 0 for exact pieces and primitives.
+  std::vector<double> outside;
+  double max_outside{0};
   int object{-1};
 };
+
+namespace {
+
+// How far the surface reaches outside the union of the convex pieces: the largest, over its
+// vertices, edge midpoints and triangle centroids, of the distance to the nearest piece (each
+// piece's distance bounded below by its farthest face plane), with a quarter added for points
+// between those, and 1 µm.
+double SurfaceOutsidePieces(const Mesh& surface, const std::vector<Mesh>& pieces) {
+  struct Plane {
+    Eigen::Vector3d n;
+    double d;
+  };
+  std::vector<std::vector<Plane>> planes;
+  for (const Mesh& piece : pieces) {
+    std::vector<Plane> p;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& v : piece.vertices) centre += v;
+    centre /= std::max<size_t>(1, piece.vertices.size());
+    for (const Eigen::Vector3i& t : piece.triangles) {
+      Eigen::Vector3d n = (piece.vertices[t[1]] - piece.vertices[t[0]]).cross(piece.vertices[t[2]] - piece.vertices[t[0]]);
+      if (n.norm() < 1e-15) continue;
+      n.normalize();
+      double d = n.dot(piece.vertices[t[0]]);
+      if (n.dot(centre) > d) n = -n, d = -d;  // outward
+      p.push_back({n, d});
+    }
+    planes.push_back(std::move(p));
+  }
+  auto outside = [&](const Eigen::Vector3d& x) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const std::vector<Plane>& p : planes) {
+      double d = -std::numeric_limits<double>::infinity();
+      for (const Plane& plane : p) {
+        d = std::max(d, plane.n.dot(x) - plane.d);
+        if (d >= best) break;
+      }
+      best = std::min(best, d);
+      if (best <= 0) return 0.0;
+    }
+    return best;
+  };
+  double worst = 0;
+  for (const Eigen::Vector3i& t : surface.triangles) {
+    const Eigen::Vector3d& a = surface.vertices[t[0]];
+    const Eigen::Vector3d& b = surface.vertices[t[1]];
+    const Eigen::Vector3d& c = surface.vertices[t[2]];
+    for (const Eigen::Vector3d& x : {a, Eigen::Vector3d(0.5 * (a + b)), Eigen::Vector3d(0.5 * (b + c)),
+                                     Eigen::Vector3d(0.5 * (c + a)), Eigen::Vector3d((a + b + c) / 3.0)})
+      worst = std::max(worst, outside(x));
+  }
+  return worst > 0 ? 1.25 * worst + 1e-6 : 0.0;
+}
+
+}  // namespace
 
 World::World(std::vector<WorldBody> bodies, const WorldParams& params) : impl_(std::make_unique<Impl>()) {
   Impl& w = *impl_;
@@ -161,6 +220,7 @@ World::World(std::vector<WorldBody> bodies, const WorldParams& params) : impl_(s
     btCollisionShape* ray{nullptr};
     btCollisionShape* contact{nullptr};
     bool refine{false};
+    double outside{0};
   };
   std::map<const BodyGeometry*, Shapes> built;
   for (size_t i = 0; i < w.bodies.size(); ++i) {
@@ -173,10 +233,12 @@ World::World(std::vector<WorldBody> bodies, const WorldParams& params) : impl_(s
     btCollisionShape* ray_shape = nullptr;
     btCollisionShape* contact_shape = nullptr;
     bool refine = false;
+    double outside = 0;
     if (auto it = built.find(&g); it != built.end()) {
       ray_shape = it->second.ray;
       contact_shape = it->second.contact;
       refine = it->second.refine;
+      outside = it->second.outside;
     } else if (g.primitive) {
       ray_shape = contact_shape = MakePrimitive(*g.primitive, params.collision_margin, w.store);
     } else {
@@ -195,10 +257,13 @@ World::World(std::vector<WorldBody> bodies, const WorldParams& params) : impl_(s
         for (const Mesh& piece : g.convex_pieces) pieces_volume += std::abs(piece.SignedVolume());
         const double volume = std::abs(g.surface.SignedVolume());
         refine = !(std::abs(pieces_volume - volume) <= 1e-6 * volume);
+        if (refine) outside = SurfaceOutsidePieces(g.surface, g.convex_pieces);
       }
     }
-    built[&g] = {ray_shape, contact_shape, refine};
+    built[&g] = {ray_shape, contact_shape, refine, outside};
     w.refine.push_back(refine);
+    w.outside.push_back(outside);
+    w.max_outside = std::max(w.max_outside, outside);
     w.ray_shapes.push_back(ray_shape);
     w.contact_shapes.push_back(contact_shape);
     w.transforms.push_back(ToBt(body.X_WB));
@@ -419,7 +484,8 @@ std::vector<Contact> ContactQuery::Contacts(const CollisionShape& shape, const E
   // which would drop pairs within max_distance that do not yet overlap.
   btVector3 lo, hi;
   shape.impl().root->getAabb(q.probe.getWorldTransform(), lo, hi);
-  const btVector3 pad(max_distance, max_distance, max_distance);
+  const double reach = max_distance + q.world.impl().max_outside;
+  const btVector3 pad(reach, reach, reach);
   lo -= pad;
   hi += pad;
   Collector collector(&q.probe, q.world, filter, -1, max_distance);
@@ -433,14 +499,18 @@ std::vector<Contact> ContactQuery::Contacts(const CollisionShape& shape, const E
       q.collision_world.contactPairTest(&q.probe, object.get(), collector);
       continue;
     }
-    // The pieces first: they contain the surface, so nothing within their reach is nothing near.
-    Collector pieces(&q.probe, q.world, filter, i, max_distance);
+    // The pieces first: the surface lies within `outside` of them, so nothing within their
+    // reach plus that is nothing near.
+    const double outside = q.world.impl().outside[i];
+    Collector pieces(&q.probe, q.world, filter, i, max_distance + outside);
     q.collision_world.contactPairTest(&q.probe, object.get(), pieces);
     if (pieces.contacts.empty()) continue;
     const Contact nearest = *std::min_element(pieces.contacts.begin(), pieces.contacts.end(),
                                               [](const Contact& a, const Contact& b) { return a.distance < b.distance; });
-    if (nearest.distance > (against == Against::kSolid ? 0.0 : kExactBand)) {
-      collector.contacts.push_back(nearest);  // a lower bound on the distance to the surface
+    if (nearest.distance > outside + (against == Against::kSolid ? 0.0 : kExactBand)) {
+      Contact bound = nearest;  // a lower bound on the distance to the surface
+      bound.distance -= outside;
+      if (bound.distance <= max_distance) collector.contacts.push_back(bound);
       continue;
     }
     // The first piece contact whose deepest point of the shape lies inside the body, if any: a
@@ -459,6 +529,8 @@ std::vector<Contact> ContactQuery::Contacts(const CollisionShape& shape, const E
     }
     // Near the pieces: the triangle mesh decides.
     const double band = std::min(max_distance, std::max(nearest.distance, 0.0) + kExactBand);
+    // (For kSolid, max_distance 0: the triangles that touch; a shape clear of the pieces by less
+    // than `outside` may still touch the surface where it bulges out of them.)
     Collector exact(&q.probe, q.world, filter, i, band);
     q.collision_world.contactPairTest(&q.probe, q.surfaces[i].get(), exact);
     if (!exact.contacts.empty()) {

@@ -11,7 +11,10 @@
 // about 50–100× faster than a triangle mesh; a body without pieces falls back to its mesh.
 //
 // Convex pieces of a concave surface lie outside it (up to several mm on a rippled statue), so
-// "touching the pieces" is not "touching the body". Pieces are exact when their volumes add up to
+// "touching the pieces" is not "touching the body"; and pieces inscribed in a curved surface (their
+// vertices on it) lie inside it between their vertices, so the surface may reach up to a body's
+// `outside` beyond them (measured when the world is built, 0.2-0.3 mm on the bundled mugs), and
+// every threshold below is taken that much farther out. Pieces are exact when their volumes add up to
 // the surface's (to 1e-6; they contain it, so they are the body: a box, a T of two boxes). For any
 // other body a
 // contact query takes the pieces as a cheap outer bound and decides on the true surface: pieces

@@ -310,6 +310,35 @@ TEST(Contacts, BodiesSharingAGeometryAnswerExactlyAsSeparateCopies) {
   EXPECT_GT(touching, 10);
 }
 
+// Pieces inscribed in a curved surface (a coarse prism with its vertices on a finely meshed
+// cylinder) lie inside it between their vertices; a shape that touches the surface there, clear
+// of the pieces, touches the body (the verifier found a palm 0.15 mm into a mug this way).
+TEST(Contacts, ASurfaceBulgingOutOfInscribedPiecesIsStillTouched) {
+  auto g = std::make_shared<BodyGeometry>();
+  g->name = "can";
+  g->surface = Tessellate(Primitive::Cylinder(0.05, 0.1), 0.001);
+  Mesh prism;  // 8 sides, vertices on the circle: 1.9 mm inside it at the middle of each side
+  std::vector<Eigen::Vector3d> corners;
+  for (int k = 0; k < 8; ++k)
+    for (double z : {-0.05, 0.05}) corners.emplace_back(0.05 * std::cos(M_PI * k / 4), 0.05 * std::sin(M_PI * k / 4), z);
+  g->convex_pieces = {ConvexHull(corners)};
+  const World world({{g, At(0, 0, 0), false}});
+  ContactQuery query(world);
+  const CollisionShape ball = Ball(0.005);
+  // The middle of a side (angle pi/8): the surface at r 0.05, the prism's face at r 0.04619.
+  const Eigen::Vector3d out(std::cos(M_PI / 8), std::sin(M_PI / 8), 0);
+  for (double gap : {-0.0005, -0.0001, 0.0001, 0.001}) {
+    const Eigen::Vector3d c = (0.05 + 0.005 + gap) * out;
+    const double depth = query.MaxPenetration(ball, At(c.x(), c.y(), c.z()), BodyFilter::kAll, Against::kSolid);
+    if (gap < 0) EXPECT_GT(depth, 0.5 * -gap) << gap;  // touching the surface: seen
+    else EXPECT_EQ(depth, 0.0) << gap;                   // clear of it: nothing
+    // And the reported distance is never above the true gap (a lower bound at most).
+    const std::vector<Contact> near = query.Contacts(ball, At(c.x(), c.y(), c.z()), BodyFilter::kAll, 0.003, Against::kSurface);
+    ASSERT_FALSE(near.empty()) << gap;
+    EXPECT_LE(Nearest(near), gap + 2e-4) << gap;
+  }
+}
+
 TEST(Contacts, AConcaveBodyIsTouchedOnItsSurfaceNotOnItsPiece) {
   World world({{Channel(), At(0, 0, 0), true}});
   const CollisionShape ball = Ball(0.005);
