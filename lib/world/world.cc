@@ -183,15 +183,20 @@ double SurfaceOutsidePieces(const Mesh& surface, const std::vector<Mesh>& pieces
     }
     planes.push_back(std::move(p));
   }
+  // The piece that held the last point is tried first: neighbouring points lie in or next to the
+  // same piece, and a small first bound cuts every other piece short at its first far plane.
+  size_t last = 0;
   auto outside = [&](const Eigen::Vector3d& x) {
     double best = std::numeric_limits<double>::infinity();
-    for (const std::vector<Plane>& p : planes) {
+    const size_t first = last;
+    for (size_t k = 0; k < planes.size(); ++k) {
+      const size_t i = (first + k) % planes.size();
       double d = -std::numeric_limits<double>::infinity();
-      for (const Plane& plane : p) {
+      for (const Plane& plane : planes[i]) {
         d = std::max(d, plane.n.dot(x) - plane.d);
         if (d >= best) break;
       }
-      best = std::min(best, d);
+      if (d < best) best = d, last = i;
       if (best <= 0) return 0.0;
     }
     return best;
