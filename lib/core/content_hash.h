@@ -17,6 +17,8 @@ class ContentHash {
   void File(const std::string& path);
   /// 16 lower-case hex digits.
   std::string Hex() const;
+  /// The 64-bit value (for hash tables).
+  uint64_t Value() const { return h_; }
 
  private:
   uint64_t h_{14695981039346656037ull};  // the FNV-1a 64-bit offset basis

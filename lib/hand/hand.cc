@@ -49,6 +49,8 @@ std::string Number(double x) {
 // Every collision vertex of `links` at configuration q, in the root frame (defined below).
 std::vector<Eigen::Vector3d> CollisionPoints(const KinematicModel& m, const std::vector<std::string>& links,
                                              const Eigen::VectorXd& q);
+// The cylinder about frame X_RH's −z that holds the points (defined below).
+BoundingCylinder CylinderAbout(const std::vector<Eigen::Vector3d>& points_R, const Eigen::Isometry3d& X_RH, double* protrusion);
 
 }  // namespace
 
@@ -261,19 +263,13 @@ std::optional<Hand> Hand::Load(const std::filesystem::path& path, Diagnostics& d
       }
     }
     const Eigen::VectorXd zero = hand.Configuration(std::map<std::string, double>{});
-    const Eigen::Isometry3d X_CR = (m.LinkPoses(zero)[link] * h.X_LC).inverse();
-    double reach = 0, behind = 0, front = -std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector3d& p_R : CollisionPoints(m, {h.link}, zero)) {
-      const Eigen::Vector3d p_C = X_CR * p_R;
-      reach = std::max(reach, std::hypot(p_C.x(), p_C.y()));
-      behind = std::max(behind, -p_C.z());
-      front = std::max(front, p_C.z());
-    }
+    double front = 0;
+    const BoundingCylinder needed = CylinderAbout(CollisionPoints(m, {h.link}, zero), m.LinkPoses(zero)[link] * h.X_LC, &front);
     constexpr double kHeldSlack = 1e-4;
-    if (h.cylinder.radius + kHeldSlack < reach || h.cylinder.length + kHeldSlack < behind || front > kHeldSlack)
+    if (h.cylinder.radius + kHeldSlack < needed.radius || h.cylinder.length + kHeldSlack < needed.length || front > kHeldSlack)
       held_values[i].Error("the cylinder (radius " + Number(h.cylinder.radius) + ", length " + Number(h.cylinder.length) +
-                           ") does not bound link '" + h.link + "' (its geometry reaches " + Number(reach) + " m from the axis, " +
-                           Number(behind) + " m behind the pose and " + Number(std::max(front, 0.0)) + " m in front of it)");
+                           ") does not bound link '" + h.link + "' (its geometry reaches " + Number(needed.radius) + " m from the axis, " +
+                           Number(needed.length) + " m behind the pose and " + Number(front) + " m in front of it)");
   }
   double protrusion = 0;
   const BoundingCylinder needed = hand.ComputeBoundingCylinder(sc.fixed_links, hand.Configuration(std::map<std::string, double>{}), &protrusion);

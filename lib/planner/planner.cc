@@ -1,5 +1,7 @@
 #include "planner/planner.h"
 
+#include "core/content_hash.h"
+
 #include <nanoflann.hpp>
 
 #include <algorithm>
@@ -505,10 +507,9 @@ struct HpoBits {
 };
 struct HpoBitsHash {
   size_t operator()(const HpoBits& k) const {
-    uint64_t h = 1469598103934665603ull;  // FNV-1a over the bytes
-    const auto* bytes = reinterpret_cast<const unsigned char*>(k.v.data());
-    for (size_t i = 0; i < sizeof(k.v); ++i) h = (h ^ bytes[i]) * 1099511628211ull;
-    return static_cast<size_t>(h);
+    ContentHash h;
+    h.Bytes(k.v.data(), sizeof(k.v));
+    return static_cast<size_t>(h.Value());
   }
 };
 

@@ -515,7 +515,7 @@ std::vector<Contact> ContactQuery::Contacts(const CollisionShape& shape, const E
     if (nearest.distance > outside + (against == Against::kSolid ? 0.0 : kExactBand)) {
       Contact bound = nearest;  // a lower bound on the distance to the surface
       bound.distance -= outside;
-      if (bound.distance <= max_distance) collector.contacts.push_back(bound);
+      collector.contacts.push_back(bound);
       continue;
     }
     // The first piece contact whose deepest point of the shape lies inside the body, if any: a
