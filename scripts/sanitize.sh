@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
 # Builds graspsynth and its test suite with sanitizers and runs the suite under them.
-# Usage: scripts/sanitize.sh asan|tsan|ci [ctest options...]
+# Usage: scripts/sanitize.sh asan|tsan|ci|fast [ctest options...]
 #   asan  AddressSanitizer + UndefinedBehaviorSanitizer + LeakSanitizer (build-asan/): the whole
 #         suite unless ctest options choose a subset (e.g. -R 'Check|bad_input')
 #   tsan  ThreadSanitizer (build-tsan/): the tests that run threads (clearance maps, ray casting,
 #         validation and the bench with two threads) unless ctest options choose others
 #   ci    the ASan + UBSan build on a subset (the loaders' tests, the bad-input corpus, the fuzz
 #         replays, the command line): 14 minutes from scratch on 2 cores, too long for CI's budget
-#         beside the suite, so CI does not run it
+#         beside the suite
+#   fast  what CI runs (.ci/run): ASan + UBSan at -O1 with line tables only (build-asan-fast/),
+#         the fuzz replays of every loader of outside input (scenes, hands, params/preshapes/
+#         protocols, meshes, grasp files, raw rows) over their seed corpus and every input that
+#         once crashed them; builds the library and the six replay executables, nothing else
 # Any sanitizer report fails the test it occurs in. Suppressions (tests/sanitizers/*.supp) are for
 # third-party libraries not built with the sanitizers only, each with its reason.
 set -euo pipefail
@@ -17,8 +21,9 @@ mode=$1
 shift
 supp="$root/tests/sanitizers"
 case "$mode" in
-  asan|ci)
+  asan|ci|fast)
     build=${SANITIZE_BUILD:-"$root/build-asan"}
+    [ "$mode" = fast ] && build=${SANITIZE_BUILD:-"$root/build-asan-fast"}
     flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:strict_string_checks=1}
     export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$supp/lsan.supp:print_suppressions=0}
@@ -29,9 +34,14 @@ case "$mode" in
     flags="-fsanitize=thread"
     export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp}
     ;;
-  *) echo "sanitize: expected asan, tsan or ci, got '$mode'" >&2; exit 2 ;;
+  *) echo "sanitize: expected asan, tsan, ci or fast, got '$mode'" >&2; exit 2 ;;
 esac
 "$root/scripts/setup.sh"
+if [ "$mode" = fast ] && [ ! -f "$build/CMakeCache.txt" ]; then
+  # -O1 and line tables: about half the compile time of RelWithDebInfo; reports keep file:line.
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" -DGRASPSYNTH_BUILD_TESTS=ON \
+    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" -DGRASPSYNTH_REPLAY_MAX_SECONDS=10 >/dev/null
+fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRASPSYNTH_BUILD_TESTS=ON \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" -DGRASPSYNTH_REPLAY_MAX_SECONDS=10 >/dev/null
@@ -51,6 +61,10 @@ if [ ${#selection[@]} -eq 0 ]; then
       targets=(graspsynth core_yaml_reader_test core_files_test params_params_test geometry_mesh_io_test hand_sidecar_test
                hand_fk_test scene_test io_test cli_test verify_test
                replay_scene replay_hand replay_config replay_mesh replay_grasp_file replay_raw_rows)
+      ;;
+    fast)
+      selection=(-R '^fuzz_replay_')
+      targets=(replay_scene replay_hand replay_config replay_mesh replay_grasp_file replay_raw_rows)
       ;;
   esac
 fi
