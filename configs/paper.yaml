@@ -58,6 +58,8 @@ validation:
   finger_step: 0.001                # m; the most a closing link's point moves in one controller step
   approach_step: 0.001              # m; refinement back-off / approach step
   contact_merge_distance: 0.002     # m; contacts of one link closer than this are one contact
+  stuck_fingers: open               # refinement (b), a finger in contact from the start that never comes free
+                                    # while uncurling: open (ends at its opening limits) or stay (at its start)
 baselines:                          # SPEC section 5, the paper's Table III methods
   table_ray_spacing: 0.02           # m; grasp tables: approach rays on a grid over the bounding box's faces
   table_rolls: 8                    # rolls per direction (pi/4 steps)

@@ -57,3 +57,7 @@ rows:
     against: frozen
     preshapes: {A: t_shape, B: dev_s90_p120, C: dev_s90_p080, D: statue}
     params: {cost: {fit_set: all}}
+  stay_stuck:         # the frozen choices (fit_all_repicked) with refinement (b) leaving a finger that never comes free of what it touched at the start where it was (the paper's letter), not at its opening limits
+    against: fit_all_repicked
+    preshapes: {A: t_shape, B: dev_s90_p120, C: dev_s90_p080, D: statue}
+    params: {cost: {fit_set: all}, validation: {stuck_fingers: stay}}

@@ -78,6 +78,8 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
   visit({"validation", "approach_step", &p.validation.approach_step, pos, {}, "m; refinement approach step"});
   visit({"validation", "contact_merge_distance", &p.validation.contact_merge_distance, nonneg, {},
          "m; one link's contacts closer than this merge"});
+  visit({"validation", "stuck_fingers", &p.validation.stuck_fingers, {}, {"open", "stay"},
+         "refinement (b) for a finger in contact from the start that never comes free"});
 
   visit({"baselines", "table_ray_spacing", &p.baselines.table_ray_spacing, pos, {}, "m; grasp-table approach-ray grid spacing"});
   visit({"baselines", "table_rolls", &p.baselines.table_rolls, Range{1, 360}, {}, "grasp-table rolls per direction"});

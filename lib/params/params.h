@@ -109,6 +109,11 @@ struct ValidationParams {
   double finger_step{0.001};            ///< m; the most any point of a closing link moves in one controller step
   double approach_step{0.001};          ///< m; step when backing off / moving in during refinement
   double contact_merge_distance{0.002}; ///< m; contacts of one link closer than this are one contact
+  /// Refinement step (b) for a finger that is in contact when its uncurling starts and never comes
+  /// free of it on the way to its opening limits: "open" (it ends at the limits, where the opening
+  /// took it) or "stay" (the paper's letter: it reached collision at once, so halfway between its
+  /// start and that point is its start).
+  std::string stuck_fingers{"open"};
 };
 
 /// The two earlier methods of the paper's Table III (SPEC §5).

@@ -355,7 +355,9 @@ Eigen::VectorXd OpenFingersHalfway(const Hand& hand, const HandShapes& shapes, c
     const Stop stop = Advance(path, 1.0, speed, f.links, &ignore, params.finger_step, prober, &steps);
     // Halfway between the start and the first touch; a finger that started in contact counts
     // from where it came free (the paper's start is collision-free: halfway from inside the
-    // object would leave it there), and one that never came free stays at the end of its travel.
+    // object would leave it there), and one that never came free stays at the end of its travel
+    // (stuck_fingers "open") or at its start ("stay": it was in collision from the start).
+    if (started_in_contact && !ignore.empty() && params.stuck_fingers == "stay") continue;
     const double from_s = !started_in_contact ? 0.0 : ignore.empty() ? stop.s_clear : stop.s;
     q = path(from_s + 0.5 * (stop.s - from_s));
   }

@@ -189,6 +189,7 @@ Params Unusual() {
   p.validation.finger_step = 0.0017453292519943295;
   p.validation.approach_step = 4.5;
   p.validation.contact_merge_distance = 0.0035;
+  p.validation.stuck_fingers = "stay";
   p.baselines.table_ray_spacing = 0.0375;
   p.baselines.table_rolls = 3;
   p.baselines.table_standoffs = 5;

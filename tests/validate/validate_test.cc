@@ -212,6 +212,44 @@ TEST_F(BarrettValidation, RefinementMovesAnInterpenetratingHandOutAndKeepsPalmCo
   EXPECT_GT(deepest, 0.010);
 }
 
+// Refinement (b) for fingers that start inside a body and never come free of it on the way to
+// their opening limits: a box round everything above the palm holds every finger link at every
+// opening angle (the hand too: the palm does not move in (b)). "open" leaves each finger at its limits (proximal joints at 0), "stay" (the
+// paper's letter: in collision at once) leaves the configuration as it was.
+TEST_F(BarrettValidation, AFingerThatNeverComesFreeEndsAtItsLimitsOrStaysAtItsStart) {
+  const Primitive box = Primitive::Box({0.6, 0.6, 0.6});
+  const World world({{Body(box), At(0, 0, 0.1), true}});
+  ContactQuery query(world);
+  const Validator validator(*hand_, world, params_, Eigen::Vector3d(0, 0, 0.1), 0.3);
+  const Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
+  // Every finger link is inside the box at the start.
+  const std::vector<Eigen::Isometry3d> X_RL0 = hand_->model().LinkPoses(q0_);
+  for (const char* link : {"f1_proximal", "f1_distal", "f2_proximal", "f2_distal", "f3_proximal", "f3_distal"}) {
+    const int l = Link(link);
+    ASSERT_NE(validator.shapes().link(l), nullptr) << link;
+    ASSERT_GT(query.MaxPenetration(*validator.shapes().link(l), X_RL0[l], BodyFilter::kObject), 0.005) << link;
+  }
+  ValidationParams open = params_.validation;
+  open.stuck_fingers = "open";
+  const Eigen::VectorXd q_open = OpenFingersHalfway(*hand_, validator.shapes(), world, X_WR, q0_, open, query);
+  for (const char* joint : {"f1_prox", "f2_prox", "f3_prox"}) {
+    ASSERT_GT(Joint(q0_, joint), 0.1) << joint;
+    EXPECT_EQ(Joint(q_open, joint), 0.0) << joint;  // the opening limit
+  }
+  ValidationParams stay = params_.validation;
+  stay.stuck_fingers = "stay";
+  const Eigen::VectorXd q_stay = OpenFingersHalfway(*hand_, validator.shapes(), world, X_WR, q0_, stay, query);
+  EXPECT_EQ(q_stay, q0_);
+  // A finger that starts clear is opened halfway to where it touches, either way: with the box
+  // far above, each proximal joint goes halfway to its limit.
+  const World far({{Body(box), At(0, 0, 2.0), true}});
+  ContactQuery far_query(far);
+  for (const ValidationParams& p : {open, stay}) {
+    const Eigen::VectorXd q = OpenFingersHalfway(*hand_, validator.shapes(), far, X_WR, q0_, p, far_query);
+    for (const char* joint : {"f1_prox", "f2_prox", "f3_prox"}) EXPECT_DOUBLE_EQ(Joint(q, joint), 0.5 * Joint(q0_, joint)) << joint;
+  }
+}
+
 // The straight approach for motion planners: the open hand slid along +x at palm height toward a
 // plate across its path touches it when the palm cylinder (radius 45 mm about the root's z axis,
 // z 0 to 80 mm) reaches the plate's near face: from x = -0.30 with the face at x = -0.155, after
