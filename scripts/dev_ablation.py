@@ -45,6 +45,7 @@ def write_row(folder, row, counts):
     protocol.pop("preshapes", None)
     if row.get("preshapes", "scene") != "scene":
         protocol["preshapes"] = {"barrett": row["preshapes"]}
+    protocol["objects"] = counts.get("objects", protocol["objects"])
     protocol["table1"]["methods"] = {"ga": counts["table1_runs"], "random": 1}
     protocol["table2"]["generated"] = counts["scenes"]
     protocol["table2"]["methods"] = {"ga": counts["runs"]}
