@@ -154,7 +154,10 @@ int Check(const std::vector<std::string>& args, std::ostream& out, std::ostream&
       ++failed;
       err << name << ": " << diagnostics.error_count() << " error" << (diagnostics.error_count() == 1 ? "" : "s") << "\n";
     } else {
-      out << name << ": ok" << (kind == FileKind::kUrdf ? " (URDF without a sidecar)" : "") << "\n" << summary.str();
+      // A URDF's verdict is a YAML comment, so that `check X.urdf > sidecar.yaml` saves a skeleton
+      // that loads as it is.
+      out << (kind == FileKind::kUrdf ? "# " : "") << name << ": ok" << (kind == FileKind::kUrdf ? " (URDF without a sidecar)" : "")
+          << "\n" << summary.str();
     }
   }
   return failed > 0 ? 2 : 0;

@@ -606,6 +606,18 @@ std::string SuggestSidecar(const Hand& hand) {
   out << "l_max: " << Number(l_max) << "   # CHECK: the longest finger fully extended\n";
   out << "preshapes: preshapes.yaml   # a preshape set: every actuated joint per preshape\n";
   out << "# actuated joints: " << JoinNames(hand.ActuatedJoints()) << "\n";
+  // The preshape set the sidecar names, as comments to copy: every actuated joint, at 0 or the
+  // limit nearest it (CHECK each value).
+  out << "# preshapes.yaml, a preshape set for this sidecar: every actuated joint of each preshape\n"
+      << "#   hand: SIDECAR.yaml   # this file's name\n"
+      << "#   preshapes:\n"
+      << "#     open:   # CHECK: a shape that opens round the objects to grasp\n";
+  for (const std::string& name : hand.ActuatedJoints()) {
+    const JointInfo& j = m.joints()[m.JointIndex(name)];
+    const double value = std::clamp(0.0, std::isfinite(j.lower) ? j.lower : 0.0, std::isfinite(j.upper) ? j.upper : 0.0);
+    out << "#       " << name << ": " << FormatDouble(value) << "   # limits [" << FormatDouble(j.lower) << ", "
+        << FormatDouble(j.upper) << "]\n";
+  }
   return out.str();
 }
 

@@ -168,6 +168,17 @@ TEST(Check, AUrdfWithoutSidecarLoadsAndCheckSaysWhatTheSidecarNeeds) {
   EXPECT_NE(r.out.find("3 links, 2 joints with values"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("- {joint: right_slide, leader: left_slide, ratio: 1, offset: 0}"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("# actuated joints: left_slide"), std::string::npos) << r.out;
+  // The preshape set to copy, as comments, with each actuated joint within its limits.
+  EXPECT_NE(r.out.find("#   preshapes:\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("#       left_slide: 0   # limits [0, 0.02]"), std::string::npos) << r.out;
+  // Saved as it is, the output is YAML: the verdict is a comment, and check reads it as a sidecar
+  // (whose preshape file does not exist yet: the only problem it reports).
+  EXPECT_EQ(r.out.rfind("# ", 0), 0u) << r.out;
+  const auto saved = testing::WriteText(dir / "gripper.yaml", r.out);
+  const Result again = Cli({"check", saved.string()});
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.err.find("preshapes.yaml"), std::string::npos) << again.err;
+  EXPECT_EQ(again.err.find("unknown key"), std::string::npos) << again.err;
 }
 
 TEST(Check, MissingFilesAndUsage) {
