@@ -156,8 +156,9 @@ int Check(const std::vector<std::string>& args, std::ostream& out, std::ostream&
     } else {
       // A URDF's verdict is a YAML comment, so that `check X.urdf > sidecar.yaml` saves a skeleton
       // that loads as it is.
-      out << (kind == FileKind::kUrdf ? "# " : "") << name << ": ok" << (kind == FileKind::kUrdf ? " (URDF without a sidecar)" : "")
-          << "\n" << summary.str();
+      if (kind == FileKind::kUrdf) out << "# " << name << ": ok (URDF without a sidecar)\n";
+      else out << name << ": ok\n";
+      out << summary.str();
     }
   }
   return failed > 0 ? 2 : 0;

@@ -23,7 +23,12 @@ supp="$root/tests/sanitizers"
 case "$mode" in
   asan|ci|fast)
     build=${SANITIZE_BUILD:-"$root/build-asan"}
-    [ "$mode" = fast ] && build=${SANITIZE_BUILD:-"$root/build-asan-fast"}
+    build_type=(-DCMAKE_BUILD_TYPE=RelWithDebInfo)
+    if [ "$mode" = fast ]; then
+      # -O1 and line tables only: lighter to compile; reports keep file:line.
+      build=${SANITIZE_BUILD:-"$root/build-asan-fast"}
+      build_type=(-DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1")
+    fi
     flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:strict_string_checks=1}
     export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$supp/lsan.supp:print_suppressions=0}
@@ -31,19 +36,15 @@ case "$mode" in
     ;;
   tsan)
     build=${SANITIZE_BUILD:-"$root/build-tsan"}
+    build_type=(-DCMAKE_BUILD_TYPE=RelWithDebInfo)
     flags="-fsanitize=thread"
     export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp}
     ;;
   *) echo "sanitize: expected asan, tsan, ci or fast, got '$mode'" >&2; exit 2 ;;
 esac
 "$root/scripts/setup.sh"
-if [ "$mode" = fast ] && [ ! -f "$build/CMakeCache.txt" ]; then
-  # -O1 and line tables: about half the compile time of RelWithDebInfo; reports keep file:line.
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" -DGRASPSYNTH_BUILD_TESTS=ON \
-    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" -DGRASPSYNTH_REPLAY_MAX_SECONDS=10 >/dev/null
-fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRASPSYNTH_BUILD_TESTS=ON \
+  cmake -S "$root" -B "$build" "${build_type[@]}" -DGRASPSYNTH_BUILD_TESTS=ON \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" -DGRASPSYNTH_REPLAY_MAX_SECONDS=10 >/dev/null
 fi
 selection=("$@")

@@ -614,7 +614,9 @@ std::string SuggestSidecar(const Hand& hand) {
       << "#     open:   # CHECK: a shape that opens round the objects to grasp\n";
   for (const std::string& name : hand.ActuatedJoints()) {
     const JointInfo& j = m.joints()[m.JointIndex(name)];
-    const double value = std::clamp(0.0, std::isfinite(j.lower) ? j.lower : 0.0, std::isfinite(j.upper) ? j.upper : 0.0);
+    double value = 0;  // 0 moved into the limits (either may be infinite)
+    if (std::isfinite(j.lower)) value = std::max(value, j.lower);
+    if (std::isfinite(j.upper)) value = std::min(value, j.upper);
     out << "#       " << name << ": " << FormatDouble(value) << "   # limits [" << FormatDouble(j.lower) << ", "
         << FormatDouble(j.upper) << "]\n";
   }
