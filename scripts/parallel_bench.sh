@@ -1,13 +1,38 @@
 #!/usr/bin/env bash
-# The full protocol as N shards with GNU parallel (apt-get install parallel), on this machine or
-# over ssh hosts (--sshloginfile), then merged:
-#   scripts/parallel_bench.sh 8 [parallel options, e.g. --sshloginfile hosts.txt]
+# A bench as N shards run by GNU parallel, on this machine or over ssh hosts, then merged:
+#   scripts/parallel_bench.sh 8 shards [bench options...] [-- parallel options...]
+#   scripts/parallel_bench.sh 16 shards --quick -- --sshloginfile hosts.txt
+# Shard K runs `graspsynth bench --threads 1 --shard K/N --out OUT/K-of-N --resume` with the
+# bench options given (without any: the paper's protocol with GLPK, as scripts/reproduce_paper.sh
+# runs it), by default one shard per core (parallel's -j); running the script again continues
+# every shard. When all have finished, `graspsynth tables` merges them into OUT. Over ssh, every
+# host needs this repository, built, at the same path, and OUT on a shared file system.
+# scripts/test_scaleout.sh runs this and checks the merged tables.
 set -euo pipefail
-shards=${1:?usage: parallel_bench.sh N [parallel options]}
-shift
+usage="usage: scripts/parallel_bench.sh N OUT [bench options...] [-- parallel options...]"
+if [ "${1:-}" = -h ] || [ "${1:-}" = --help ]; then
+  sed -n '2,10s/^# \{0,1\}//p' "$0"
+  echo "$usage"
+  exit 0
+fi
+fail() { echo "parallel_bench.sh: $*" >&2; exit 2; }
+[ $# -ge 2 ] || fail "$usage"
+shards=$1 out=$2
+shift 2
+[[ $shards =~ ^[1-9][0-9]*$ ]] || fail "N '$shards' is not a positive whole number ($usage)"
+command -v parallel >/dev/null || fail "GNU parallel is not installed (scripts/setup.sh parallel)"
 root=$(cd "$(dirname "$0")/.." && pwd)
-seq 1 "$shards" | parallel "$@" --line-buffer \
-  "$root/build/apps/graspsynth bench --protocol $root/configs/protocol.yaml --threads 1 --shard {}/$shards \
-   --params $root/configs/glpk.yaml \
-   --out $root/results/shards/{}-of-$shards \$( [ -f $root/results/shards/{}-of-$shards/raw-{}-of-$shards.csv ] && echo --resume )"
-"$root/build/apps/graspsynth" tables "$root"/results/shards/*-of-"$shards" --out "$root/results/full"
+bin="$root/build/apps/graspsynth"
+[ -x "$bin" ] || fail "no $bin: build first (scripts/build.sh)"
+options=() popts=()
+while [ $# -gt 0 ] && [ "$1" != -- ]; do options+=("$1"); shift; done
+[ $# -gt 0 ] && { shift; popts=("$@"); }
+[ ${#options[@]} -gt 0 ] || options=(--protocol "$root/configs/protocol.yaml" --params "$root/configs/glpk.yaml")
+mkdir -p "$out"
+out=$(cd "$out" && pwd)  # absolute, the same on every host
+# -q quotes every word, so options with spaces survive; {} is the shard number.
+seq 1 "$shards" | parallel -q "${popts[@]}" --line-buffer --halt now,fail=1 \
+  "$bin" bench --threads 1 "${options[@]}" --shard "{}/$shards" --out "$out/{}-of-$shards" --resume
+shard_dirs=()
+for k in $(seq 1 "$shards"); do shard_dirs+=("$out/$k-of-$shards"); done
+"$bin" tables "${shard_dirs[@]}" --out "$out"

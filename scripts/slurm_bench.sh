@@ -1,17 +1,35 @@
 #!/usr/bin/env bash
-# A Slurm job array running the full protocol as N shards, one per array task; merge afterwards:
-#   sbatch --array=1-32 scripts/slurm_bench.sh 32
-#   build/apps/graspsynth tables results/shards/* --out results/full
-# Every task writes its own directory; rerunning a task resumes it.
+# A bench as a Slurm job array, one shard per array task, then merged:
+#   sbatch --array=1-32 scripts/slurm_bench.sh 32 shards [bench options...]
+#   build/apps/graspsynth tables shards/*-of-32 --out tables
+# Task K runs `graspsynth bench --shard K/N --out OUT/K-of-N --resume` with the bench options
+# given (without any: the paper's protocol with GLPK, as scripts/reproduce_paper.sh runs it), so
+# a task run again continues its shard. Submit from the repository or set GRASPSYNTH_ROOT: Slurm
+# runs a copy of this script from its spool folder, so the script cannot find the build beside
+# itself. Relative paths (OUT, a --protocol file) are relative to the folder sbatch was run in.
+# scripts/test_scaleout.sh runs this on a one-node Slurm and checks the merged tables.
 #SBATCH --job-name=graspsynth-bench
 #SBATCH --cpus-per-task=2
 #SBATCH --time=08:00:00
 set -euo pipefail
-shards=${1:?usage: sbatch --array=1-N slurm_bench.sh N}
-k=${SLURM_ARRAY_TASK_ID:?run as a Slurm array task}
-root=${GRASPSYNTH_ROOT:-$(cd "$(dirname "$0")/.." && pwd)}
-out="$root/results/shards/$k-of-$shards"
-resume=()
-[ -f "$out/raw-$k-of-$shards.csv" ] && resume=(--resume)
-"$root/build/apps/graspsynth" bench --protocol "$root/configs/protocol.yaml" --threads "${SLURM_CPUS_PER_TASK:-1}" \
-  --shard "$k/$shards" --params "$root/configs/glpk.yaml" --out "$out" "${resume[@]}"
+usage="usage: sbatch --array=1-N scripts/slurm_bench.sh N OUT [bench options...]"
+if [ "${1:-}" = -h ] || [ "${1:-}" = --help ]; then
+  sed -n '2,10s/^# \{0,1\}//p' "${GRASPSYNTH_ROOT:-$(dirname "$0")/..}/scripts/slurm_bench.sh" 2>/dev/null || true
+  echo "$usage"
+  exit 0
+fi
+fail() { echo "slurm_bench.sh: $*" >&2; exit 2; }
+[ $# -ge 2 ] || fail "$usage"
+shards=$1 out=$2
+shift 2
+[[ $shards =~ ^[1-9][0-9]*$ ]] || fail "N '$shards' is not a positive whole number ($usage)"
+k=${SLURM_ARRAY_TASK_ID:-}
+[ -n "$k" ] || fail "SLURM_ARRAY_TASK_ID is not set: submit with sbatch --array=1-$shards"
+{ [[ $k =~ ^[0-9]+$ ]] && [ "$k" -ge 1 ] && [ "$k" -le "$shards" ]; } ||
+  fail "array task $k is not in 1..$shards: submit with --array=1-$shards"
+root=${GRASPSYNTH_ROOT:-${SLURM_SUBMIT_DIR:-$(cd "$(dirname "$0")/.." && pwd)}}
+bin="$root/build/apps/graspsynth"
+[ -x "$bin" ] || fail "no $bin: build first (scripts/build.sh) and submit from the repository, or set GRASPSYNTH_ROOT"
+[ $# -gt 0 ] || set -- --protocol "$root/configs/protocol.yaml" --params "$root/configs/glpk.yaml"
+# The task's own options first, the user's after, so that a --threads given wins.
+exec "$bin" bench --threads "${SLURM_CPUS_PER_TASK:-1}" "$@" --shard "$k/$shards" --out "$out/$k-of-$shards" --resume
