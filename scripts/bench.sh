@@ -8,12 +8,14 @@
 #   --filter REGEX  only the benchmarks whose names match (Google Benchmark's --benchmark_filter)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/usage.sh"
+help_if_asked "$@"
 baseline="" filter="."
 while [ $# -gt 0 ]; do
   case "$1" in
-    --baseline) baseline=$2; shift 2 ;;
-    --filter) filter=$2; shift 2 ;;
-    -*) echo "usage: scripts/bench.sh [--baseline REV] [--filter REGEX] [OUT.json]" >&2; exit 2 ;;
+    --baseline) [ $# -ge 2 ] || usage_error "--baseline needs a revision"; baseline=$2; shift 2 ;;
+    --filter) [ $# -ge 2 ] || usage_error "--filter needs a regular expression"; filter=$2; shift 2 ;;
+    -*) usage_error "unknown option '$1'" ;;
     *) break ;;
   esac
 done

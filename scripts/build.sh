@@ -3,6 +3,9 @@
 # Usage: scripts/build.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/usage.sh"
+help_if_asked "$@"
+at_most 1 "$@"
 build=${1:-"$root/build"}
 "$root/scripts/setup.sh"
 if [ ! -f "$build/CMakeCache.txt" ]; then

@@ -4,6 +4,9 @@
 # T among nine obstacles), then its valid grasps as a viewer page and a picture.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/usage.sh"
+help_if_asked "$@"
+no_arguments "$@"
 "$root/scripts/build.sh" >/dev/null
 graspsynth="$root/build/apps/graspsynth"
 scene="$root/scenes/4A-seed7.yaml"

@@ -13,10 +13,12 @@
 # Environment: FUZZ_BUILD (default build-fuzz), JOBS (build jobs, default nproc).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-[ $# -ge 2 ] || { sed -n 2,14p "$0" >&2; exit 2; }
+. "$root/scripts/usage.sh"
+help_if_asked "$@"
+[ $# -ge 2 ] || usage_error "usage: scripts/fuzz.sh TARGET SECONDS [libFuzzer options...]"
 target=$1 seconds=$2
 shift 2
-case "$target" in scene|hand|config|mesh|grasp_file|raw_rows) ;; *) echo "fuzz: unknown TARGET '$target'" >&2; exit 2 ;; esac
+case "$target" in scene|hand|config|mesh|grasp_file|raw_rows) ;; *) usage_error "unknown TARGET '$target' (scene, hand, config, mesh, grasp_file or raw_rows)" ;; esac
 "$root/scripts/setup.sh" clang libclang-rt-14-dev
 build=${FUZZ_BUILD:-"$root/build-fuzz"}
 if [ ! -f "$build/CMakeCache.txt" ]; then

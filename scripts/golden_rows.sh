@@ -6,6 +6,9 @@
 # Usage: scripts/golden_rows.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/usage.sh"
+help_if_asked "$@"
+at_most 1 "$@"
 build=${1:-"$root/build"}
 "$root/scripts/build.sh" "$build"
 out=$(mktemp -d)

@@ -205,9 +205,13 @@ def preshapes(side):
 def main():
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "hands", "hrp3")
-    if len(sys.argv) > 2 or (len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help")):
+    if len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help"):
         print(__doc__.strip())
-        return 0 if len(sys.argv) == 2 else 2
+        return 0
+    if len(sys.argv) > 2 or out.startswith("-"):
+        print(f"make_hrp3_hands.py: takes at most one argument, OUT_DIR, got {' '.join(sys.argv[1:])!r}"
+              " (make_hrp3_hands.py --help says more)", file=sys.stderr)
+        return 2
     os.makedirs(out, exist_ok=True)
     for side in ("right", "left"):
         for name, text in ((f"hrp3_{side}.urdf", urdf(side)), (f"hrp3_{side}.yaml", sidecar(side)),

@@ -10,6 +10,9 @@
 # Needs Chromium (scripts/setup.sh installs it).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/usage.sh"
+help_if_asked "$@"
+at_most 1 "$@"
 out=${1:-"$root/docs/pictures"}
 graspsynth=${GRASPSYNTH:-"$root/build/apps/graspsynth"}
 export GRASPSYNTH=$graspsynth

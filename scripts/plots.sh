@@ -6,11 +6,13 @@
 #   scripts/plots.sh [DIR] [--pictures]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/usage.sh"
+help_if_asked "$@"
 dir="$root/results/full" pictures=
 for a in "$@"; do
   case "$a" in
     --pictures) pictures=1 ;;
-    -h|--help) sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -*) usage_error "unknown option '$a'" ;;
     *) dir=$a ;;
   esac
 done

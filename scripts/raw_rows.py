@@ -19,12 +19,21 @@ def mean_se(values):
     return mean, se
 
 
+def usage_error(message):
+    """One line on stderr naming the script, and exit status 2 (bad input)."""
+    name = os.path.basename(sys.argv[0])
+    print(f"{name}: {message} ({name} --help says more)", file=sys.stderr)
+    sys.exit(2)
+
+
 def raw_files(dirs):
     """The raw-row files (plain or xz) of bench directories; exits with a message for a directory
     that does not exist."""
     for d in dirs:
+        if d.startswith("-"):
+            usage_error(f"unknown option '{d}'")
         if not os.path.isdir(d):
-            sys.exit(f"{d}: no such directory (expected a bench's output folder with raw-K-of-N.csv)")
+            usage_error(f"{d}: no such directory (expected a bench's output folder with raw-K-of-N.csv)")
     return [f for d in dirs for f in sorted(glob.glob(f"{d}/raw-*-of-*.csv") + glob.glob(f"{d}/raw-*-of-*.csv.xz"))]
 
 

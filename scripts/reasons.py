@@ -8,18 +8,20 @@ import csv
 import sys
 from collections import Counter, defaultdict
 
-from raw_rows import open_text, raw_files
+from raw_rows import open_text, raw_files, usage_error
 
 REASONS = ["ok", "not_force_closure", "too_few_contacts", "start_in_collision", "obstacle_collision", "no_candidate", "error"]
 
 
 def main():
-    if len(sys.argv) < 2 or sys.argv[1] in ("-h", "--help"):
+    if len(sys.argv) >= 2 and sys.argv[1] in ("-h", "--help"):
         print(__doc__.strip())
-        sys.exit(0 if len(sys.argv) >= 2 else 2)
+        sys.exit(0)
+    if len(sys.argv) < 2:
+        usage_error("usage: scripts/reasons.py DIR [DIR...]")
     files = raw_files(sys.argv[1:])
     if not files:
-        sys.exit("reasons.py: no raw rows (raw-K-of-N.csv[.xz]) in " + ", ".join(sys.argv[1:]))
+        usage_error("no raw rows (raw-K-of-N.csv[.xz]) in " + ", ".join(sys.argv[1:]))
     counts = defaultdict(Counter)
     for f in files:
         with open_text(f) as fh:

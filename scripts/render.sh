@@ -13,7 +13,10 @@
 # Environment: GRASPSYNTH (default build/apps/graspsynth), CHROMIUM (default chromium).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+. "$root/scripts/usage.sh"
+help_if_asked "$@"
+usage() { usage_error "usage: scripts/render.sh PAGE.html OUT.png [options], or SCENE.yaml GRASPS.json OUT.png [options]"; }
+value() { [ "$1" -ge 2 ] || usage_error "$2 needs a value"; }
 [ $# -ge 2 ] || usage
 page= out= view=iso grasp= sheet= hide=panel size=1000x700 samples=
 if [[ "$1" == *.html ]]; then
@@ -24,13 +27,13 @@ else
 fi
 while [ $# -gt 0 ]; do
   case "$1" in
-    --view) view=${2:?--view needs a value}; shift 2 ;;
-    --grasp) grasp=${2:?--grasp needs a rank}; shift 2 ;;
+    --view) value $# "$1"; view=$2; shift 2 ;;
+    --grasp) value $# "$1"; grasp=$2; shift 2 ;;
     --sheet) sheet=1; shift ;;
-    --hide) hide="panel,${2:?--hide needs a list}"; shift 2 ;;
-    --size) size=${2:?--size needs WxH}; shift 2 ;;
-    --samples) samples=${2:?--samples needs concm or cylcm}; shift 2 ;;
-    *) echo "render.sh: unknown option '$1'" >&2; usage ;;
+    --hide) value $# "$1"; hide="panel,$2"; shift 2 ;;
+    --size) value $# "$1"; size=$2; shift 2 ;;
+    --samples) value $# "$1"; samples=$2; shift 2 ;;
+    *) usage_error "unknown option '$1'" ;;
   esac
 done
 case "$view" in iso|front|top|approach) ;; *) echo "render.sh: --view '$view' is not one of iso, front, top, approach" >&2; exit 2 ;; esac

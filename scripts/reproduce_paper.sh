@@ -15,13 +15,23 @@
 # scripts/parallel_bench.sh spread the same shards over machines, merged by `graspsynth tables`.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/usage.sh"
+help_if_asked "$@"
 build=${BUILD:-"$root/build"}
 out=${OUT:-"$root/results/full/bench"}
 shards=${SHARDS:-$(nproc)}
 split=${SPLIT:-final}
 protocol=${PROTOCOL:-"$root/configs/protocol.yaml"}
 results=${RESULTS:-"$root/results/full"}
+# The extra options go to every shard's bench: let the bench reject a bad one first, with one
+# line (bench stops at an unknown option before it reads the --help after it).
+check_options() {
+  local message
+  message=$("$build/apps/graspsynth" bench "$@" --help 2>&1 >/dev/null | head -n 1) || usage_error "${message:-bad bench options}"
+}
+[ $# -gt 0 ] && [ -x "$build/apps/graspsynth" ] && check_options "$@"
 "$root/scripts/build.sh" "$build" >/dev/null
+[ $# -gt 0 ] && check_options "$@"
 start=$(date +%s)
 pids=()
 for k in $(seq 1 "$shards"); do

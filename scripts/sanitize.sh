@@ -16,7 +16,9 @@
 # third-party libraries not built with the sanitizers only, each with its reason.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-[ $# -ge 1 ] || { sed -n 2,12p "$0" >&2; exit 2; }
+. "$root/scripts/usage.sh"
+help_if_asked "$@"
+[ $# -ge 1 ] || usage_error "usage: scripts/sanitize.sh asan|tsan|ci|fast [ctest options...]"
 mode=$1
 shift
 supp="$root/tests/sanitizers"
@@ -40,7 +42,7 @@ case "$mode" in
     flags="-fsanitize=thread"
     export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp}
     ;;
-  *) echo "sanitize: expected asan, tsan, ci or fast, got '$mode'" >&2; exit 2 ;;
+  *) usage_error "expected asan, tsan, ci or fast, got '$mode'" ;;
 esac
 "$root/scripts/setup.sh"
 if [ ! -f "$build/CMakeCache.txt" ]; then

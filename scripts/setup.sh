@@ -3,6 +3,9 @@
 # already installed it does nothing and returns at once.
 # Usage: scripts/setup.sh [EXTRA PACKAGE...]   (scripts/fuzz.sh adds clang and its fuzzer runtime)
 set -euo pipefail
+. "$(dirname "$0")/usage.sh"
+help_if_asked "$@"
+for a in "$@"; do [[ $a == -* ]] && usage_error "unknown option '$a' (the arguments are extra Debian packages)"; done
 
 packages=(
   cmake g++ make pkg-config

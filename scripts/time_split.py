@@ -12,13 +12,18 @@ import csv
 import sys
 from collections import defaultdict
 
-from raw_rows import open_text, raw_files
+from raw_rows import open_text, raw_files, usage_error
 
 
 def main():
+    if len(sys.argv) >= 2 and sys.argv[1] in ("-h", "--help"):
+        print(__doc__.strip())
+        sys.exit(0)
     if len(sys.argv) < 2:
-        sys.exit(__doc__)
+        usage_error("usage: scripts/time_split.py DIR [DIR...]")
     files = raw_files(sys.argv[1:])
+    if not files:
+        usage_error("no raw rows (raw-K-of-N.csv[.xz]) in " + ", ".join(sys.argv[1:]))
     maps, search, validation, grasps, runs = (defaultdict(float), defaultdict(float), defaultdict(float),
                                               defaultdict(int), defaultdict(int))
     seen_scene, seen_run = set(), set()

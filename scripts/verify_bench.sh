@@ -8,9 +8,12 @@
 #   scripts/verify_bench.sh results/test-reduced results/test-reduced/bench/*-of-* -- --threads 2
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/usage.sh"
+help_if_asked "$@"
 build=${BUILD_DIR:-"$root/build"}
-[ $# -ge 2 ] || { echo "usage: scripts/verify_bench.sh OUT DIR... [-- VERIFY OPTIONS]" >&2; exit 2; }
+[ $# -ge 2 ] || usage_error "usage: scripts/verify_bench.sh OUT DIR... [-- VERIFY OPTIONS]"
 out=$1; shift
+[[ $out == -* ]] && usage_error "unknown option '$out'"
 dirs=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do dirs+=("$1"); shift; done
 [ "${1:-}" = "--" ] && shift

@@ -98,6 +98,12 @@ add_test(NAME kill_resume_test
           ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_work --trials 2)
 set_tests_properties(kill_resume_test PROPERTIES TIMEOUT 600 COST 1500)
 
+# Every script in scripts/: --help exits 0, an unknown option exits 2 with one message, and
+# neither writes a file nor starts work.
+add_test(NAME scripts_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/scripts_test.py ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(scripts_test PROPERTIES TIMEOUT 600)
+
 # cmake --install into a temporary prefix: the installed binary finds its data there.
 add_test(NAME install_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/install_test.sh ${CMAKE_BINARY_DIR}
                                    ${CMAKE_CURRENT_BINARY_DIR}/install_work)
