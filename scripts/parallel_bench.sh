@@ -28,6 +28,10 @@ options=() popts=()
 while [ $# -gt 0 ] && [ "$1" != -- ]; do options+=("$1"); shift; done
 [ $# -gt 0 ] && { shift; popts=("$@"); }
 [ ${#options[@]} -gt 0 ] || options=(--protocol "$root/configs/protocol.yaml" --params "$root/configs/glpk.yaml")
+# A bad bench option stops here, with the bench's one line, before any shard starts (the bench
+# stops at an unknown option before it reads the --help after it).
+message=$("$bin" bench --threads 1 "${options[@]}" --shard "1/$shards" --help 2>&1 >/dev/null | head -n 1) ||
+  fail "${message:-bad bench options}"
 mkdir -p "$out"
 out=$(cd "$out" && pwd)  # absolute, the same on every host
 # -q quotes every word, so options with spaces survive; {} is the shard number.

@@ -23,15 +23,17 @@ shards=${SHARDS:-$(nproc)}
 split=${SPLIT:-final}
 protocol=${PROTOCOL:-"$root/configs/protocol.yaml"}
 results=${RESULTS:-"$root/results/full"}
-# The extra options go to every shard's bench: let the bench reject a bad one first, with one
-# line (bench stops at an unknown option before it reads the --help after it).
+# The extra options go to every shard's bench: let the bench reject a bad one first, with the
+# shards' own options, in one line (it stops at an unknown option before the --help after it);
+# with the build there is, before building (no work for a typo), and again with the new build.
 check_options() {
   local message
-  message=$("$build/apps/graspsynth" bench "$@" --help 2>&1 >/dev/null | head -n 1) || usage_error "${message:-bad bench options}"
+  message=$("$build/apps/graspsynth" bench --protocol "$protocol" --split "$split" --threads 1 --shard "1/$shards" \
+    --params "$root/configs/glpk.yaml" "$@" --help 2>&1 >/dev/null | head -n 1) || usage_error "${message:-bad bench options}"
 }
-[ $# -gt 0 ] && [ -x "$build/apps/graspsynth" ] && check_options "$@"
+if [ $# -gt 0 ] && [ -x "$build/apps/graspsynth" ]; then check_options "$@"; fi
 "$root/scripts/build.sh" "$build" >/dev/null
-[ $# -gt 0 ] && check_options "$@"
+if [ $# -gt 0 ]; then check_options "$@"; fi
 start=$(date +%s)
 pids=()
 for k in $(seq 1 "$shards"); do

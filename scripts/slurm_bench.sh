@@ -14,7 +14,7 @@
 set -euo pipefail
 usage="usage: sbatch --array=1-N scripts/slurm_bench.sh N OUT [bench options...]"
 if [ "${1:-}" = -h ] || [ "${1:-}" = --help ]; then
-  sed -n '2,10s/^# \{0,1\}//p' "${GRASPSYNTH_ROOT:-$(dirname "$0")/..}/scripts/slurm_bench.sh" 2>/dev/null || true
+  sed -n '2,10s/^# \{0,1\}//p' "$0"
   echo "$usage"
   exit 0
 fi

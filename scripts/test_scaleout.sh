@@ -4,7 +4,7 @@
 # from a temporary folder, stopped at the end) and as 3 shards by scripts/parallel_bench.sh
 # (GNU parallel); each merge must give the one-process tables byte for byte, Table IV's timings
 # aside. Installs slurm-wlm, munge and parallel (scripts/setup.sh) and builds if needed.
-# About 2 minutes on 2 cores. Exit 0 when both merges match, 1 when one does not.
+# About a minute on 2 cores, with the build done. Exit 0 when both merges match, 1 when one does not.
 # Usage: scripts/test_scaleout.sh [--only slurm|parallel] [--keep]   (--keep: leave the folder)
 set -euo pipefail
 usage="usage: scripts/test_scaleout.sh [--only slurm|parallel] [--keep]"
@@ -26,13 +26,18 @@ bin="$root/build/apps/graspsynth"
 
 work=$(mktemp -d /tmp/graspsynth-scaleout.XXXXXX)
 chmod 755 "$work"  # munged wants its socket's folder searchable by all
-pids=()
 cleanup() {
   if [ -f "$work/slurm.conf" ]; then
-    for f in "$work/slurmd.pid" "$work/slurmctld.pid"; do [ -f "$f" ] && kill "$(cat "$f")" 2>/dev/null || true; done
+    SLURM_CONF="$work/slurm.conf" scancel --user="$(id -un)" >/dev/null 2>&1 || true  # an interrupted test's jobs
+    for f in "$work/slurmd.pid" "$work/slurmctld.pid"; do
+      [ -f "$f" ] || continue
+      local pid; pid=$(cat "$f")
+      kill "$pid" 2>/dev/null || true
+      for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done  # it saves its state first
+    done
   fi
-  [ -S "$work/munge/socket" ] && munged --stop --socket="$work/munge/socket" >/dev/null 2>&1 || true
-  if [ "$keep" = 1 ]; then echo "test_scaleout.sh: kept $work" >&2; else rm -rf "$work"; fi
+  if [ -S "$work/munge/socket" ]; then munged --stop --socket="$work/munge/socket" >/dev/null 2>&1 || true; fi
+  if [ "$keep" = 1 ]; then echo "test_scaleout.sh: kept $work" >&2; else rm -rf "$work" 2>/dev/null || true; fi
 }
 trap cleanup EXIT
 
@@ -108,7 +113,7 @@ CONF
     "$bin" tables "$work"/slurm/*-of-3 --out "$work/slurm-tables" >"$work/slurm-tables.log" 2>&1
     same_tables "slurm (sbatch --array=1-3)" "$work/slurm-tables"
   else
-    echo "FAIL slurm: a task failed:" >&2; tail -n 5 "$work"/slurm-*.log >&2; status=1
+    echo "FAIL slurm: a task failed:" >&2; tail -n 5 "$work"/slurm-*.log >&2 || true; status=1
   fi
 fi
 

@@ -39,13 +39,15 @@ def scripts(source):
     for path in sorted((source / "scripts").iterdir()):
         if path.suffix == ".sh" and path.name != "usage.sh":  # usage.sh is sourced, not run
             yield path, ["bash", str(path)]
-        elif path.suffix == ".py" and 'if __name__ == "__main__"' in path.read_text():  # not the modules
+        elif path.suffix == ".py" and path.read_text().startswith("#!"):  # the programs, not the modules
             yield path, [sys.executable, str(path)]
 
 
 def main():
     source, build = pathlib.Path(sys.argv[1]).resolve(), pathlib.Path(sys.argv[2]).resolve()
-    env = dict(os.environ, BUILD=str(build), BUILD_DIR=str(build), GRASPSYNTH=str(build / "apps" / "graspsynth"))
+    # No bytecode caches: a script importing its neighbours must not write into scripts/.
+    env = dict(os.environ, BUILD=str(build), BUILD_DIR=str(build), GRASPSYNTH=str(build / "apps" / "graspsynth"),
+               PYTHONDONTWRITEBYTECODE="1")
     before = tree_state(source)
     failures, checked = [], 0
     for path, command in scripts(source):
