@@ -6,10 +6,10 @@
 #   scripts/reproduce_paper.sh [extra graspsynth bench options...]
 # Environment: SHARDS (default nproc), OUT (default results/full/bench), BUILD (default build),
 # SPLIT (default final: the protocol's split whose scenes no choice saw, configs/protocol.yaml),
-# PROTOCOL (default configs/protocol.yaml; configs/protocol-shadow.yaml is the Shadow hand's) and
-# RESULTS (where the tables go, default results/full), e.g. for the Shadow hand:
-#   PROTOCOL=configs/protocol-shadow.yaml OUT=results/full-shadow/bench RESULTS=results/full-shadow scripts/reproduce_paper.sh
-# The committed raw rows are xz-compressed (their CSV is ~70 MB): `xz -dk results/full/bench/*/*.xz`
+# PROTOCOL (default configs/protocol.yaml; another hand's protocol file runs the same way) and
+# RESULTS (where the tables go, default results/full), e.g. for a protocol of your own:
+#   PROTOCOL=my-protocol.yaml OUT=results/mine/bench RESULTS=results/mine scripts/reproduce_paper.sh
+# The committed raw rows are xz-compressed (their CSV is ~260 MB): `xz -dk results/full/bench/*/*.xz`
 # before resuming or re-tabulating them.
 # The full protocol (configs/protocol.yaml) takes hours on 2 cores; scripts/slurm_bench.sh and
 # scripts/parallel_bench.sh spread the same shards over machines, merged by `graspsynth tables`.
