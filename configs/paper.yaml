@@ -28,6 +28,9 @@ cost:
                                     # within gamma) or radius (every object sample within gamma, counted once)
   fit_set: min                      # which hand samples F averages: min (the fingertips' mean or all samples',
                                     # the smaller) or all (all samples only: no fingertip-only fit)
+  penetration_weight: 0             # weight in C of the hand's depth in the object, over every link's whole
+                                    # collision surface (0, the paper's: not counted)
+  penetration_tolerance: 0.001      # m; depth that penetration_weight does not count
 ga:
   population: 160                   # individuals per generation (= seeds)
   parent_fraction: 0.5              # best 50 % kept as parents

@@ -37,7 +37,7 @@ DirectedPoints HandSamples::DistalPoints() const {
   return out;
 }
 
-HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const SamplingParams& params) {
+HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const SamplingParams& params, HandSide side) {
   const KinematicModel& m = hand.model();
   const std::vector<Eigen::Isometry3d> X_HL = hand.LinkPosesInHand(q);
   const std::vector<int> distal_links = hand.DistalLinks();
@@ -109,7 +109,7 @@ HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const 
     for (const DirectedPoint& dp : local) {
       DirectedPoint h{part.X_HP * dp.p, part.X_HP.linear() * dp.n};
       // On the grasping side: facing the way this point moves as the hand closes?
-      if (h.n.dot(closing_direction(part.link, h.p)) < cos_facing) continue;
+      if (side == HandSide::kGrasping && h.n.dot(closing_direction(part.link, h.p)) < cos_facing) continue;
       // Buried inside another part of the hand (where parts overlap)?
       bool buried = false;
       for (size_t o = 0; o < parts.size() && !buried; ++o) buried = o != k && parts[o].Buries(h.p, 5e-4);

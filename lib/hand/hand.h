@@ -196,7 +196,11 @@ struct HandSamples {
 /// side when its normal is within `params.hand_facing_angle` of the direction the point moves
 /// as the hand closes (every closing joint turning its closing way); for links no closing joint
 /// moves (the palm), of the approach direction. Deterministic (seeded by `params.sampling_seed`).
-HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const SamplingParams& params);
+/// With HandSide::kWhole every side is kept (the cost's penetration probes): the same points
+/// and more, still without the buried ones.
+enum class HandSide { kGrasping, kWhole };
+HandSamples SampleHandSurface(const Hand& hand, const Eigen::VectorXd& q, const SamplingParams& params,
+                              HandSide side = HandSide::kGrasping);
 
 /// The force-closure test's options from the parameters (the one conversion, for admissibility
 /// and validation alike).

@@ -30,6 +30,9 @@ SceneModels PrepareScene(const Scene& scene, int threads) {
   if (hand.is_pair()) cost.fit_set = "all";
   m.cost = std::make_unique<CostModel>(m.samples.combined, m.maps.unsafe, std::move(hand_samples),
                                        hand.WristCylinders(m.preshape_q), cost, m.samples.surface.size());
+  if (cost.penetration_weight > 0) {
+    m.cost->SetPenetrationProbes(SampleHandSurface(hand, m.preshape_q, params.sampling, HandSide::kWhole).points);
+  }
   for (const DirectedPoint& s : m.samples.surface) m.object_centroid += s.p;
   m.object_centroid /= static_cast<double>(std::max<size_t>(1, m.samples.surface.size()));
   for (const Eigen::Vector3d& v : scene.object.geometry->surface.vertices) {

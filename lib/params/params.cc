@@ -45,6 +45,10 @@ void ForEachParam(Params& p, const std::function<void(const ParamField&)>& visit
          "which object samples S counts: each match within gamma, or all within gamma"});
   visit({"cost", "fit_set", &p.cost.fit_set, {}, {"min", "all"},
          "which hand samples F averages: the smaller of the fingertips' and all, or all"});
+  visit({"cost", "penetration_weight", &p.cost.penetration_weight, nonneg, {},
+         "weight of the hand's depth in the object, over every link's whole surface (0: off)"});
+  visit({"cost", "penetration_tolerance", &p.cost.penetration_tolerance, nonneg, {},
+         "m; depth in the object that penetration_weight does not count"});
 
   visit({"ga", "population", &p.ga.population, Range{2, 1e6}, {}, "individuals per generation"});
   visit({"ga", "parent_fraction", &p.ga.parent_fraction, unit_open, {}, "fraction kept as parents"});

@@ -66,6 +66,12 @@ struct CostParams {
   /// pose whose fingertips touch while the palm hangs in the air or sits in the object costs as
   /// much as its whole hand's misfit).
   std::string fit_set{"min"};
+  /// Weight in C of how deep the hand reaches into the object: the deepest of samples over the
+  /// whole collision surface of every link (not only the grasping side that F uses) below the
+  /// object's true surface, beyond `penetration_tolerance`, in m. 0 (the paper's): not counted,
+  /// and the whole-surface samples are not made.
+  double penetration_weight{0};
+  double penetration_tolerance{0.001};  ///< m; depth counted by penetration_weight only beyond this
 };
 
 /// The genetic algorithm (SPEC §3.5).

@@ -137,6 +137,7 @@ CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, Ha
   const double a = params_.direction_weight;
   index_ = std::make_unique<Index>(object_samples_, object_samples_.size(), a);
   surface_count = std::min(surface_count, object_samples_.size());
+  surface_samples_ = surface_count > 0 ? surface_count : object_samples_.size();
   if (params_.hull_matches == "fixed_part" && surface_count < object_samples_.size() && surface_count > 0) {
     surface_index_ = std::make_unique<Index>(object_samples_, surface_count, a);
     surface_count_ = surface_count;
@@ -183,6 +184,18 @@ int CostModel::Match(size_t i, const Eigen::Vector3d& p, const Eigen::Vector3d& 
 }
 
 CostTerms CostModel::Fit(const Hpo& hpo, double cutoff) const {
+  CostTerms terms = FitTerms(hpo, cutoff);
+  AddPenetration(hpo, &terms);
+  return terms;
+}
+
+void CostModel::AddPenetration(const Hpo& hpo, CostTerms* terms) const {
+  if (terms->cut || !probe_index_ || params_.penetration_weight <= 0) return;
+  terms->penetration = Penetration(hpo.Pose());
+  if (terms->penetration > 0) terms->cost += params_.penetration_weight * terms->penetration;
+}
+
+CostTerms CostModel::FitTerms(const Hpo& hpo, double cutoff) const {
   const Eigen::Isometry3d X_WH = hpo.Pose();
   const Eigen::Matrix3d R = X_WH.linear();
   double sum_all = 0, sum_distal = 0;
@@ -264,6 +277,26 @@ CostTerms CostModel::Fit(const Hpo& hpo, double cutoff) const {
   return terms;
 }
 
+void CostModel::SetPenetrationProbes(DirectedPoints probes) {
+  probes_ = std::move(probes);
+  probe_index_.reset();
+  if (probes_.empty()) return;
+  // Position only (no direction term): how deep a point is does not depend on which way it faces.
+  probe_index_ = std::make_unique<Index>(object_samples_, surface_samples_, 0.0);
+}
+
+double CostModel::Penetration(const Eigen::Isometry3d& X_WH) const {
+  double deepest = 0;
+  uint32_t warm = Index::kNone;  // consecutive probes are neighbours on the hand
+  for (const DirectedPoint& probe : probes_) {
+    const Eigen::Vector3d p_W = X_WH * probe.p;
+    double distance = 0;
+    const DirectedPoint& o = object_samples_[probe_index_->Nearest(p_W, Eigen::Vector3d::Zero(), 0.0, &distance, &warm)];
+    deepest = std::max(deepest, (o.p - p_W).dot(o.n));
+  }
+  return std::max(0.0, deepest - params_.penetration_tolerance);
+}
+
 CostTerms CostModel::Evaluate(const Hpo& hpo, ContactQuery& query, double cutoff) const {
   // X first: a blocked approach makes the rest irrelevant (F and S are left NaN, not computed).
   // Against the obstacles' collision pieces, an outer bound of their surfaces: a cylinder in the
@@ -308,8 +341,11 @@ Candidate CostModel::Assess(const Hpo& hpo, ContactQuery& query, double cutoff) 
   if (query.MaxPenetration(*cylinder_shape_, hpo.Pose(), BodyFilter::kObstacles, Against::kPieces) > 0) {
     return {hpo, Blocked(0)};
   }
-  const CostTerms at_pose = Fit(hpo);
-  if (at_pose.depth <= 0) return {hpo, at_pose};
+  CostTerms at_pose = FitTerms(hpo);  // P only where the candidate ends up
+  if (at_pose.depth <= 0) {
+    AddPenetration(hpo, &at_pose);
+    return {hpo, at_pose};
+  }
   // Refinement (c) will back the hand out of the object: evaluate it where it will be.
   if (!PathClear(hpo, at_pose.depth, query)) return {hpo, Blocked(at_pose.depth)};
   Hpo moved = hpo;

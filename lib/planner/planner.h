@@ -35,10 +35,12 @@ struct CostTerms {
   double safety{0};       ///< S, unsafe matched object samples within γ, or with safety_set "radius" every
                           ///< unsafe object sample within γ of the set's hand samples (NaN when X = 0)
   double approach{1};     ///< X, 0 when the fixed part's cylinder meets an obstacle
-  double cost{0};         ///< C = (F + ζ·S) / X (+inf when X = 0)
+  double cost{0};         ///< C = (F + ζ·S + w·P) / X (+inf when X = 0; w·P only with cost.penetration_weight)
   bool distal_set{false}; ///< F (and S) came from the fingertip samples, not all samples
   double depth{0};        ///< m; deepest hand sample below its matched object sample's surface
                           ///< (along that sample's normal): the back-off refinement is expected to need
+  double penetration{0};  ///< m; P, the deepest whole-surface probe below the object's true surface
+                          ///< beyond cost.penetration_tolerance (0 without probes)
   /// The evaluation stopped once C was known to be at least the cutoff it was given (Assess with
   /// a cutoff): `cost` is then that lower bound, F, S and depth are NaN.
   bool cut{false};
@@ -79,6 +81,12 @@ class CostModel {
   /// The same, but it may stop as soon as C is known to be at least `cutoff` (the terms say `cut`,
   /// with the lower bound as cost); a candidate below the cutoff is exactly Assess's.
   Candidate Assess(const Hpo& hpo, ContactQuery& query, double cutoff) const;
+  /// Probes over the hand's whole collision surface at the preshape, in H (SampleHandSurface with
+  /// HandSide::kWhole): with cost.penetration_weight > 0, C counts the deepest of them below the
+  /// object's true surface (CostTerms::penetration). Call before the model is shared.
+  void SetPenetrationProbes(DirectedPoints probes);
+  const DirectedPoints& penetration_probes() const { return probes_; }
+
   /// The fit part only (no X test), for tests and snap; with a cutoff, as Assess's.
   CostTerms Fit(const Hpo& hpo, double cutoff = std::numeric_limits<double>::infinity()) const;
 
@@ -119,7 +127,16 @@ class CostModel {
   std::unique_ptr<Index> index_;          ///< over every object sample
   std::unique_ptr<Index> surface_index_;  ///< over the surface samples, when hull matches are the fixed part's
   size_t surface_count_{SIZE_MAX};        ///< how many object samples are on the true surface (with surface_index_)
+  size_t surface_samples_{0};             ///< how many object samples are on the true surface (always)
   std::unique_ptr<Index> unsafe_index_;   ///< over the unsafe object samples, when S counts all within γ
+  DirectedPoints probes_;                 ///< SetPenetrationProbes's, in H
+  std::unique_ptr<Index> probe_index_;    ///< over the surface samples by position only, with probes_
+  /// P at a pose: the deepest probe below the true surface beyond the tolerance (probe_index_ set).
+  double Penetration(const Eigen::Isometry3d& X_WH) const;
+  /// F, S and the depth, without P; Fit is this plus AddPenetration.
+  CostTerms FitTerms(const Hpo& hpo, double cutoff = std::numeric_limits<double>::infinity()) const;
+  /// Adds P (and w·P to C) to terms of `hpo` that were not cut, when probes are set and weighted.
+  void AddPenetration(const Hpo& hpo, CostTerms* terms) const;
   std::unique_ptr<CollisionShape> cylinder_shape_;
   // The string options, read once (every cost evaluation branches on them).
   bool fingertip_fit_{true};   ///< fit_set "min": the fingertips' mean may stand for F

@@ -298,5 +298,28 @@ TEST(HandSamples, SpacingDirectionsAndDeterminism) {
   }
 }
 
+TEST(HandSamples, TheWholeSurfaceHoldsTheGraspingSideAndTheBackOfEveryLink) {
+  Diagnostics d;
+  auto hand = Hand::Load(SourceDir() / "hands/barrett/barrett.yaml", d);
+  ASSERT_TRUE(hand.has_value());
+  const Params params;
+  const Eigen::VectorXd q = hand->Configuration(*hand->FindPreshape("mug"));
+  const HandSamples grasping = SampleHandSurface(*hand, q, params.sampling);
+  const HandSamples whole = SampleHandSurface(*hand, q, params.sampling, HandSide::kWhole);
+  // The same draws, fewer dropped: the grasping side's points are the whole set's, in order.
+  size_t k = 0;
+  for (const DirectedPoint& w : whole.points) {
+    if (k < grasping.points.size() && w.p == grasping.points[k].p) ++k;
+  }
+  EXPECT_EQ(k, grasping.points.size());
+  EXPECT_GT(whole.points.size(), 2 * grasping.points.size());
+  // The palm's back (normal against the approach) is in the whole set only.
+  const int palm = hand->model().LinkIndex("palm");
+  int back = 0;
+  for (size_t i = 0; i < whole.points.size(); ++i) back += whole.link[i] == palm && whole.points[i].n.z() < -0.9;
+  EXPECT_GT(back, 20);
+  for (size_t i = 0; i < grasping.points.size(); ++i) EXPECT_FALSE(grasping.link[i] == palm && grasping.points[i].n.z() < -0.9);
+}
+
 }  // namespace
 }  // namespace graspsynth

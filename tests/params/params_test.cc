@@ -166,6 +166,8 @@ Params Unusual() {
   p.cost.fit_set = "all";
   p.cost.approach_check = "backoff";
   p.cost.fit_at = "backoff";
+  p.cost.penetration_weight = 0.75;
+  p.cost.penetration_tolerance = 1.0 / 9.0;
   p.ga.population = 1000000;
   p.ga.parent_fraction = 1;
   p.ga.mutation_probability = 0;

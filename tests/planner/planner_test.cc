@@ -298,6 +298,43 @@ TEST(CostModel, DepthIsTheDeepestHandSampleBelowItsMatchedSurface) {
   EXPECT_LE(model.Fit(c.hpo).depth, 0.0);
 }
 
+TEST(CostModel, PenetrationIsTheDeepestProbeBelowTheTrueSurfaceBeyondTheTolerance) {
+  PlaneCase c;
+  const size_t surface = c.object.size();
+  // Convex-hull samples 30 mm above the plane's x >= 20 mm half: probes below them are not in the
+  // object, which is below the plane.
+  for (int i = 2; i <= 5; ++i) c.object.push_back(Dp({0.01 * i, 0, 0.03}, {0, 0, 1}));
+  const HandSamples hand = MakeHand({Dp({0, 0, 0.005}, {0, 0, 1})}, {false});
+  // Probes in H (whose +z is world -z): with H 5 mm above the plane, 7 mm and 3 mm below it, and
+  // one 20 mm above it, 10 mm under the hull samples (counted, 9 mm, if they were the object's).
+  const DirectedPoints probes{Dp({0.01, 0, 0.012}, {1, 0, 0}), Dp({-0.02, 0, 0.008}, {0, 1, 0}),
+                              Dp({0.03, 0, -0.015}, {0, 0, -1})};
+  CostParams params;
+  params.penetration_weight = 2;
+  params.penetration_tolerance = 0.001;
+  CostModel model(c.object, std::vector<char>(c.object.size(), 0), hand, kCylinder, params, surface);
+  c.hpo.p = Eigen::Vector3d(0, 0, 0.005);
+  const CostTerms without = model.Fit(c.hpo);  // no probes yet: not counted
+  EXPECT_EQ(without.penetration, 0.0);
+  EXPECT_EQ(without.cost, without.fit);
+  model.SetPenetrationProbes(probes);
+  const CostTerms with = model.Fit(c.hpo);
+  EXPECT_NEAR(with.penetration, 0.007 - 0.001, 1e-12);
+  EXPECT_NEAR(with.cost, with.fit + 2 * 0.006, 1e-12);
+  EXPECT_EQ(with.fit, without.fit);  // F is the grasping side's alone
+  c.hpo.p.z() = 0.0115;  // the deepest probe 0.5 mm below the plane: within the tolerance
+  EXPECT_EQ(model.Fit(c.hpo).penetration, 0.0);
+  c.hpo.p.z() = 0.0095;  // 2.5 mm below: 1.5 mm beyond it
+  EXPECT_NEAR(model.Fit(c.hpo).penetration, 0.0015, 1e-12);
+  // A weight of 0 (the paper's) counts nothing, probes or not.
+  params.penetration_weight = 0;
+  CostModel off(c.object, std::vector<char>(c.object.size(), 0), hand, kCylinder, params, surface);
+  off.SetPenetrationProbes(probes);
+  c.hpo.p.z() = 0.005;
+  EXPECT_EQ(off.Fit(c.hpo).penetration, 0.0);
+  EXPECT_EQ(off.Fit(c.hpo).cost, off.Fit(c.hpo).fit);
+}
+
 TEST(CostModel, FitAtBackoffMovesTheCandidateWhereRefinementWillPutIt) {
   PlaneCase c;
   const HandSamples hand = MakeHand({Dp({0, 0, 0.012}, {0, 0, 1})}, {false});

@@ -161,7 +161,7 @@ TEST(Scene, ParamsOverridesAreStrict) {
   EXPECT_EQ(ok.scene->params.cost.match_radius, 0.03);
   const Loaded bad = LoadText(MugScene("", "params: {cost: {match_radius: 0.03, gama: 1}}\n"));
   EXPECT_FALSE(bad.scene.has_value());
-  EXPECT_NE(bad.messages.find("at 'params.cost.gama': unknown key 'gama' (expected one of: approach_check, direction_weight, fit_at, fit_set, hull_matches, match_radius, safety_set, safety_weight)"), std::string::npos)
+  EXPECT_NE(bad.messages.find("at 'params.cost.gama': unknown key 'gama' (expected one of: approach_check, direction_weight, fit_at, fit_set, hull_matches, match_radius, penetration_tolerance, penetration_weight, safety_set, safety_weight)"), std::string::npos)
       << bad.messages;
 }
 
