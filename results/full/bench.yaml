@@ -1,9 +1,9 @@
 # graspsynth bench context: what produced the raw rows beside it
 schema: graspsynth.bench/2
 tool: graspsynth 0.1.0
-git: ade1ed9dc47b
+git: 6744aed8e0d7
 build_type: Release
-dependencies: Eigen 3.4.0, Bullet 3.24, Ipopt 3.11.9, assimp 5.2.4, yaml-cpp 0.7.0, nlohmann-json 3.11.2
+dependencies: Eigen 3.4.0, Bullet 3.24, Ipopt 3.11.9, assimp 5.2.4, yaml-cpp 0.7.0, nlohmann-json 3.11.2, urdfdom 3.0.0, qhull 8.0.2, FCL 0.7.0, tinygltf 2.7.0, GLPK 5.0
 seed: 3
 split: final
 protocol:
@@ -85,3 +85,5 @@ params:
   baselines.primitive_standoffs: 2
   baselines.primitive_standoff_step: 0.025
   baselines.primitive_grasps: 300
+  two_handed.pair_normal_angle: 0.5235987756
+  two_handed.pair_width_tolerance: 0.1
