@@ -4,7 +4,7 @@
 # from a temporary folder, stopped at the end) and as 3 shards by scripts/parallel_bench.sh
 # (GNU parallel); each merge must give the one-process tables byte for byte, Table IV's timings
 # aside. Installs slurm-wlm, munge and parallel (scripts/setup.sh) and builds if needed.
-# About a minute on 2 cores, with the build done. Exit 0 when both merges match, 1 when one does not.
+# About 30 seconds on 2 cores, with the build done. Exit 0 when both merges match, 1 when one does not.
 # Usage: scripts/test_scaleout.sh [--only slurm|parallel] [--keep]   (--keep: leave the folder)
 set -euo pipefail
 usage="usage: scripts/test_scaleout.sh [--only slurm|parallel] [--keep]"
