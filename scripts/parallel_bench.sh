@@ -9,29 +9,22 @@
 # host needs this repository, built, at the same path, and OUT on a shared file system.
 # scripts/test_scaleout.sh runs this and checks the merged tables.
 set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/usage.sh"
+help_if_asked "$@"
 usage="usage: scripts/parallel_bench.sh N OUT [bench options...] [-- parallel options...]"
-if [ "${1:-}" = -h ] || [ "${1:-}" = --help ]; then
-  sed -n '2,10s/^# \{0,1\}//p' "$0"
-  echo "$usage"
-  exit 0
-fi
-fail() { echo "parallel_bench.sh: $*" >&2; exit 2; }
-[ $# -ge 2 ] || fail "$usage"
+[ $# -ge 2 ] || usage_error "$usage"
 shards=$1 out=$2
 shift 2
-[[ $shards =~ ^[1-9][0-9]*$ ]] || fail "N '$shards' is not a positive whole number ($usage)"
-command -v parallel >/dev/null || fail "GNU parallel is not installed (scripts/setup.sh parallel)"
-root=$(cd "$(dirname "$0")/.." && pwd)
+[[ $shards =~ ^[1-9][0-9]*$ ]] || usage_error "N '$shards' is not a positive whole number ($usage)"
+command -v parallel >/dev/null || usage_error "GNU parallel is not installed (scripts/setup.sh parallel)"
 bin="$root/build/apps/graspsynth"
-[ -x "$bin" ] || fail "no $bin: build first (scripts/build.sh)"
+[ -x "$bin" ] || usage_error "no $bin: build first (scripts/build.sh)"
 options=() popts=()
 while [ $# -gt 0 ] && [ "$1" != -- ]; do options+=("$1"); shift; done
 [ $# -gt 0 ] && { shift; popts=("$@"); }
 [ ${#options[@]} -gt 0 ] || options=(--protocol "$root/configs/protocol.yaml" --params "$root/configs/glpk.yaml")
-# A bad bench option stops here, with the bench's one line, before any shard starts (the bench
-# stops at an unknown option before it reads the --help after it).
-message=$("$bin" bench --threads 1 "${options[@]}" --shard "1/$shards" --help 2>&1 >/dev/null | head -n 1) ||
-  fail "${message:-bad bench options}"
+bench_options_ok "$bin" --threads 1 "${options[@]}" --shard "1/$shards"  # before any shard starts
 mkdir -p "$out"
 out=$(cd "$out" && pwd)  # absolute, the same on every host
 # -q quotes every word, so options with spaces survive; {} is the shard number.

@@ -24,12 +24,11 @@ split=${SPLIT:-final}
 protocol=${PROTOCOL:-"$root/configs/protocol.yaml"}
 results=${RESULTS:-"$root/results/full"}
 # The extra options go to every shard's bench: let the bench reject a bad one first, with the
-# shards' own options, in one line (it stops at an unknown option before the --help after it);
-# with the build there is, before building (no work for a typo), and again with the new build.
+# shards' own options; with the build there is, before building (no work for a typo), and again
+# with the new build.
 check_options() {
-  local message
-  message=$("$build/apps/graspsynth" bench --protocol "$protocol" --split "$split" --threads 1 --shard "1/$shards" \
-    --params "$root/configs/glpk.yaml" "$@" --help 2>&1 >/dev/null | head -n 1) || usage_error "${message:-bad bench options}"
+  bench_options_ok "$build/apps/graspsynth" --protocol "$protocol" --split "$split" --threads 1 --shard "1/$shards" \
+    --params "$root/configs/glpk.yaml" "$@"
 }
 if [ $# -gt 0 ] && [ -x "$build/apps/graspsynth" ]; then check_options "$@"; fi
 "$root/scripts/build.sh" "$build" >/dev/null

@@ -140,7 +140,6 @@ CostModel::CostModel(DirectedPoints object_samples, std::vector<char> unsafe, Ha
   surface_samples_ = surface_count > 0 ? surface_count : object_samples_.size();
   if (params_.hull_matches == "fixed_part" && surface_count < object_samples_.size() && surface_count > 0) {
     surface_index_ = std::make_unique<Index>(object_samples_, surface_count, a);
-    surface_count_ = surface_count;
   }
   if (params_.safety_set == "radius") {
     std::vector<uint32_t> chosen;
@@ -225,7 +224,7 @@ CostTerms CostModel::FitTerms(const Hpo& hpo, double cutoff) const {
       const bool fixed = !hand_samples_.fixed.empty() && hand_samples_.fixed[i];
       if (surface_index_ && !fixed) {
         near_all.erase(std::remove_if(near_all.begin() + before, near_all.end(),
-                                      [&](uint32_t o) { return o >= surface_count_; }),
+                                      [&](uint32_t o) { return o >= surface_samples_; }),
                        near_all.end());
       }
       if (hand_samples_.distal[i]) near_distal.insert(near_distal.end(), near_all.begin() + before, near_all.end());

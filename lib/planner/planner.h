@@ -85,7 +85,6 @@ class CostModel {
   /// HandSide::kWhole): with cost.penetration_weight > 0, C counts the deepest of them below the
   /// object's true surface (CostTerms::penetration). Call before the model is shared.
   void SetPenetrationProbes(DirectedPoints probes);
-  const DirectedPoints& penetration_probes() const { return probes_; }
 
   /// The fit part only (no X test), for tests and snap; with a cutoff, as Assess's.
   CostTerms Fit(const Hpo& hpo, double cutoff = std::numeric_limits<double>::infinity()) const;
@@ -126,8 +125,7 @@ class CostModel {
   CostParams params_;
   std::unique_ptr<Index> index_;          ///< over every object sample
   std::unique_ptr<Index> surface_index_;  ///< over the surface samples, when hull matches are the fixed part's
-  size_t surface_count_{SIZE_MAX};        ///< how many object samples are on the true surface (with surface_index_)
-  size_t surface_samples_{0};             ///< how many object samples are on the true surface (always)
+  size_t surface_samples_{0};             ///< how many object samples are on the true surface (the first ones)
   std::unique_ptr<Index> unsafe_index_;   ///< over the unsafe object samples, when S counts all within γ
   DirectedPoints probes_;                 ///< SetPenetrationProbes's, in H
   std::unique_ptr<Index> probe_index_;    ///< over the surface samples by position only, with probes_

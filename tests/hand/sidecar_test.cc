@@ -2,6 +2,8 @@
 // path and what was expected. And the bundled preshapes' admissibility.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "hand/hand.h"
 #include "util/test_util.h"
 
@@ -261,12 +263,21 @@ TEST(Admissibility, PaddleWithAllFingersSideBySideIsNot) {
   EXPECT_GE(a.fingertip_points, 6);
 }
 
-TEST(HandSamples, SpacingDirectionsAndDeterminism) {
-  Diagnostics d;
-  auto hand = Hand::Load(SourceDir() / "hands/barrett/barrett.yaml", d);
-  ASSERT_TRUE(hand.has_value());
+// The Barrett hand at its `mug` preshape, with the default parameters: its hand samples.
+class BarrettAtMug : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Diagnostics d;
+    hand = Hand::Load(SourceDir() / "hands/barrett/barrett.yaml", d);
+    ASSERT_TRUE(hand.has_value()) << d.FormatAll();
+    q = hand->Configuration(*hand->FindPreshape("mug"));
+  }
+  std::optional<Hand> hand;
+  Eigen::VectorXd q;
   const Params params;
-  const Eigen::VectorXd q = hand->Configuration(*hand->FindPreshape("mug"));
+};
+
+TEST_F(BarrettAtMug, SpacingDirectionsAndDeterminism) {
   const HandSamples a = SampleHandSurface(*hand, q, params.sampling);
   const HandSamples b = SampleHandSurface(*hand, q, params.sampling);
   ASSERT_EQ(a.points.size(), b.points.size());
@@ -298,12 +309,7 @@ TEST(HandSamples, SpacingDirectionsAndDeterminism) {
   }
 }
 
-TEST(HandSamples, TheWholeSurfaceHoldsTheGraspingSideAndTheBackOfEveryLink) {
-  Diagnostics d;
-  auto hand = Hand::Load(SourceDir() / "hands/barrett/barrett.yaml", d);
-  ASSERT_TRUE(hand.has_value());
-  const Params params;
-  const Eigen::VectorXd q = hand->Configuration(*hand->FindPreshape("mug"));
+TEST_F(BarrettAtMug, TheWholeSurfaceHoldsTheGraspingSideAndTheBackOfEveryLink) {
   const HandSamples grasping = SampleHandSurface(*hand, q, params.sampling);
   const HandSamples whole = SampleHandSurface(*hand, q, params.sampling, HandSide::kWhole);
   // The same draws, fewer dropped: the grasping side's points are the whole set's, in order.
